@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="V14 160" guid="{4363bad3-dda9-182e-07b2-6a4dab8a39cb}" description="Bent-axis variable motor V14-160: setting piston acting through a pin on the yoke, bent-axis pumping group." version="0.1.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="V14 160" guid="{c3f95767-f582-39a1-fbed-b469280bab45}" description="Bent-axis variable motor V14-160: setting piston acting through a pin on the yoke, bent-axis pumping group." version="0.1.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="V14_160" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -198,7 +198,7 @@
     </ScalarVariable>
     <!-- Index 17 -->
     <ScalarVariable name="setting_piston_A.lact" valueReference="16" description="Distance from the swivel axis along the shaft axis to where the piston axis crosses it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.14162899999999998" min="-1.0" max="1.0"/>
+      <Real unit="m" displayUnit="mm" start="0.12184600000000001" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
     <ScalarVariable name="setting_piston_A.thetas" valueReference="17" description="Inclination of the piston axis from the normal to the shaft axis (0: V14)" causality="parameter" variability="fixed" initial="exact">

@@ -181,6 +181,12 @@ pub static UNITS: &[Unit] = &[
         default_display: None,
     },
     Unit {
+        name: "Hz",
+        base: [0, 0, -1, 0, 0, 0, 0, 0],
+        displays: &[],
+        default_display: None,
+    },
+    Unit {
         name: "A",
         base: [0, 0, 0, 1, 0, 0, 0, 0],
         displays: &[du("mA", 1e3)],

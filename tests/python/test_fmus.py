@@ -54,3 +54,66 @@ def test_parameters_read_back_as_start_values(fmu: Path, tmp_path: Path) -> None
     assert checked == n_params > 0, f"{checked} of {n_params} parameters have a start value"
     s.terminate()
     s.freeInstance()
+
+
+@pytest.mark.parametrize("fmu", all_fmus(), ids=lambda p: p.stem)
+def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
+    """Calls the FMI 2.0 state machine forbids return an error (fmpy raises)
+    on every FMU; after the error (the instance is then in the error state)
+    fmi2Reset brings it back and a legal run works."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(fmu))
+    d = extract(str(fmu), str(tmp_path / "x"))
+    out = next(v for v in md.modelVariables if v.causality == "output" and v.type == "Real")
+    fixed = next((v for v in md.modelVariables if v.causality == "parameter" and v.variability == "fixed"
+                  and v.type == "Real"), None)
+    h = 1e-3
+
+    def legal_run(s: FMU2Slave) -> float:
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+        return s.getReal([out.valueReference])[0]
+
+    def init(s: FMU2Slave) -> None:
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+
+    def running(s: FMU2Slave) -> None:
+        init(s)
+        s.exitInitializationMode()
+
+    def terminated(s: FMU2Slave) -> None:
+        running(s)
+        s.terminate()
+
+    cases = [
+        ("get an output before initialization", lambda s: None, lambda s: s.getReal([out.valueReference])),
+        ("doStep before initialization", lambda s: None, lambda s: s.doStep(0.0, h)),
+        ("doStep in initialization mode", init, lambda s: s.doStep(0.0, h)),
+        ("doStep with a negative step", running, lambda s: s.doStep(0.0, -h)),
+        ("doStep after terminate", terminated, lambda s: s.doStep(0.0, h)),
+        ("enterInitializationMode twice", init, lambda s: s.enterInitializationMode()),
+    ]
+    if fixed is not None:
+        cases.append(("set a fixed parameter after initialization", running,
+                      lambda s: s.setReal([fixed.valueReference], [fixed.start or 0.0])))
+    ref = None
+    for what, prepare, call in cases:
+        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="seq")
+        s.instantiate()
+        prepare(s)
+        with pytest.raises(Exception):
+            call(s)
+            pytest.fail(f"{fmu.stem}: {what} was accepted")
+        s.reset()
+        y = legal_run(s)
+        assert np.isfinite(y), what
+        ref = y if ref is None else ref
+        assert y == ref, f"{fmu.stem}: after '{what}' and reset the run differs"
+        s.terminate()
+        s.freeInstance()

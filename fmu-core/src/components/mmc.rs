@@ -24,6 +24,7 @@
 //! equivalent area of the laminar clearance leakage over the lands.
 
 use crate::components::framework::{Component, ParamValues};
+use crate::components::metering::{leak_area, stop_contact, stop_energy};
 use crate::params::ParamSpec;
 use crate::registry::{Provenance, VarSpec};
 use crate::sim::NEVENT;
@@ -110,10 +111,9 @@ impl Mmc {
     }
 
     /// Equivalent orifice area of the laminar leakage `leak * dp` under the
-    /// machine's orifice law `Q = Cd A sqrt(2/rho) dp / (dp^2 + dp_t^2)^(1/4)`.
+    /// machine's orifice law.
     pub fn leak_area(&self, dp: f64) -> f64 {
-        self.leak * (dp * dp + self.dp_t * self.dp_t).sqrt().sqrt() * (self.rho / 2.0).sqrt()
-            / self.cd
+        leak_area(self.leak, dp, self.cd, self.rho, self.dp_t)
     }
 
     /// Spring force (both springs), towards neutral as a negative number.
@@ -133,20 +133,7 @@ impl Mmc {
         let p_a = u[U_CHAMBER].max(0.0);
         let f_pa = -two_cd_cos * a_pa * (u[U_SYS] - p_a).abs();
         let f_at = two_cd_cos * a_at * (p_a - u[U_TANK]).abs();
-        let (mut stop, mut stop_loss) = (0.0, 0.0);
-        if x < 0.0 {
-            let f = (-self.k_stop * x - self.c_stop * v).max(0.0);
-            stop = f;
-            if f > 0.0 {
-                stop_loss = self.c_stop * v * v;
-            }
-        } else if x > self.stroke {
-            let f = (-self.k_stop * (x - self.stroke) - self.c_stop * v).min(0.0);
-            stop = f;
-            if f < 0.0 {
-                stop_loss = self.c_stop * v * v;
-            }
-        }
+        let (stop, stop_loss) = stop_contact(x, v, 0.0, self.stroke, self.k_stop, self.c_stop);
         SpoolForces {
             p_spring,
             hydraulic: (u[U_SYS] - p_spring) * self.a_s,
@@ -167,12 +154,7 @@ impl Mmc {
         if x > self.x_c {
             e += 0.5 * self.k2 * (x - self.x_c).powi(2);
         }
-        if x < 0.0 {
-            e += 0.5 * self.k_stop * x * x;
-        } else if x > self.stroke {
-            e += 0.5 * self.k_stop * (x - self.stroke).powi(2);
-        }
-        e
+        e + stop_energy(x, 0.0, self.stroke, self.k_stop)
     }
 
     /// Static offset of the regulated pressure above `p_ref` with the spool

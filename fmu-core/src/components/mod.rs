@@ -13,7 +13,10 @@ use crate::registry::Registry;
 use crate::slave::SimModel;
 
 pub mod accumulator;
+pub mod d1fb;
 pub mod framework;
+pub mod hp;
+pub mod metering;
 pub mod mmc;
 pub mod orifice;
 pub mod prime_mover;
@@ -68,6 +71,8 @@ kinds!(
     volume::Volume,
     orifice::Orifice,
     mmc::Mmc,
+    d1fb::D1fb,
+    hp::Hp,
     relief_valve::ReliefValve,
     accumulator::Accumulator,
     rotary_load::RotaryLoad,

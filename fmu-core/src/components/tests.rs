@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 
 use super::accumulator::Accumulator;
+use super::d1fb::D1fb;
 use super::framework::{Component, ComponentModel, ParamValues};
+use super::hp::Hp;
 use super::mmc::Mmc;
 use super::orifice::Orifice;
 use super::prime_mover::PrimeMover;
@@ -669,5 +671,256 @@ fn framework_locates_events_and_applies_their_handler() {
     assert!(
         (apex - 0.25).abs() < 2e-3,
         "apex after the bounce {apex} m, expected 0.25 m"
+    );
+}
+
+// ------------------------------------------------------------------- D1FB
+
+/// Q_A of a D1FB settled at `command`, inputs `p_P, p_T, p_A, p_B` [Pa].
+fn d1fb_settled(m: &mut ComponentModel<D1fb>, command: f64, p: [f64; 4]) -> f64 {
+    set(m, "command", command);
+    for (n, x) in ["p_P", "p_T", "p_A", "p_B"].iter().zip(p) {
+        set(m, n, x);
+    }
+    run(m, 0.0, 0.3, 1e-3, &[]);
+    assert!(get(m, "spool.velocity").abs() < 1e-9, "settled");
+    get(m, "Q_A")
+}
+
+#[test]
+fn d1fb_flow_vs_command_is_monotonic_with_the_configured_overlap() {
+    // 5 bar across each metering edge (below the E01H limit's first point)
+    let p = [11e5, 1e5, 6e5, 6e5];
+    let q_nom = 20e-3 / 60.0;
+    for shape in [1.0, 2.0] {
+        for ctype in [1.0, 2.0] {
+            for overlap in [0.0, 0.3e-3, -0.1e-3] {
+                let mut m = model::<D1fb>(
+                    "d1fb.json",
+                    &[
+                        ("metering.hole_shape", shape),
+                        ("command.type", ctype),
+                        ("metering.overlap", overlap),
+                    ],
+                );
+                let c = m.component().unwrap().clone();
+                let case = format!("shape {shape}, type {ctype}, overlap {overlap}");
+                // threshold from the data alone (independent of the model's
+                // own opening_threshold)
+                let dead = if ctype == 2.0 { 0.05 } else { 0.0 };
+                let th = dead + (1.0 - dead) * (overlap / (overlap + c.hole_size)).max(0.0);
+                assert!(
+                    (get(&m, "command.opening_threshold") - th).abs() < 1e-12,
+                    "{case}"
+                );
+                let leak = 2e-14 * 5e5;
+                let cmds: Vec<f64> = (0..=80).map(|k| -1.0 + k as f64 / 40.0).collect();
+                let qs: Vec<f64> = cmds.iter().map(|&s| d1fb_settled(&mut m, s, p)).collect();
+                for w in qs.windows(2) {
+                    assert!(w[1] >= w[0] - 1e-15, "{case}: not monotonic {w:?}");
+                }
+                for (&s, &q) in cmds.iter().zip(&qs) {
+                    if overlap >= 0.0 && s.abs() < th - 1e-9 {
+                        // closed: only the clearance leakage of both lands
+                        assert!(q.abs() <= 2.0 * leak * 1.001, "{case}: s {s} q {q}");
+                    }
+                    if s > th + 0.02 {
+                        assert!(q > 10.0 * leak, "{case}: s {s} opened: {q}");
+                    }
+                    if shape == 2.0 && overlap >= 0.0 && s >= th {
+                        // square holes: area linear in the opening
+                        let lin = q_nom * (s - th) / (1.0 - th);
+                        assert!(
+                            (q - lin).abs() < 2e-3 * q_nom,
+                            "{case}: s {s}: {q} vs {lin}"
+                        );
+                    }
+                }
+                // full command: the nominal flow (turbulent law, 5 bar/5 bar)
+                let q1 = *qs.last().unwrap();
+                assert!((q1 / q_nom - 1.0).abs() < 2e-3, "{case}: {q1} vs {q_nom}");
+                // symmetric: full negative command sends A to tank at 5 bar
+                assert!((qs[0] / q_nom + 1.0).abs() < 2e-3, "{case}: {}", qs[0]);
+                if overlap < 0.0 {
+                    // underlap: at centre all four edges pass flow
+                    d1fb_settled(&mut m, 0.0, p);
+                    assert!(get(&m, "Q_P") > 10.0 * leak, "{case}: underlap");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn d1fb_flow_follows_the_square_root_law_and_saturates_at_the_e01h_limit() {
+    let mut m = model::<D1fb>("d1fb.json", &[]);
+    let q_nom = 20e-3 / 60.0;
+    // the E01H table as written in machines/d1fb.json, converted here
+    let dp_tab = [10e5, 25e5, 50e5, 100e5, 200e5, 350e5];
+    let q_tab = [30.0, 40.0, 45.0, 42.0, 36.0, 30.0].map(|q| q * 1e-3 / 60.0);
+    let table = |dp: f64| {
+        if dp < dp_tab[0] {
+            return f64::INFINITY;
+        }
+        for i in 1..6 {
+            if dp <= dp_tab[i] {
+                return q_tab[i - 1]
+                    + (q_tab[i] - q_tab[i - 1]) * (dp - dp_tab[i - 1])
+                        / (dp_tab[i] - dp_tab[i - 1]);
+            }
+        }
+        q_tab[5]
+    };
+    let (mut limited, mut free) = (0, 0);
+    for k in 0..=120 {
+        let dp = 2e5 * 1.05f64.powi(k);
+        if dp > 400e5 {
+            break;
+        }
+        // one edge: P->A at full command, A held at tank pressure
+        let q = d1fb_settled(&mut m, 1.0, [1e5 + dp, 1e5, 1e5, 1e5]);
+        let sqrt_law = q_nom * (dp / 5e5).sqrt();
+        let expect = sqrt_law.min(table(dp));
+        assert!(
+            (q / expect - 1.0).abs() < 3e-3,
+            "dp {:.2} bar: {q} vs {expect}",
+            dp * 1e-5
+        );
+        // never above the limit (the clearance leakage comes on top)
+        assert!(
+            q - 2e-14 * dp <= table(dp) * (1.0 + 1e-9),
+            "dp {dp}: {q} above the limit"
+        );
+        if table(dp) < sqrt_law {
+            limited += 1;
+        } else {
+            free += 1;
+            if dp < 12e5 {
+                assert!(
+                    (q / sqrt_law - 1.0).abs() < 3e-3,
+                    "square root around 5 bar"
+                );
+            }
+        }
+    }
+    assert!(
+        limited > 10 && free > 10,
+        "both regimes crossed: {limited} {free}"
+    );
+}
+
+#[test]
+fn d1fb_spool_answers_a_step_as_its_second_order_closed_form() {
+    let mut m = model::<D1fb>("d1fb.json", &[("command.type", 1.0)]);
+    let c = m.component().unwrap().clone();
+    set(&mut m, "command", 0.6);
+    let (ts, ys) = run(&mut m, 0.0, 0.1, 1e-4, &["spool.position"]);
+    let (w, z) = (c.omega, c.zeta);
+    let wd = w * (1.0 - z * z).sqrt();
+    let xt = 0.6 * c.stroke;
+    for (t, y) in ts.iter().zip(&ys) {
+        let x = xt
+            * (1.0
+                - (-z * w * t).exp()
+                    * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()));
+        assert!((y[0] - x).abs() < 1e-5 * c.stroke, "t {t}: {} vs {x}", y[0]);
+    }
+}
+
+#[test]
+fn d1fb_bad_table_and_hole_shape_are_named() {
+    let mut d = desc("d1fb.json");
+    d.parameters.get_mut("flow_limit.dp_3").unwrap().value = serde_json::json!(20.0);
+    let e = super::registry(&d, None).unwrap_err();
+    assert!(
+        e.contains("flow_limit.dp_3") && e.contains("increase"),
+        "{e}"
+    );
+    let mut d = desc("d1fb.json");
+    d.parameters.get_mut("metering.overlap").unwrap().value = serde_json::json!(-1.9);
+    d.parameters.get_mut("flow.Q_nom").unwrap().value = serde_json::json!(1.0);
+    let e = super::registry(&d, None).unwrap_err();
+    assert!(e.contains("metering.overlap"), "{e}");
+}
+
+// --------------------------------------------------------------------- HP
+
+#[test]
+fn hp_spool_null_follows_the_threshold_and_range_force_balance() {
+    for (p_th, p_range) in [(15e5, 25e5), (10e5, 40e5)] {
+        let m = model::<Hp>(
+            "hp.json",
+            &[("control.p_threshold", p_th), ("control.p_range", p_range)],
+        );
+        let c = m.component().unwrap().clone();
+        let a_x = std::f64::consts::PI * 8e-3 * 8e-3 / 4.0;
+        let s_p = 53.902e-3;
+        assert!((get(&m, "feedback.preload") - p_th * a_x).abs() < 1e-9);
+        assert!((get(&m, "feedback.k") - p_range * a_x / (0.2 * s_p)).abs() < 1e-6);
+        for f in [0.0, 0.25, 0.5, 1.0] {
+            let x_p = f * s_p;
+            // the pilot pressure that holds the spool at its null there
+            let p_null = 1e5 + p_th + f * p_range;
+            let u = [p_null, 200e5, 1e5, 80e5, x_p];
+            assert!(c.equilibrium(&u).abs() < 1e-9, "null at f = {f}");
+            assert!((c.piston_target(&u) - x_p).abs() < 1e-12);
+            // 1 mm of piston beyond: the lever pushes the spool r * 1 mm back
+            let u2 = [p_null, 200e5, 1e5, 80e5, x_p + 1e-3];
+            assert!((c.equilibrium(&u2) + 0.2e-3).abs() < 1e-9);
+            let (pa, at) = c.areas_geo(c.equilibrium(&u2));
+            assert!(pa == 0.0 && (at - 5e-3 * (0.2e-3 - 0.02e-3)).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn hp_spool_energy_balance_in_a_transient() {
+    let mut m = model::<Hp>("hp.json", &[("p_pilot", 10e5), ("x_piston", 0.02)]);
+    set(&mut m, "p_pilot", 60e5);
+    let (ts, ys) = run(
+        &mut m,
+        0.0,
+        0.05,
+        2e-7,
+        &[
+            "force.pilot",
+            "spool.velocity",
+            "power.loss",
+            "energy.stored",
+            "spool.position",
+        ],
+    );
+    let p_in: Vec<Vec<f64>> = ys.iter().map(|y| vec![y[0] * y[1]]).collect();
+    let w_in = trapz(&ts, &p_in, 0);
+    let w_loss = trapz(&ts, &ys, 2);
+    let de = ys.last().unwrap()[3] - ys[0][3];
+    assert!(w_in > 1e-3, "{w_in}");
+    assert!(
+        (w_in - w_loss - de).abs() < 1e-3 * w_in,
+        "in {w_in}, loss {w_loss}, stored {de}"
+    );
+    // it went to the P->A stop region (pilot far above the null)
+    assert!(ys.last().unwrap()[4] > 0.99e-3);
+}
+
+#[test]
+fn hp_piston_stroke_is_the_v14_110_setting_piston_stroke() {
+    let d = desc("v14_110.json");
+    let mut machine =
+        crate::models::instantiate(&d, Some(&repo().join("machines").join("resources"))).unwrap();
+    machine.setup_experiment(None, 0.0);
+    machine.exit_initialization(&mut NullLogger).unwrap();
+    let v = machine
+        .registry()
+        .by_name("setting_piston_A.stroke")
+        .unwrap()
+        .slot;
+    let stroke = machine.values().reals[v];
+    let hp = model::<Hp>("hp.json", &[]);
+    assert!(
+        (hp.component().unwrap().piston_stroke - stroke).abs() < 1e-6,
+        "hp.json feedback.piston_stroke {} mm, V14-110 {} mm",
+        hp.component().unwrap().piston_stroke * 1e3,
+        stroke * 1e3
     );
 }

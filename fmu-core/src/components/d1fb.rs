@@ -1,0 +1,451 @@
+//! `controller_d1fb`: the D1FB proportional directional valve (4/3 spool)
+//! that sets the C24's two setting chambers (thesis 6.2), as its own FMU.
+//!
+//! Command -> spool position: the input `command` is the fraction of the
+//! nominal command (+-1). Its type is data (`command.type`): 1 = the command
+//! signal of the valve's onboard electronics, which close a spool-position
+//! loop (the static map is linear); 2 = the solenoid current of a valve
+//! without position feedback (the thesis's model), where the centring-spring
+//! preload makes a deadband `command.deadband`. Either way the spool follows
+//! its target with second-order dynamics (`spool.f_n`, `spool.zeta`).
+//!
+//! Metering: for `x > 0` the edges P->A and B->T open, for `x < 0` P->B and
+//! A->T, each after the overlap `u` (0: zero lap, negative: underlap), through
+//! `n` holes in the bushing, circular (thesis) or square. The holes are sized
+//! from the nominal flow: fully open, an edge passes `Q_nom` at `dp_nom`
+//! (5 bar, thesis), so `Q = Q_nom sqrt(dp / dp_nom)` per edge at full
+//! command. The E01H spool's flow limit (a table of max flow vs the pressure
+//! drop across an edge) acts as a variable orifice in series: the area sent
+//! is `min(A_holes, Q_max(dp) / k(dp))`, `k` the orifice law's flow per
+//! area, so the flow never exceeds the table (thesis 6.2: "the area of this
+//! orifice is adjusted by using a look up table").
+
+use crate::components::framework::{Component, ParamValues};
+use crate::components::metering::{leak_area, orifice_factor, HoleShape};
+use crate::model::chamber::orifice_flow;
+use crate::params::ParamSpec;
+use crate::registry::{Provenance, VarSpec};
+use crate::units::u;
+
+const G_CMD: &str = "command and spool dynamics";
+const G_METER: &str = "metering holes and nominal flow";
+const G_LIMIT: &str = "E01H flow limit (max flow vs pressure drop per metering edge)";
+const G_FLUID: &str = "fluid (as in the machine's setting chambers) and leakage";
+
+/// Breakpoints of the flow-limit table.
+pub const N_LIMIT: usize = 6;
+
+/// Index of each input in `u`.
+pub const U_CMD: usize = 0;
+pub const U_P: usize = 1;
+pub const U_T: usize = 2;
+pub const U_A: usize = 3;
+pub const U_B: usize = 4;
+
+/// How the command reaches the spool.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CommandType {
+    /// Command signal to the onboard electronics (spool position loop).
+    Signal,
+    /// Solenoid current, open loop against the centring springs.
+    Current,
+}
+
+#[derive(Debug, Clone)]
+pub struct D1fb {
+    pub command_type: CommandType,
+    /// Deadband of the current type, fraction of the nominal command.
+    pub deadband: f64,
+    /// Natural angular frequency of the spool [rad/s].
+    pub omega: f64,
+    pub zeta: f64,
+    pub shape: HoleShape,
+    /// Holes per metering edge.
+    pub holes: f64,
+    /// Hole diameter (circular) or side (square) [m] (derived).
+    pub hole_size: f64,
+    /// Overlap of each edge at centre [m].
+    pub overlap: f64,
+    /// Spool travel at full command [m] (derived: overlap + hole size).
+    pub stroke: f64,
+    pub q_nom: f64,
+    pub dp_nom: f64,
+    /// Flow-limit table: pressure drop [Pa], max flow [m3/s].
+    pub limit_dp: [f64; N_LIMIT],
+    pub limit_q: [f64; N_LIMIT],
+    pub leak: f64,
+    pub cd: f64,
+    pub rho: f64,
+    pub dp_t: f64,
+    /// Start position, fraction of the stroke (None: at the start target).
+    pub x_start: Option<f64>,
+}
+
+/// Flows through the four edges [m3/s], each positive in its named
+/// direction (P->A, A->T, P->B, B->T).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct EdgeFlows {
+    pub areas: [f64; 4],
+    pub q: [f64; 4],
+    pub dp: [f64; 4],
+}
+
+impl D1fb {
+    /// Spool target position [m] for a command (fraction of nominal).
+    pub fn target(&self, command: f64) -> f64 {
+        let s = command.clamp(-1.0, 1.0);
+        let m = match self.command_type {
+            CommandType::Signal => s,
+            CommandType::Current => {
+                s.signum() * ((s.abs() - self.deadband) / (1.0 - self.deadband)).max(0.0)
+            }
+        };
+        m * self.stroke
+    }
+
+    /// Command fraction from which the P->A edge opens.
+    pub fn opening_threshold(&self) -> f64 {
+        let f = (self.overlap / self.stroke).max(0.0);
+        match self.command_type {
+            CommandType::Signal => f,
+            CommandType::Current => self.deadband + (1.0 - self.deadband) * f,
+        }
+    }
+
+    /// Area of the metering holes of one edge [m2] at spool position `x`
+    /// for an edge that opens with positive `x` (`sign = 1`) or negative.
+    pub fn hole_area(&self, x: f64, sign: f64) -> f64 {
+        self.shape
+            .open_area(self.holes, self.hole_size, sign * x - self.overlap)
+    }
+
+    /// Largest flow the E01H limit lets through an edge at `dp` [m3/s]
+    /// (infinite below the first breakpoint; the last value held beyond).
+    pub fn flow_limit(&self, dp: f64) -> f64 {
+        let d = dp.abs();
+        let (x, y) = (&self.limit_dp, &self.limit_q);
+        if d < x[0] {
+            return f64::INFINITY;
+        }
+        for i in 1..N_LIMIT {
+            if d <= x[i] {
+                let w = (d - x[i - 1]) / (x[i] - x[i - 1]);
+                return y[i - 1] + w * (y[i] - y[i - 1]);
+            }
+        }
+        y[N_LIMIT - 1]
+    }
+
+    /// Area sent for one edge: holes and flow limit in series (the smaller
+    /// area governs), plus the clearance leakage.
+    pub fn edge_area(&self, hole: f64, dp: f64) -> f64 {
+        let lim = self.flow_limit(dp) / orifice_factor(dp, self.cd, self.rho, self.dp_t);
+        hole.min(lim) + leak_area(self.leak, dp, self.cd, self.rho, self.dp_t)
+    }
+
+    /// Areas and flows of the four edges at spool position `x`.
+    pub fn edges(&self, u: &[f64], x: f64) -> EdgeFlows {
+        let (p, t) = (u[U_P], u[U_T]);
+        let (a, b) = (u[U_A].max(0.0), u[U_B].max(0.0));
+        let dp = [p - a, a - t, p - b, b - t];
+        let holes = [
+            self.hole_area(x, 1.0),
+            self.hole_area(x, -1.0),
+            self.hole_area(x, -1.0),
+            self.hole_area(x, 1.0),
+        ];
+        let mut e = EdgeFlows {
+            dp,
+            ..Default::default()
+        };
+        for i in 0..4 {
+            e.areas[i] = self.edge_area(holes[i], dp[i]);
+            e.q[i] = orifice_flow(e.areas[i], dp[i], self.cd, self.rho, self.dp_t);
+        }
+        e
+    }
+}
+
+fn command_type(code: f64) -> Option<CommandType> {
+    match code.round() as i64 {
+        1 => Some(CommandType::Signal),
+        2 => Some(CommandType::Current),
+        _ => None,
+    }
+}
+
+impl Component for D1fb {
+    const KIND: &'static str = "controller_d1fb";
+
+    fn params() -> Vec<ParamSpec> {
+        let p = ParamSpec::new;
+        let mut v = vec![
+            p("command.type", "1", G_CMD, "What the command input is: 1 = command signal to the onboard electronics (spool position loop, linear), 2 = solenoid current (open loop, deadband from the centring-spring preload)")
+                .range(1.0, 2.0)
+                .integer(),
+            p("command.deadband", "1", G_CMD, "Deadband of the solenoid-current type, fraction of the nominal command (unused by type 1)")
+                .range(0.0, 0.5),
+            p("spool.f_n", "Hz", G_CMD, "Natural frequency of the spool's response to its target position").range(1.0, 1e3),
+            p("spool.zeta", "1", G_CMD, "Damping ratio of the spool's response").range(0.05, 5.0),
+            p("spool.x_start", "1", G_CMD, "Spool position at the start time, fraction of the stroke; outside -1..1: at rest at the target of the start command")
+                .range(-2.0, 2.0)
+                .default(-2.0, Provenance::Assumed, "start at rest at the target of the start command"),
+            p("flow.Q_nom", "m3/s", G_METER, "Nominal flow of one fully open metering edge at flow.dp_nom").range(1e-6, 1e-1),
+            p("flow.dp_nom", "Pa", G_METER, "Pressure drop per metering edge at which the nominal flow is rated").range(1e4, 1e7),
+            p("metering.hole_shape", "1", G_METER, "Shape of the metering holes in the bushing: 1 = circular, 2 = square")
+                .range(1.0, 2.0)
+                .integer(),
+            p("metering.holes", "1", G_METER, "Number of metering holes per edge").range(1.0, 16.0).integer(),
+            p("metering.overlap", "m", G_METER, "Overlap of each metering edge at the centre position (0: zero lap, negative: underlap)")
+                .range(-2e-3, 5e-3),
+        ];
+        for i in 1..=N_LIMIT {
+            v.push(
+                p(
+                    &format!("flow_limit.dp_{i}"),
+                    "Pa",
+                    G_LIMIT,
+                    &format!("Pressure drop across a metering edge, breakpoint {i} (increasing)"),
+                )
+                .range(1e4, 1e9),
+            );
+            v.push(
+                p(
+                    &format!("flow_limit.Q_{i}"),
+                    "m3/s",
+                    G_LIMIT,
+                    &format!("Largest flow through a metering edge at flow_limit.dp_{i}"),
+                )
+                .range(1e-7, 1.0),
+            );
+        }
+        v.extend([
+            p(
+                "leak.conductance",
+                "m3/(s.Pa)",
+                G_FLUID,
+                "Laminar leakage conductance over each land",
+            )
+            .range(0.0, 1e-9),
+            p(
+                "fluid.Cd",
+                "1",
+                G_FLUID,
+                "Discharge coefficient of the metering edges (the machine's chamber.Cd)",
+            )
+            .range(0.1, 1.0),
+            p(
+                "fluid.rho",
+                "kg/m3",
+                G_FLUID,
+                "Oil density (the machine's chamber.rho)",
+            )
+            .range(500.0, 1500.0),
+            p(
+                "fluid.dp_transition",
+                "Pa",
+                G_FLUID,
+                "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)",
+            )
+            .range(1.0, 1e6),
+        ]);
+        v
+    }
+
+    fn inputs() -> Vec<VarSpec> {
+        let pr = |n: &str, d: &str| {
+            VarSpec::real_input(n, u("Pa"), 1e5)
+                .describe(d)
+                .range(Some(-1e5), Some(1e9))
+        };
+        vec![
+            VarSpec::real_input("command", u("1"), 0.0)
+                .describe("Command, fraction of the nominal command (command.type 1: signal, 2: solenoid current); +1 opens P->A and B->T")
+                .range(Some(-1.0), Some(1.0)),
+            pr("p_P", "Supply pressure at port P (absolute)"),
+            pr("p_T", "Tank pressure at port T (absolute)"),
+            pr("p_A", "Pressure at port A (absolute; the machine's chamber_A.pressure; below 0 taken as 0)"),
+            pr("p_B", "Pressure at port B (absolute; the machine's chamber_B.pressure; below 0 taken as 0)"),
+        ]
+    }
+
+    fn outputs() -> Vec<VarSpec> {
+        let pr = ["p_P", "p_T", "p_A", "p_B"];
+        let area = |n: &str, d: &str| VarSpec::real_output(n, u("m2")).describe(d).depends(&pr);
+        let flow = |n: &str, d: &str| VarSpec::real_output(n, u("m3/s")).describe(d).depends(&pr);
+        vec![
+            area("valve.area_PA", "Open area P->A (holes and flow limit in series, plus leakage); to the machine's valve.area_PA"),
+            area("valve.area_AT", "Open area A->T; to the machine's valve.area_AT"),
+            area("valve.area_PB", "Open area P->B; to the machine's valve.area_PB"),
+            area("valve.area_BT", "Open area B->T; to the machine's valve.area_BT"),
+            flow("Q_A", "Flow out of port A at the input pressures (P->A minus A->T); the machine computes the same from the areas"),
+            flow("Q_B", "Flow out of port B at the input pressures (P->B minus B->T)"),
+            flow("Q_P", "Flow into port P (P->A plus P->B)"),
+            flow("Q_T", "Flow out of port T (A->T plus B->T)"),
+            VarSpec::real_output("spool.position", u("m")).describe("Spool position from centre (positive: P->A, B->T open)"),
+            VarSpec::real_output("spool.velocity", u("m/s")).describe("Spool velocity"),
+            VarSpec::real_output("spool.target", u("m"))
+                .describe("Spool target position for the command")
+                .depends(&["command"]),
+            VarSpec::real_output("power.loss", u("W"))
+                .describe("Power dissipated at the four metering edges, sum of Q dp >= 0 (when a machine owns the chambers it computes the same flows: count the loss once)")
+                .depends(&pr),
+        ]
+    }
+
+    fn calculated_params() -> Vec<VarSpec> {
+        vec![
+            VarSpec::real_output("metering.area_full", u("m2"))
+                .describe("Area of the holes of one edge, fully open: Q_nom (dp_nom^2 + dp_t^2)^(1/4) / (Cd sqrt(2/rho) dp_nom)"),
+            VarSpec::real_output("metering.hole_size", u("m")).describe("Hole diameter (circular) or side (square)"),
+            VarSpec::real_output("spool.stroke", u("m")).describe("Spool travel at full command: overlap + hole size"),
+            VarSpec::real_output("command.opening_threshold", u("1"))
+                .describe("Command fraction from which an edge opens (overlap and deadband)"),
+        ]
+    }
+
+    fn n_states() -> usize {
+        2
+    }
+
+    fn equations_html() -> String {
+        "<h2>Equations</h2>\
+         <p>Spool target <code>x_t = s x_max</code> for <code>command.type</code> 1 (onboard electronics, position loop), \
+         <code>x_t = sign(s) x_max max(0, |s| - d)/(1 - d)</code> for type 2 (solenoid current, deadband <code>d</code>); \
+         <code>s</code> the command clamped to &plusmn;1. Spool: <code>x&#776; = &omega;&sup2;(x_t - x) - 2 &zeta; &omega; x&#775;</code>, \
+         <code>&omega; = 2&pi; f_n</code>.</p>\
+         <h3>Metering</h3><p>Opening of P&rarr;A and B&rarr;T: <code>h = x - u</code>; of P&rarr;B and A&rarr;T: <code>h = -x - u</code>. \
+         Open area of <code>n</code> holes of size <code>a</code>: circular <code>n (r&sup2; acos((r-h)/r) - (r-h) sqrt(2rh - h&sup2;))</code>, \
+         <code>r = a/2</code>; square <code>n a h</code>; for <code>0 &le; h &le; a</code>. The holes are sized so a fully open edge passes \
+         <code>Q_nom</code> at <code>dp_nom</code> under the machine's orifice law <code>Q = Cd A sqrt(2/&rho;) &Delta;p/(&Delta;p&sup2; + &Delta;p_t&sup2;)^(1/4)</code>: \
+         at full command <code>Q = Q_nom sqrt(&Delta;p/&Delta;p_nom)</code> per edge (turbulent range). \
+         Stroke <code>x_max = u + a</code>.</p>\
+         <h3>E01H flow limit</h3><p>A variable orifice in series with each edge whose area is \
+         <code>A_lim = Q_max(&Delta;p) / (Cd sqrt(2/&rho;) |&Delta;p| / (&Delta;p&sup2; + &Delta;p_t&sup2;)^(1/4))</code>, \
+         <code>Q_max</code> interpolated linearly in the table <code>flow_limit.*</code> (no limit below its first breakpoint, the last value beyond). \
+         The area sent is <code>min(A_holes, A_lim) + A_leak</code>, so the flow through an edge is \
+         <code>min(Q_holes, Q_max(&Delta;p))</code> plus the laminar leakage <code>G &Delta;p</code> \
+         (<code>A_leak = G (&Delta;p&sup2; + &Delta;p_t&sup2;)^(1/4) sqrt(&rho;/2)/Cd</code>).</p>\
+         <p>The machine owns the chambers and computes the flows from the four areas with its own pressures; the outputs <code>Q_*</code> \
+         are the same law at this FMU's input pressures (for use on fixed loads).</p>"
+            .into()
+    }
+
+    fn build(p: &ParamValues) -> Result<Self, String> {
+        let cmd = command_type(p.get("command.type"))
+            .ok_or("command.type must be 1 (signal) or 2 (solenoid current)")?;
+        let shape = HoleShape::from_code(p.get("metering.hole_shape"))
+            .ok_or("metering.hole_shape must be 1 (circular) or 2 (square)")?;
+        let (cd, rho, dp_t) = (
+            p.get("fluid.Cd"),
+            p.get("fluid.rho"),
+            p.get("fluid.dp_transition"),
+        );
+        let (q_nom, dp_nom) = (p.get("flow.Q_nom"), p.get("flow.dp_nom"));
+        let holes = p.get("metering.holes");
+        let area_full = q_nom / orifice_factor(dp_nom, cd, rho, dp_t);
+        let hole_size = shape.size_for_area(area_full, holes);
+        let overlap = p.get("metering.overlap");
+        let stroke = overlap + hole_size;
+        let mut limit_dp = [0.0; N_LIMIT];
+        let mut limit_q = [0.0; N_LIMIT];
+        for i in 0..N_LIMIT {
+            limit_dp[i] = p.get(&format!("flow_limit.dp_{}", i + 1));
+            limit_q[i] = p.get(&format!("flow_limit.Q_{}", i + 1));
+        }
+        let x0 = p.get("spool.x_start");
+        let d = D1fb {
+            x_start: if x0.abs() <= 1.0 { Some(x0) } else { None },
+            command_type: cmd,
+            deadband: p.get("command.deadband"),
+            omega: std::f64::consts::TAU * p.get("spool.f_n"),
+            zeta: p.get("spool.zeta"),
+            shape,
+            holes,
+            hole_size,
+            overlap,
+            stroke,
+            q_nom,
+            dp_nom,
+            limit_dp,
+            limit_q,
+            leak: p.get("leak.conductance"),
+            cd,
+            rho,
+            dp_t,
+        };
+        let all = [d.deadband, d.omega, d.zeta, hole_size, d.leak, x0];
+        if all
+            .iter()
+            .chain(limit_dp.iter())
+            .chain(limit_q.iter())
+            .any(|x| !x.is_finite())
+        {
+            return Err("internal: D1FB parameter missing".into());
+        }
+        if stroke <= 0.0 {
+            return Err(format!(
+                "metering.overlap ({:.3} mm) is an underlap larger than the hole size ({:.3} mm): the spool would have no stroke",
+                overlap * 1e3,
+                hole_size * 1e3
+            ));
+        }
+        for i in 1..N_LIMIT {
+            if limit_dp[i] <= limit_dp[i - 1] {
+                return Err(format!(
+                    "flow_limit.dp_{} ({:.2} bar) must be above flow_limit.dp_{} ({:.2} bar): the breakpoints must increase",
+                    i + 1,
+                    limit_dp[i] * 1e-5,
+                    i,
+                    limit_dp[i - 1] * 1e-5
+                ));
+            }
+        }
+        Ok(d)
+    }
+
+    fn calculated(&self) -> Vec<f64> {
+        vec![
+            self.shape
+                .open_area(self.holes, self.hole_size, self.hole_size),
+            self.hole_size,
+            self.stroke,
+            self.opening_threshold(),
+        ]
+    }
+
+    fn init(&self, u: &[f64], x: &mut [f64]) {
+        x[0] = match self.x_start {
+            Some(f) => f * self.stroke,
+            None => self.target(u[U_CMD]),
+        };
+        x[1] = 0.0;
+    }
+
+    fn rhs(&self, u: &[f64], x: &[f64], dx: &mut [f64]) {
+        let w = self.omega;
+        dx[0] = x[1];
+        dx[1] = w * w * (self.target(u[U_CMD]) - x[0]) - 2.0 * self.zeta * w * x[1];
+    }
+
+    fn outputs_at(&self, u: &[f64], x: &[f64], y: &mut [f64]) {
+        let e = self.edges(u, x[0]);
+        y[..4].copy_from_slice(&e.areas);
+        y[4] = e.q[0] - e.q[1];
+        y[5] = e.q[2] - e.q[3];
+        y[6] = e.q[0] + e.q[2];
+        y[7] = e.q[1] + e.q[3];
+        y[8] = x[0];
+        y[9] = x[1];
+        y[10] = self.target(u[U_CMD]);
+        y[11] = e.q.iter().zip(e.dp.iter()).map(|(q, dp)| q * dp).sum();
+    }
+
+    fn state_scale(&self, i: usize) -> f64 {
+        if i == 0 {
+            self.stroke
+        } else {
+            self.stroke * self.omega
+        }
+    }
+}

@@ -1,0 +1,333 @@
+//! `controller_hp`: the HP hydraulic proportional displacement control of
+//! the V12/V14 motors (thesis 6.3), as its own FMU.
+//!
+//! The pilot pressure at X5 (over case pressure) acts on the pilot piston of
+//! a servo spool (area `A_x`) against a feedback spring whose other end a
+//! lever of ratio `r` moves with the setting piston: spring force
+//! `F_fb = max(0, F_pre + k_fb (y + r x_p))`, `y` the spool travel from its
+//! metering null (positive: P->A opens), `x_p` the setting piston's travel
+//! from its max-displacement position (the machine's
+//! `setting_piston_A.position`). P->A feeds the destroking setting chamber,
+//! A->T vents it (the machine's system-pressure face then strokes back up).
+//!
+//! Static characteristic: at rest with the spool at its null, `(p_X - p_T)
+//! A_x = F_pre + k_fb r x_p`, so the piston (and about proportionally the
+//! displacement) stays at maximum until the threshold `p_th = F_pre / A_x`
+//! and travels its full stroke `s_p` over the modulating range
+//! `dp_mod = k_fb r s_p / A_x`. Both are parameters; preload and rate
+//! follow from them (calculated parameters).
+
+use crate::components::framework::{Component, ParamValues};
+use crate::components::metering::{leak_area, stop_contact, stop_energy};
+use crate::params::ParamSpec;
+use crate::registry::{Provenance, VarSpec};
+use crate::units::u;
+
+const G_CTRL: &str = "threshold and modulating range";
+const G_SPOOL: &str = "servo spool and feedback";
+const G_METER: &str = "metering edges";
+const G_FLUID: &str = "fluid (as in the machine's setting chamber) and leakage";
+const G_STOP: &str = "spool end stops";
+
+/// Index of each input in `u`.
+pub const U_PILOT: usize = 0;
+pub const U_SUP: usize = 1;
+pub const U_TANK: usize = 2;
+pub const U_CHAMBER: usize = 3;
+pub const U_PISTON: usize = 4;
+
+#[derive(Debug, Clone)]
+pub struct Hp {
+    /// Pilot piston area [m2].
+    pub a_x: f64,
+    /// Threshold pilot pressure over case [Pa].
+    pub p_th: f64,
+    /// Modulating pressure range [Pa].
+    pub p_range: f64,
+    /// Feedback lever ratio (spring travel per piston travel).
+    pub ratio: f64,
+    /// Setting piston travel from max to min displacement [m].
+    pub piston_stroke: f64,
+    /// Feedback spring preload at null and max displacement [N] (derived).
+    pub f_pre: f64,
+    /// Feedback spring rate [N/m] (derived).
+    pub k_fb: f64,
+    pub mass: f64,
+    pub damping: f64,
+    /// Spool travel from null to either stop [m].
+    pub stroke: f64,
+    pub w_pa: f64,
+    pub w_at: f64,
+    pub overlap: f64,
+    pub area_max: f64,
+    pub leak: f64,
+    pub cd: f64,
+    pub rho: f64,
+    pub dp_t: f64,
+    pub k_stop: f64,
+    pub c_stop: f64,
+    pub x_start: Option<f64>,
+}
+
+impl Hp {
+    /// Pilot force on the spool [N].
+    pub fn pilot_force(&self, u: &[f64]) -> f64 {
+        (u[U_PILOT] - u[U_TANK]) * self.a_x
+    }
+
+    /// Feedback spring force [N] (pushes the spool towards A->T).
+    pub fn feedback_force(&self, y: f64, x_p: f64) -> f64 {
+        (self.f_pre + self.k_fb * (y + self.ratio * x_p)).max(0.0)
+    }
+
+    /// Net force on the spool [N], positive towards opening P->A, and the
+    /// power dissipated by the stop contact [W].
+    pub fn force(&self, u: &[f64], y: f64, v: f64) -> (f64, f64) {
+        let (stop, stop_loss) =
+            stop_contact(y, v, -self.stroke, self.stroke, self.k_stop, self.c_stop);
+        (
+            self.pilot_force(u) - self.feedback_force(y, u[U_PISTON]) - self.damping * v + stop,
+            stop_loss,
+        )
+    }
+
+    /// Geometric open areas (P->A, A->T) at spool travel `y`.
+    pub fn areas_geo(&self, y: f64) -> (f64, f64) {
+        let pa = (self.w_pa * (y - self.overlap)).clamp(0.0, self.area_max);
+        let at = (self.w_at * (-y - self.overlap)).clamp(0.0, self.area_max);
+        (pa, at)
+    }
+
+    /// Setting piston travel [m] the static characteristic asks for at the
+    /// given pilot and case pressures.
+    pub fn piston_target(&self, u: &[f64]) -> f64 {
+        ((u[U_PILOT] - u[U_TANK] - self.p_th) / self.p_range).clamp(0.0, 1.0) * self.piston_stroke
+    }
+
+    /// Spool travel at rest for held inputs (the net force falls with `y`).
+    pub fn equilibrium(&self, u: &[f64]) -> f64 {
+        let f_max = self.pilot_force(u).abs() + self.feedback_force(0.0, u[U_PISTON]) + 1e3;
+        let d = f_max / self.k_stop + self.stroke + 1e-6;
+        let (mut lo, mut hi) = (-d, d);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if self.force(u, mid, 0.0).0 > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+}
+
+impl Component for Hp {
+    const KIND: &'static str = "controller_hp";
+
+    fn params() -> Vec<ParamSpec> {
+        let p = ParamSpec::new;
+        vec![
+            p("control.p_threshold", "Pa", G_CTRL, "Threshold pilot pressure (over case): below it the motor stays at maximum displacement")
+                .range(1e5, 1e8),
+            p("control.p_range", "Pa", G_CTRL, "Modulating pressure range: the pilot pressure rise over which the displacement falls from maximum to minimum")
+                .range(1e5, 1e8),
+            p("pilot.d", "m", G_SPOOL, "Diameter of the pilot piston under the X5 pressure").range(1e-3, 0.05),
+            p("feedback.ratio", "1", G_SPOOL, "Feedback lever ratio: spring travel per setting piston travel").range(1e-3, 10.0),
+            p("feedback.piston_stroke", "m", G_SPOOL, "Setting piston travel from maximum to minimum displacement (the machine's setting_piston_A.stroke)")
+                .range(1e-3, 0.5),
+            p("spool.mass", "kg", G_SPOOL, "Moving mass: spool, pilot piston and a third of the spring").range(1e-4, 10.0),
+            p("spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool").range(0.0, 1e5).tunable(),
+            p("spool.stroke", "m", G_SPOOL, "Spool travel from the metering null to either stop").range(1e-5, 0.02),
+            p("spool.x_start", "m", G_SPOOL, "Spool travel at the start time; below -1 m: at rest in equilibrium with the start inputs")
+                .range(-2.0, 0.02)
+                .default(-2.0, Provenance::Assumed, "start at rest in equilibrium"),
+            p("metering.w_PA", "m", G_METER, "Area gradient of the P->A edge").range(1e-5, 1.0),
+            p("metering.w_AT", "m", G_METER, "Area gradient of the A->T edge").range(1e-5, 1.0),
+            p("metering.overlap", "m", G_METER, "Overlap of each edge at the null (0: zero lap, negative: underlap)").range(-1e-3, 1e-3),
+            p("metering.area_max", "m2", G_METER, "Largest open area of an edge").range(1e-9, 1e-2),
+            p("leak.conductance", "m3/(s.Pa)", G_FLUID, "Laminar leakage conductance over each land").range(0.0, 1e-9),
+            p("fluid.Cd", "1", G_FLUID, "Discharge coefficient (the machine's chamber.Cd)").range(0.1, 1.0),
+            p("fluid.rho", "kg/m3", G_FLUID, "Oil density (the machine's chamber.rho)").range(500.0, 1500.0),
+            p("fluid.dp_transition", "Pa", G_FLUID, "Laminar-turbulent transition (the machine's chamber.dp_transition)").range(1.0, 1e6),
+            p("stop.stiffness", "N/m", G_STOP, "Contact stiffness of the spool end stops")
+                .range(1e4, 1e10)
+                .default(1e8, Provenance::Assumed, "stiff steel contact"),
+            p("stop.damping", "N.s/m", G_STOP, "Contact damping of the spool end stops")
+                .range(0.0, 1e6)
+                .default(1e3, Provenance::Assumed, "about critical for the default mass and stiffness"),
+        ]
+    }
+
+    fn inputs() -> Vec<VarSpec> {
+        let pr = |n: &str, start: f64, d: &str| {
+            VarSpec::real_input(n, u("Pa"), start)
+                .describe(d)
+                .range(Some(-1e5), Some(1e9))
+        };
+        vec![
+            pr("p_pilot", 1e5, "Pilot pressure at port X5 (absolute)"),
+            pr("p_supply", 1e5, "Servo supply pressure at P (absolute; the motor's high pressure)"),
+            pr("p_tank", 1e5, "Case (tank) pressure at T, also behind the pilot piston (absolute)"),
+            pr("p_A", 1e5, "Setting chamber pressure (the machine's chamber_A.pressure), for the leakage; below 0 taken as 0"),
+            VarSpec::real_input("x_piston", u("m"), 0.0)
+                .describe("Setting piston travel from its max-displacement position (the machine's setting_piston_A.position)")
+                .range(Some(-1.0), Some(1.0)),
+        ]
+    }
+
+    fn outputs() -> Vec<VarSpec> {
+        let pr = ["p_supply", "p_tank", "p_A"];
+        vec![
+            VarSpec::real_output("valve.area_PA", u("m2"))
+                .describe("Open area P->A into the destroking setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA")
+                .depends(&pr),
+            VarSpec::real_output("valve.area_AT", u("m2"))
+                .describe("Open area A->T from the setting chamber; to the machine's valve.area_AT")
+                .depends(&pr),
+            VarSpec::real_output("spool.position", u("m")).describe("Spool travel from the metering null (positive: P->A open)"),
+            VarSpec::real_output("spool.velocity", u("m/s")).describe("Spool velocity"),
+            VarSpec::real_output("force.pilot", u("N"))
+                .describe("Pilot force (p_pilot - p_tank) A_x")
+                .depends(&["p_pilot", "p_tank"]),
+            VarSpec::real_output("force.feedback", u("N"))
+                .describe("Feedback spring force max(0, F_pre + k_fb (y + r x_piston))")
+                .depends(&["x_piston"]),
+            VarSpec::real_output("control.piston_target", u("m"))
+                .describe("Setting piston travel of the static characteristic at the pilot pressure, clamp((p_pilot - p_tank - p_th)/dp_mod, 0, 1) s_p")
+                .depends(&["p_pilot", "p_tank"]),
+            VarSpec::real_output("power.loss", u("W")).describe("Power dissipated by the spool damping and the stop contact"),
+            VarSpec::real_output("energy.stored", u("J"))
+                .describe("Kinetic energy of the spool plus the energy of the feedback spring and the stop contact")
+                .depends(&["x_piston"]),
+        ]
+    }
+
+    fn calculated_params() -> Vec<VarSpec> {
+        vec![
+            VarSpec::real_output("pilot.area", u("m2")).describe("Pilot piston area A_x = pi d^2 / 4"),
+            VarSpec::real_output("feedback.preload", u("N")).describe("Feedback spring preload at null and max displacement, F_pre = p_th A_x"),
+            VarSpec::real_output("feedback.k", u("N/m")).describe("Feedback spring rate, k_fb = dp_mod A_x / (r s_p)"),
+            VarSpec::real_output("control.p_end", u("Pa")).describe("Pilot pressure (over case) at which minimum displacement is reached, p_th + dp_mod"),
+        ]
+    }
+
+    fn n_states() -> usize {
+        2
+    }
+
+    fn equations_html() -> String {
+        "<h2>Equations</h2>\
+         <p>Servo spool travel <code>y</code> from its metering null, positive towards opening P&rarr;A (into the destroking setting chamber): \
+         <code>m y&#776; = (p_X - p_T) A_x - max(0, F_pre + k_fb (y + r x_p)) - c y&#775; + F_stop</code>, <code>A_x = &pi; d&sup2;/4</code>, \
+         <code>x_p</code> the setting piston travel from maximum displacement (input <code>x_piston</code>), <code>r</code> the feedback lever ratio.</p>\
+         <h3>Threshold and modulating range</h3><p>At rest at the null, <code>(p_X - p_T) A_x = F_pre + k_fb r x_p</code>. With \
+         <code>F_pre = p_th A_x</code> and <code>k_fb = &Delta;p_mod A_x / (r s_p)</code> (calculated parameters), the piston stays at \
+         <code>x_p = 0</code> (maximum displacement) until <code>p_X - p_T = p_th</code>, travels <code>x_p = s_p (p_X - p_T - p_th)/&Delta;p_mod</code>, \
+         and rests on its minimum stop from <code>p_th + &Delta;p_mod</code>. The displacement follows the machine's geometry of <code>x_p</code> \
+         (about proportional for the V14 pin mechanism). The spool's overlap <code>u</code> adds a static offset of about <code>k_fb u / A_x</code>.</p>\
+         <h3>Metering</h3><p><code>A_PA = min(A_max, w_PA max(0, y - u)) + A_leak(p_P - p_A)</code>, \
+         <code>A_AT = min(A_max, w_AT max(0, -y - u)) + A_leak(p_A - p_T)</code>, <code>A_leak</code> the area giving the laminar leakage \
+         <code>G &Delta;p</code> under the machine's orifice law. Steady flow forces on this small servo spool are neglected.</p>\
+         <h3>Energy</h3><p><code>power.loss = c y&#775;&sup2;</code> (+ stop damping); <code>energy.stored = m y&#775;&sup2;/2 + F_fb&sup2;/(2 k_fb)</code> \
+         (+ stop contact). The feedback spring is also worked by the lever.</p>"
+            .into()
+    }
+
+    fn build(p: &ParamValues) -> Result<Self, String> {
+        let d = p.get("pilot.d");
+        let a_x = std::f64::consts::PI * d * d / 4.0;
+        let p_th = p.get("control.p_threshold");
+        let p_range = p.get("control.p_range");
+        let ratio = p.get("feedback.ratio");
+        let piston_stroke = p.get("feedback.piston_stroke");
+        let x0 = p.get("spool.x_start");
+        let h = Hp {
+            a_x,
+            p_th,
+            p_range,
+            ratio,
+            piston_stroke,
+            f_pre: p_th * a_x,
+            k_fb: p_range * a_x / (ratio * piston_stroke),
+            mass: p.get("spool.mass"),
+            damping: p.get("spool.damping"),
+            stroke: p.get("spool.stroke"),
+            w_pa: p.get("metering.w_PA"),
+            w_at: p.get("metering.w_AT"),
+            overlap: p.get("metering.overlap"),
+            area_max: p.get("metering.area_max"),
+            leak: p.get("leak.conductance"),
+            cd: p.get("fluid.Cd"),
+            rho: p.get("fluid.rho"),
+            dp_t: p.get("fluid.dp_transition"),
+            k_stop: p.get("stop.stiffness"),
+            c_stop: p.get("stop.damping"),
+            x_start: if x0 >= -1.0 { Some(x0) } else { None },
+        };
+        let all = [
+            h.f_pre, h.k_fb, h.mass, h.damping, h.stroke, h.w_pa, h.w_at, h.overlap,
+        ];
+        if !x0.is_finite() || all.iter().any(|x| !x.is_finite()) {
+            return Err("internal: HP parameter missing".into());
+        }
+        if h.overlap >= h.stroke {
+            return Err(format!(
+                "metering.overlap ({:.3} mm) must be below spool.stroke ({:.3} mm): the edges could never open",
+                h.overlap * 1e3,
+                h.stroke * 1e3
+            ));
+        }
+        if let Some(x) = h.x_start {
+            if x.abs() > h.stroke {
+                return Err(format!(
+                    "spool.x_start ({:.3} mm) must lie within the stroke (-{s:.3} .. {s:.3} mm)",
+                    x * 1e3,
+                    s = h.stroke * 1e3
+                ));
+            }
+        }
+        Ok(h)
+    }
+
+    fn calculated(&self) -> Vec<f64> {
+        vec![self.a_x, self.f_pre, self.k_fb, self.p_th + self.p_range]
+    }
+
+    fn init(&self, u: &[f64], x: &mut [f64]) {
+        x[0] = self.x_start.unwrap_or_else(|| self.equilibrium(u));
+        x[1] = 0.0;
+    }
+
+    fn rhs(&self, u: &[f64], x: &[f64], dx: &mut [f64]) {
+        dx[0] = x[1];
+        dx[1] = self.force(u, x[0], x[1]).0 / self.mass;
+    }
+
+    fn outputs_at(&self, u: &[f64], x: &[f64], y: &mut [f64]) {
+        let (ys, v) = (x[0], x[1]);
+        let (a_pa, a_at) = self.areas_geo(ys);
+        let p_a = u[U_CHAMBER].max(0.0);
+        let (_, stop_loss) =
+            stop_contact(ys, v, -self.stroke, self.stroke, self.k_stop, self.c_stop);
+        let f_fb = self.feedback_force(ys, u[U_PISTON]);
+        y[0] = a_pa + leak_area(self.leak, u[U_SUP] - p_a, self.cd, self.rho, self.dp_t);
+        y[1] = a_at + leak_area(self.leak, p_a - u[U_TANK], self.cd, self.rho, self.dp_t);
+        y[2] = ys;
+        y[3] = v;
+        y[4] = self.pilot_force(u);
+        y[5] = f_fb;
+        y[6] = self.piston_target(u);
+        y[7] = self.damping * v * v + stop_loss;
+        y[8] = 0.5 * self.mass * v * v
+            + 0.5 * f_fb * f_fb / self.k_fb
+            + stop_energy(ys, -self.stroke, self.stroke, self.k_stop);
+    }
+
+    fn state_scale(&self, i: usize) -> f64 {
+        if i == 0 {
+            self.stroke
+        } else {
+            self.stroke * 100.0
+        }
+    }
+}
