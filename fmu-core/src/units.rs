@@ -181,6 +181,12 @@ pub static UNITS: &[Unit] = &[
         default_display: None,
     },
     Unit {
+        name: "1/rad",
+        base: [0, 0, 0, 0, 0, 0, 0, -1],
+        displays: &[du("1/deg", 1.0 / DEG)],
+        default_display: None,
+    },
+    Unit {
         name: "Hz",
         base: [0, 0, -1, 0, 0, 0, 0, 0],
         displays: &[],

@@ -13,6 +13,7 @@ use crate::registry::Registry;
 use crate::slave::SimModel;
 
 pub mod accumulator;
+pub mod angle_controller;
 pub mod d1fb;
 pub mod framework;
 pub mod hp;
@@ -73,6 +74,7 @@ kinds!(
     mmc::Mmc,
     d1fb::D1fb,
     hp::Hp,
+    angle_controller::AngleController,
     relief_valve::ReliefValve,
     accumulator::Accumulator,
     rotary_load::RotaryLoad,

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use super::accumulator::Accumulator;
+use super::angle_controller::AngleController;
 use super::d1fb::D1fb;
 use super::framework::{Component, ComponentModel, ParamValues};
 use super::hp::Hp;
@@ -923,4 +924,39 @@ fn hp_piston_stroke_is_the_v14_110_setting_piston_stroke() {
         hp.component().unwrap().piston_stroke * 1e3,
         stroke * 1e3
     );
+}
+
+// -------------------------------------------------------- angle controller
+
+#[test]
+fn angle_controller_pi_law_clamp_and_anti_windup() {
+    let deg = std::f64::consts::PI / 180.0;
+    // small error: unsaturated, the integral ramps at kp e / ti
+    let mut m = model::<AngleController>(
+        "angle_controller.json",
+        &[("angle_set", 10.0 * deg), ("angle", 9.0 * deg)],
+    );
+    let (kp, ti) = (8.0, 0.1);
+    let e = 1.0 * deg;
+    // direction -1: a positive error asks for a negative command
+    assert!((get(&m, "command") + kp * e).abs() < 1e-12);
+    run(&mut m, 0.0, 0.02, 1e-3, &[]);
+    let i = get(&m, "command.integral");
+    assert!((i - kp * e * 0.02 / ti).abs() < 1e-9, "{i}");
+    assert!((get(&m, "command") + kp * e + i).abs() < 1e-9);
+    // large error: clamped, and the integral does not wind up
+    let mut m = model::<AngleController>(
+        "angle_controller.json",
+        &[("angle_set", -10.0 * deg), ("angle", 40.0 * deg)],
+    );
+    run(&mut m, 0.0, 0.5, 1e-3, &[]);
+    assert_eq!(get(&m, "command"), 1.0);
+    assert!(
+        get(&m, "command.integral").abs() < 1e-12,
+        "held while clamped"
+    );
+    // error gone: the output is the (zero) integral, no windup kick
+    set(&mut m, "angle", -10.0 * deg);
+    run(&mut m, 0.5, 0.51, 1e-3, &[]);
+    assert!(get(&m, "command").abs() < 1e-12);
 }

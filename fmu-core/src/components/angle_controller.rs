@@ -1,0 +1,156 @@
+//! `controller_angle`: a swivel-angle controller for a machine whose
+//! displacement valve takes a command (the C24 + D1FB: an open-loop current
+//! only sets the rate of change of the angle, so holding an angle needs a
+//! closed loop). PID on the swivel-angle error with the derivative on the
+//! measurement (first-order filtered), the command clamped to +-`u_max`, and
+//! conditional-integration anti-windup of the integral part (back-calculation
+//! winds the integral far the other way after a long saturated move, which
+//! the valve's deadband then turns into a slow creep).
+
+use crate::components::framework::{Component, ParamValues};
+use crate::params::ParamSpec;
+use crate::registry::{Provenance, VarSpec};
+use crate::units::u;
+
+const G: &str = "swivel-angle controller";
+
+#[derive(Debug, Clone)]
+pub struct AngleController {
+    /// Proportional gain [1/rad] (command per rad of error).
+    pub kp: f64,
+    pub ti: f64,
+    pub td: f64,
+    pub tf: f64,
+    pub u_max: f64,
+    /// +1: a positive command increases the swivel angle; -1: decreases it.
+    pub direction: f64,
+    /// Integral part at the start time.
+    pub i_start: f64,
+}
+
+impl AngleController {
+    /// (unclamped, clamped) command in the "increase the angle" sense.
+    fn law(&self, u: &[f64], x: &[f64]) -> (f64, f64) {
+        let e = u[0] - u[1];
+        let d_meas = (u[1] - x[1]) / self.tf;
+        let raw = self.kp * (e - self.td * d_meas) + x[0];
+        (raw, raw.clamp(-self.u_max, self.u_max))
+    }
+}
+
+impl Component for AngleController {
+    const KIND: &'static str = "controller_angle";
+
+    fn params() -> Vec<ParamSpec> {
+        let p = ParamSpec::new;
+        vec![
+            p("control.kp", "1/rad", G, "Proportional gain: command (fraction of nominal) per rad of swivel-angle error")
+                .range(0.0, 1e4)
+                .tunable(),
+            p("control.ti", "s", G, "Integral time (large: no integral action)").range(1e-4, 1e6).tunable(),
+            p("control.td", "s", G, "Derivative time (on the measured angle; 0: none)").range(0.0, 10.0).tunable(),
+            p("control.tf", "s", G, "Time constant of the derivative's first-order filter").range(1e-5, 1.0),
+            p("command.max", "1", G, "Largest command magnitude (fraction of nominal)").range(0.0, 1.0),
+            p("control.direction", "1", G, "+1: a positive command increases the swivel angle; -1: it decreases it (valve and piston plumbing)")
+                .range(-1.0, 1.0)
+                .integer(),
+            p("control.integral_start", "1", G, "Integral part of the command at the start time")
+                .range(-1.0, 1.0)
+                .default(0.0, Provenance::Assumed, "no stored integral action at the start"),
+        ]
+    }
+
+    fn inputs() -> Vec<VarSpec> {
+        vec![
+            VarSpec::real_input("angle_set", u("rad"), 0.0)
+                .describe("Swivel-angle set point")
+                .range(Some(-1.6), Some(1.6)),
+            VarSpec::real_input("angle", u("rad"), 0.0)
+                .describe("Measured swivel angle (the machine's swivel_angle)")
+                .range(Some(-1.6), Some(1.6)),
+        ]
+    }
+
+    fn outputs() -> Vec<VarSpec> {
+        let all = ["angle_set", "angle"];
+        vec![
+            VarSpec::real_output("command", u("1"))
+                .describe("Command to the valve (the D1FB's command), clamped to +-command.max")
+                .depends(&all),
+            VarSpec::real_output("error", u("rad"))
+                .describe("Swivel-angle error, angle_set - angle")
+                .depends(&all),
+            VarSpec::real_output("command.unsaturated", u("1"))
+                .describe("Command before the clamp (in the sense 'increase the angle')")
+                .depends(&all),
+            VarSpec::real_output("command.integral", u("1"))
+                .describe("Integral part of the command"),
+        ]
+    }
+
+    fn n_states() -> usize {
+        2
+    }
+
+    fn equations_html() -> String {
+        "<h2>Equations</h2><p><code>e = angle_set - angle</code>, filtered measurement <code>z' = (angle - z)/T_f</code>, \
+         <code>v = K_p (e - T_d (angle - z)/T_f) + I</code>, <code>command = direction &middot; clamp(v, -u_max, u_max)</code>, \
+         <code>I' = K_p e / T_i</code>, held at zero while the command is clamped and <code>e</code> would drive it further, or          while <code>|I| &ge; u_max</code> and <code>e</code> would grow it (conditional-integration anti-windup).</p>"
+            .into()
+    }
+
+    fn build(p: &ParamValues) -> Result<Self, String> {
+        let dir = p.get("control.direction");
+        let c = AngleController {
+            kp: p.get("control.kp"),
+            ti: p.get("control.ti"),
+            td: p.get("control.td"),
+            tf: p.get("control.tf"),
+            u_max: p.get("command.max"),
+            direction: dir,
+            i_start: p.get("control.integral_start"),
+        };
+        if ![c.kp, c.ti, c.td, c.tf, c.u_max, c.i_start]
+            .iter()
+            .all(|x| x.is_finite())
+        {
+            return Err("internal: angle controller parameter missing".into());
+        }
+        if dir != 1.0 && dir != -1.0 {
+            return Err(format!("control.direction must be +1 or -1 (found {dir})"));
+        }
+        Ok(c)
+    }
+
+    fn init(&self, u: &[f64], x: &mut [f64]) {
+        x[0] = self.i_start;
+        x[1] = u[1];
+    }
+
+    fn rhs(&self, u: &[f64], x: &[f64], dx: &mut [f64]) {
+        let (raw, sat) = self.law(u, x);
+        let e = u[0] - u[1];
+        // conditional integration: hold the integral while the command is
+        // clamped and the error would drive it further, and keep it within
+        // the command range
+        let winding = (raw != sat && e * raw > 0.0) || (x[0].abs() >= self.u_max && e * x[0] > 0.0);
+        dx[0] = if winding { 0.0 } else { self.kp * e / self.ti };
+        dx[1] = (u[1] - x[1]) / self.tf;
+    }
+
+    fn outputs_at(&self, u: &[f64], x: &[f64], y: &mut [f64]) {
+        let (raw, sat) = self.law(u, x);
+        y[0] = self.direction * sat;
+        y[1] = u[0] - u[1];
+        y[2] = raw;
+        y[3] = x[0];
+    }
+
+    fn state_scale(&self, i: usize) -> f64 {
+        if i == 0 {
+            1.0
+        } else {
+            0.1
+        }
+    }
+}
