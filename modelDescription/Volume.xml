@@ -66,40 +66,56 @@
       <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 9 -->
-    <ScalarVariable name="pressure" valueReference="8" description="Pressure of the node (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="Q_out_1" valueReference="8" description="Flow out of the volume at outlet 1 (0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 10 -->
-    <ScalarVariable name="energy.stored" valueReference="9" description="Compression energy stored in the oil (0 at zero absolute pressure)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="Q_out_2" valueReference="9" description="Flow out of the volume at outlet 2 (0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="bulk_modulus_effective" valueReference="10" description="Effective bulk modulus at the current pressure" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="Q_out_3" valueReference="10" description="Flow out of the volume at outlet 3 (0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="Q_net" valueReference="11" description="Sum of the flows into the volume" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="Q_out_4" valueReference="11" description="Flow out of the volume at outlet 4 (0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="power.in" valueReference="12" description="Hydraulic power into the volume, p * Q_net (= d energy.stored / dt)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pressure" valueReference="12" description="Pressure of the node (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 14 -->
+    <ScalarVariable name="energy.stored" valueReference="13" description="Compression energy stored in the oil (0 at zero absolute pressure)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- Index 15 -->
+    <ScalarVariable name="bulk_modulus_effective" valueReference="14" description="Effective bulk modulus at the current pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 16 -->
+    <ScalarVariable name="Q_net" valueReference="15" description="Net flow into the volume: sum of Q_in_k minus sum of Q_out_k" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 17 -->
+    <ScalarVariable name="power.in" valueReference="16" description="Hydraulic power into the volume, p * Q_net (= d energy.stored / dt)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies="5 6 7 8"/>
-      <Unknown index="13" dependencies="5 6 7 8"/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="5 6 7 8 9 10 11 12"/>
+      <Unknown index="17" dependencies="5 6 7 8 9 10 11 12"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="9" dependencies="1 2 3 4"/>
-      <Unknown index="10" dependencies="1 2 3 4"/>
-      <Unknown index="11" dependencies="1 2 3 4"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 6 7 8"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="13" dependencies="1 2 3 4"/>
+      <Unknown index="14" dependencies="1 2 3 4"/>
+      <Unknown index="15" dependencies="1 2 3 4"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

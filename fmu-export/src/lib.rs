@@ -17,6 +17,7 @@ pub mod docs;
 pub mod fmt;
 pub mod pack;
 pub mod snapshots;
+pub mod ssp;
 pub mod xml;
 
 pub use docs::documentation_html;

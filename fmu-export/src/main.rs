@@ -18,6 +18,7 @@ USAGE:
     fmu-export show <MACHINE> [--group <G>] [--units file|display|si]
     fmu-export build-one <MACHINE> --out <DIR> [--set <NAME>=<VALUE>[UNIT]]... [--id <ID>] [--lib <LIB.so>]
     fmu-export transform <MACHINE> --modules <SLOT>=<CHOICE>[,...] --out <FILE> [--id <ID>]
+    fmu-export build-ssp <STUDY.json>... [--fmu-dir <DIR>] [--out <DIR>]
     fmu-export <COMMAND> --help
     fmu-export --help
 
@@ -164,8 +165,93 @@ fn build_all(lib: &Path, out: &Path, files: &[PathBuf]) -> usize {
     failed
 }
 
+const SSP_HELP: &str = "\
+fmu-export build-ssp <STUDY.json>... [--fmu-dir <DIR>] [--out <DIR>] [--machines <DIR>]
+
+Check system-study descriptions (studies/*.json: FMU instances, connections,
+system inputs, parameter values) against the variables of their FMUs and write
+<DIR>/<name>.ssp (SSP 1.0: SystemStructure.ssd with inline parameter bindings,
+the FMUs under resources/). Errors name the file and the entry.
+    --fmu-dir <DIR>    folder of the built FMUs (default build/fmus)
+    --out <DIR>        output folder (default build/ssp)
+    --machines <DIR>   description files of the FMUs (default machines)
+`cargo xtask build-fmus` runs this for every studies/*.json.
+";
+
+/// `fmu-export build-ssp`: exit 0 when every study was written, 1 when one
+/// failed, 2 on a usage error.
+fn build_ssp(args: &[String]) -> ExitCode {
+    let (mut files, mut fmu_dir, mut out, mut machines) = (
+        Vec::new(),
+        PathBuf::from("build/fmus"),
+        PathBuf::from("build/ssp"),
+        PathBuf::from("machines"),
+    );
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut val = |name: &str| {
+            it.next()
+                .map(PathBuf::from)
+                .ok_or_else(|| format!("{name} needs a value"))
+        };
+        let r = match a.as_str() {
+            "-h" | "--help" => {
+                print!("{SSP_HELP}");
+                return ExitCode::SUCCESS;
+            }
+            "--fmu-dir" => val("--fmu-dir").map(|v| fmu_dir = v),
+            "--out" => val("--out").map(|v| out = v),
+            "--machines" => val("--machines").map(|v| machines = v),
+            f if !f.starts_with('-') => {
+                files.push(PathBuf::from(f));
+                Ok(())
+            }
+            other => Err(format!("unknown option '{other}'")),
+        };
+        if let Err(e) = r {
+            eprintln!("error: {e}\n\n{SSP_HELP}");
+            return ExitCode::from(2);
+        }
+    }
+    if files.is_empty() {
+        eprintln!("error: no study file given\n\n{SSP_HELP}");
+        return ExitCode::from(2);
+    }
+    let descs = match fmu_export::snapshots::description_files(&machines) {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut registries = std::collections::BTreeMap::new();
+    for d in descs {
+        if let Ok(p) = fmu_export::prepare(&d) {
+            registries.insert(p.desc.model_identifier.clone(), p.registry);
+        }
+    }
+    let mut failed = false;
+    for f in &files {
+        match fmu_export::ssp::write_ssp(f, &registries, &fmu_dir, &out) {
+            Ok(p) => println!("wrote {}", p.display()),
+            Err(e) => {
+                eprintln!("error: {e}");
+                failed = true;
+            }
+        }
+    }
+    if failed {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    }
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().is_some_and(|c| c == "build-ssp") {
+        return build_ssp(&args[1..]);
+    }
     if let Some(c) = args.first().filter(|c| ui::COMMANDS.contains(&c.as_str())) {
         return ui::main(c, &args[1..]);
     }

@@ -15,7 +15,8 @@ USAGE:
 COMMANDS:
     build-fmus [--debug]
         Build the shared library (cargo build --release -p fmu-core), then pack every
-        machines/*.json into build/fmus/<modelIdentifier>.fmu and write the interface
+        machines/*.json into build/fmus/<modelIdentifier>.fmu (and the system
+        studies studies/*.json into build/ssp/<name>.ssp) and write the interface
         snapshot modelDescription/<modelIdentifier>.xml (commit those). Every good
         description is packed even if others fail; failures are listed with the file
         and field at fault and the exit status is non-zero. Each FMU and snapshot is
@@ -118,6 +119,7 @@ fn build_fmus(debug: bool) -> Result<(), String> {
         .map_err(|e| format!("{}: cannot create: {e}", snap_dir.display()))?;
     let mut failures: Vec<String> = Vec::new();
     let mut owner: BTreeMap<String, PathBuf> = BTreeMap::new();
+    let mut registries = BTreeMap::new();
     let mut all_read = true;
     for f in &files {
         let p = match fmu_export::prepare(f) {
@@ -138,6 +140,7 @@ fn build_fmus(debug: bool) -> Result<(), String> {
             continue;
         }
         owner.insert(id.clone(), f.clone());
+        registries.insert(id.clone(), p.registry.clone());
         let fmu = match fmu_export::write_fmu(&p, &lib_bytes, &out_dir) {
             Ok(fmu) => fmu,
             Err(e) => {
@@ -173,8 +176,24 @@ fn build_fmus(debug: bool) -> Result<(), String> {
             }
         }
     }
+    // System studies (SSP) from studies/*.json, with the FMUs just packed.
+    let ssp_dir = root.join("build").join("ssp");
+    let studies = fmu_export::ssp::study_files(&root.join("studies"))?;
+    let mut n_ssp = 0;
+    for s in &studies {
+        match fmu_export::ssp::write_ssp(s, &registries, &out_dir, &ssp_dir) {
+            Ok(p) => {
+                n_ssp += 1;
+                println!("wrote {}", rel(&root, &p));
+            }
+            Err(e) => failures.push(e),
+        }
+    }
     if failures.is_empty() {
         println!("{} FMU(s) in {}", owner.len(), rel(&root, &out_dir));
+        if n_ssp > 0 {
+            println!("{n_ssp} system stud(ies) in {}", rel(&root, &ssp_dir));
+        }
         Ok(())
     } else {
         for f in &failures {

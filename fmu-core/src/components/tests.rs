@@ -960,3 +960,22 @@ fn angle_controller_pi_law_clamp_and_anti_windup() {
     run(&mut m, 0.5, 0.51, 1e-3, &[]);
     assert!(get(&m, "command").abs() < 1e-12);
 }
+
+#[test]
+fn volume_outflow_inputs_subtract_as_inflows_with_the_sign_changed() {
+    let q = 2e-3;
+    let mut a = model::<Volume>("volume.json", &[("Q_in_1", -q), ("Q_in_2", 0.5 * q)]);
+    let mut b = model::<Volume>("volume.json", &[("Q_out_1", q), ("Q_out_4", -0.5 * q)]);
+    let (_, ya) = run(&mut a, 0.0, 0.02, 1e-3, &["pressure", "Q_net"]);
+    let (_, yb) = run(&mut b, 0.0, 0.02, 1e-3, &["pressure", "Q_net"]);
+    assert_eq!(ya, yb);
+    assert!((ya[0][1] + 0.5 * q).abs() < 1e-15);
+    let mut c = model::<Accumulator>("accumulator.json", &[("Q_in_1", q), ("Q_out_1", q)]);
+    let p0 = get(&c, "pressure");
+    run(&mut c, 0.0, 0.02, 1e-3, &[]);
+    assert_eq!(
+        get(&c, "pressure"),
+        p0,
+        "balanced in and out flows hold the pressure"
+    );
+}

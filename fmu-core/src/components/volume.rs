@@ -121,17 +121,29 @@ impl Component for Volume {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        (1..=PORTS)
-            .map(|k| {
-                VarSpec::real_input(&format!("Q_in_{k}"), u("m3/s"), 0.0)
-                    .describe(&format!("Flow into the volume at port {k} (0 if unused)"))
-                    .range(Some(-100.0), Some(100.0))
-            })
-            .collect()
+        let ins = (1..=PORTS).map(|k| {
+            VarSpec::real_input(&format!("Q_in_{k}"), u("m3/s"), 0.0)
+                .describe(&format!("Flow into the volume at port {k} (0 if unused)"))
+                .range(Some(-100.0), Some(100.0))
+        });
+        // Flows out of the volume: a neighbour's flow named positive into
+        // itself (a machine's Q_B, an orifice's Q from port 1) connects
+        // without a sign change, which masters without connection gains
+        // (and SSP without transformations) need.
+        let outs = (1..=PORTS).map(|k| {
+            VarSpec::real_input(&format!("Q_out_{k}"), u("m3/s"), 0.0)
+                .describe(&format!(
+                    "Flow out of the volume at outlet {k} (0 if unused)"
+                ))
+                .range(Some(-100.0), Some(100.0))
+        });
+        ins.chain(outs).collect()
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let all: Vec<String> = (1..=PORTS).map(|k| format!("Q_in_{k}")).collect();
+        let all: Vec<String> = (1..=PORTS)
+            .flat_map(|k| [format!("Q_in_{k}"), format!("Q_out_{k}")])
+            .collect();
         let all: Vec<&str> = all.iter().map(|s| s.as_str()).collect();
         vec![
             VarSpec::real_output("pressure", u("Pa")).describe("Pressure of the node (absolute)"),
@@ -140,7 +152,7 @@ impl Component for Volume {
             VarSpec::real_output("bulk_modulus_effective", u("Pa"))
                 .describe("Effective bulk modulus at the current pressure"),
             VarSpec::real_output("Q_net", u("m3/s"))
-                .describe("Sum of the flows into the volume")
+                .describe("Net flow into the volume: sum of Q_in_k minus sum of Q_out_k")
                 .depends(&all),
             VarSpec::real_output("power.in", u("W"))
                 .describe("Hydraulic power into the volume, p * Q_net (= d energy.stored / dt)")
@@ -153,10 +165,10 @@ impl Component for Volume {
     }
 
     fn equations_html() -> String {
-        "<h2>Equations</h2><p><code>dp/dt = K_eff(p)/V &Sigma;<sub>k</sub> Q_in_k</code>, \
+        "<h2>Equations</h2><p><code>dp/dt = K_eff(p)/V (&Sigma;<sub>k</sub> Q_in_k - &Sigma;<sub>k</sub> Q_out_k)</code>, \
          <code>K_eff(p) = K (1 - exp(-p/p_knee)) + 1 Pa</code> (air release near zero absolute pressure; \
          the oil cannot reach a negative absolute pressure). Stored energy \
-         <code>E(p) = V &int;<sub>0</sub><sup>p</sup> s/K_eff(s) ds</code>, so <code>dE/dt = p &Sigma; Q_in_k</code> \
+         <code>E(p) = V &int;<sub>0</sub><sup>p</sup> s/K_eff(s) ds</code>, so <code>dE/dt = p Q_net</code> \
          (output <code>power.in</code>). Unused ports stay at 0. Couple it as design.md says: \
          the volume owns the line pressure, each flow source next to it sends its flow into the volume.</p>"
             .into()
@@ -183,13 +195,12 @@ impl Component for Volume {
     }
 
     fn rhs(&self, u: &[f64], x: &[f64], dx: &mut [f64]) {
-        let q: f64 = u.iter().sum();
-        dx[0] = self.k_eff(x[0]) / self.v * q;
+        dx[0] = self.k_eff(x[0]) / self.v * net_inflow(u);
     }
 
     fn outputs_at(&self, u: &[f64], x: &[f64], y: &mut [f64]) {
         let p = x[0].max(0.0);
-        let q: f64 = u.iter().sum();
+        let q = net_inflow(u);
         y[0] = p;
         y[1] = self.energy(p);
         y[2] = self.k_eff(p);
@@ -214,4 +225,10 @@ impl Component for Volume {
             vec![]
         }
     }
+}
+
+/// Net inflow [m3/s]: inputs are the `PORTS` inflows, then the `PORTS`
+/// outflows.
+fn net_inflow(u: &[f64]) -> f64 {
+    u[..PORTS].iter().sum::<f64>() - u[PORTS..2 * PORTS].iter().sum::<f64>()
 }

@@ -1,0 +1,120 @@
+"""System studies as SSP 1.0 files (built by `cargo xtask build-fmus` from
+studies/*.json) run through fmpy's SSP runner (scripts/run_ssp.py):
+schema-valid, self-contained, and the physics of each study as numbers;
+the co-simulation error at the documented step against a fine-step
+reference (scripts/study_errors.py)."""
+from __future__ import annotations
+
+import functools
+import json
+import math
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+import run_ssp  # noqa: E402
+import study_errors  # noqa: E402
+from conftest import FMU_DIR  # noqa: E402
+
+SSP_DIR = ROOT / "build" / "ssp"
+STUDIES = sorted(p.stem for p in (ROOT / "studies").glob("*.json"))
+BAR, DEG, LPM = 1e5, math.pi / 180, 1 / 6e4
+
+
+@functools.lru_cache(maxsize=None)
+def ssp_run(name: str) -> dict:
+    return run_ssp.run(name, ssp_dir=SSP_DIR)
+
+
+@pytest.mark.parametrize("name", STUDIES)
+def test_ssp_is_schema_valid_and_self_contained(name: str) -> None:
+    from fmpy.ssp.ssd import read_ssd
+    ssp = SSP_DIR / f"{name}.ssp"
+    ssd = read_ssd(str(ssp), validate=True)  # raises on a schema violation
+    study = run_ssp.load_study(name)
+    with zipfile.ZipFile(ssp) as z:
+        names = set(z.namelist())
+        for inst, model in study["components"].items():
+            entry = f"resources/{model}.fmu"
+            assert entry in names
+            # the FMU inside is the one the build wrote
+            assert z.read(entry) == (FMU_DIR / f"{model}.fmu").read_bytes()
+    comps = {c.name: c.source for c in ssd.system.elements}
+    assert comps == {i: f"resources/{m}.fmu" for i, m in study["components"].items()}
+    ps = run_ssp.parameter_set(ssd)
+    got = {p.name: float(p.value) for p in ps.parameters}
+    assert got == pytest.approx({k: float(v) for k, v in study["parameters"].items()}, rel=1e-12)
+    n_links = len(study["connections"]) + sum(len(i["to"]) for i in study.get("inputs", {}).values())
+    assert len(ssd.system.connections) == n_links
+
+
+def test_mmc_load_steps_through_the_ssp_runner() -> None:
+    r = ssp_run("mmc_load_steps")
+    t, p = r["time"], r["line.pressure"]
+    held = (t > 0.25) & (t < 0.35)
+    assert p[held].min() > 199 * BAR and p[held].max() < 202 * BAR, "steady within the MMC band"
+    up = (t > 0.35) & (t < 0.5)
+    assert p[up].min() < 195 * BAR, "pressure dips when the load opens"
+    assert np.all(np.abs(p[(t > 0.6) & (t < 0.7)] - 200 * BAR) < 4 * BAR), "recovered within 2 % by 0.6 s"
+    down = (t > 0.7) & (t < 0.85)
+    assert p[down].max() > 205 * BAR, "pressure overshoots when the load closes"
+    assert np.all(np.abs(p[t > 1.0] - 200 * BAR) < 4 * BAR)
+    # steady: the pump delivers what the load takes plus the control oil
+    q_pump = -r["pump.Q_B"][held].mean()
+    assert q_pump == pytest.approx(r["load.Q"][held].mean(), rel=0.02)
+
+
+def test_c24_over_centre_through_the_ssp_runner() -> None:
+    r = ssp_run("c24_over_centre")
+    t, a, q = r["time"], r["c24.swivel_angle"], r["c24.Q_A"]
+    k = np.where((a[:-1] > 0) & (a[1:] <= 0))[0]
+    assert len(k) >= 1, "crosses zero angle"
+    assert q[t < 0.05].mean() > 250 * LPM and q[t > 0.7].mean() < -50 * LPM, "flow at A changes sign"
+    assert abs(a[t > 0.7].mean() + 10 * DEG) < 0.1 * DEG
+
+
+def test_coupling_error_at_the_documented_steps() -> None:
+    """Study 1 at its documented step (2e-4 s) within 1 % of the swivel range
+    and 2 % of the pressure setting against a fine-step (2e-5 s) reference;
+    the error falls as the step falls (first order: Jacobi coupling)."""
+    rows = study_errors.errors("mmc_load_steps", [1e-4, 2e-4], 2e-5)
+    ssp = {r["step"]: r for r in rows if r["runner"] == "ssp"}
+    assert ssp[2e-4]["angle_rms_pct"] < 1.0 and ssp[2e-4]["pressure_rms_pct"] < 2.0
+    assert ssp[1e-4]["angle_rms_pct"] < 0.7 * ssp[2e-4]["angle_rms_pct"]
+    rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5)
+    assert all(r["angle_rms_pct"] < 2.0 for r in rows)
+
+
+def test_run_ssp_cli_writes_csv_and_png(tmp_path: Path) -> None:
+    assert run_ssp.main(["c24_over_centre", "--stop", "0.1", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "c24_over_centre_ssp.png").read_bytes()[:4] == b"\x89PNG"
+    head = (tmp_path / "c24_over_centre_ssp.csv").read_text().splitlines()[0].split(",")
+    assert "time" in head and "c24.swivel_angle" in head
+    assert run_ssp.main(["no_such_study", "--out", str(tmp_path)]) == 1
+
+
+def test_study_files_name_their_errors(tmp_path: Path) -> None:
+    """A wrong study description is refused by the packer with the entry named."""
+    import subprocess
+    bad = json.loads((ROOT / "studies" / "c24_over_centre.json").read_text())
+    bad["connections"].append("c24.no_such_output -> valve.p_T")
+    bad["connections"].append("ctl.error -> valve.command")  # valve.command is already fed by ctl.command
+    bad["parameters"]["valve.metering.holes"] = 2.5
+    d = tmp_path / "studies"
+    d.mkdir()
+    (d / "bad.json").write_text(json.dumps(bad))
+    exe = ROOT / "target" / "release" / "fmu-export"
+    if not exe.exists():
+        pytest.skip("fmu-export binary not built")
+    out = subprocess.run([str(exe), "build-ssp", str(d / "bad.json"), "--fmu-dir", str(FMU_DIR), "--out",
+                          str(tmp_path / "o")], capture_output=True, text=True)
+    assert out.returncode != 0
+    assert "no_such_output" in out.stderr and "bad.json" in out.stderr
+    assert "valve.command" in out.stderr and "fed twice" in out.stderr
+    assert "metering.holes" in out.stderr and "integer" in out.stderr
+    assert not (tmp_path / "o").exists(), "nothing written"
