@@ -221,13 +221,34 @@ class Evaluator:
         self.md = read_model_description(self.unzip, validate=False)
         self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip,
                              modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=f"eval{os.getpid()}")
-        self.fmu.instantiate()
+        self.log: list[tuple[int, str]] = []  # FMU log messages (status, text), last 50
+        self.fmu.instantiate(callbacks=self._callbacks())
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.input = full_input_array(self.md, setup.time, setup.inputs)
         self._fresh = True
         self.snapshot_enabled = snapshot
         self._state = None
         self._t_snap = None
+
+    def _callbacks(self):
+        """FMU logger that keeps the messages instead of printing them (the FMU reports
+        discarded steps as warnings; they are kept in ``self.log`` and counted)."""
+        from ctypes import byref
+        from fmpy.fmi2 import (calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
+        from fmpy.logging import addLoggerProxy
+
+        def _log(component, instance, status, category, message):
+            self.log.append((int(status), message.decode("utf-8", "replace")))
+            del self.log[:-50]
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(_log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))
+        self._cb = cb  # keep alive
+        return cb
 
     def close(self) -> None:
         if getattr(self, "fmu", None) is not None:

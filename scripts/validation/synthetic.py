@@ -21,7 +21,7 @@ RPM = 2 * np.pi / 60
 TRUE_FRICTION = {"friction.viscous": 3.0, "friction.coulomb": 12.0, "friction.stiction": 20.0}
 
 
-def pvplus_test1_profile(t_end: float = 2.4, ramp: float = 0.004) -> tuple[np.ndarray, np.ndarray]:
+def pvplus_test1_profile(t_end: float = 2.4, ramp: float = 0.012) -> tuple[np.ndarray, np.ndarray]:
     """Compensator pressure (t, p) points: start at max displacement, steps
     down to ~0.1 of max (about 2 deg), steps back up (both directions), hold
     phases (the swash plate sticks), and a slow ramp at the end (breakaway from
@@ -68,7 +68,7 @@ def simulate_truth(fmu: str | Path, params: dict[str, float], dt: float = 5e-4, 
 
 
 def make_pvplus_test(path: str | Path, fmu: str | Path, params: dict[str, float] | None = None, seed: int = 1,
-                     dt: float = 5e-4, t_end: float = 2.4, noise_lvdt: float = 0.05e-3, noise_p: float = 0.3 * BAR,
+                     dt: float = 5e-4, t_end: float = 2.4, noise_lvdt: float = 0.03e-3, noise_p: float = 0.05 * BAR,
                      sensor: Sensor | None = None, p_high: float = 200 * BAR, delay_p_control: float = 0.0,
                      label: str = "synthetic PVplus 360 test-1-like profile") -> Path:
     """Write a synthetic measured-data file: model output read by the LVDT model + noise."""
