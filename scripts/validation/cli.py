@@ -28,8 +28,15 @@ def add_data_options(ap: argparse.ArgumentParser) -> None:
                     help="machine FMU to use instead of the preset's one in --fmu-dir (e.g. a build-one result)")
     ap.add_argument("--dt", type=float, default=1e-3,
                     help="resampling step = communication step of the simulation [s] (default 1e-3)")
-    ap.add_argument("--cutoff", type=float, default=50.0,
-                    help="zero-phase low-pass cut-off [Hz] for every channel; 0 = off (default 50)")
+    ap.add_argument("--cutoff", type=float, default=40.0,
+                    help="zero-phase low-pass cut-off [Hz] for every channel; 0 = off (default 40). The "
+                         "simulated target gets the same filter as the measured one before the comparison")
+    ap.add_argument("--cutoff-input", type=float, default=150.0,
+                    help="cut-off [Hz] for the step channel (compensator pressure or solenoid command), the "
+                         "input whose steps drive the test: a low cut-off rounds its steps and that changes the "
+                         "excitation itself (default 150; 0 = no filter)")
+    ap.add_argument("--cutoff-channel", action="append", default=[], metavar="CHANNEL=HZ",
+                    help="cut-off for one channel (0 = no filter), overrides the two above (repeat)")
     ap.add_argument("--order", type=int, default=4, help="Butterworth order of the low-pass (default 4)")
     ap.add_argument("--smooth", type=float, default=0.0,
                     help="Savitzky-Golay smoothing window [s]; 0 = off (default 0)")
@@ -57,12 +64,22 @@ def parse_sets(items: list[str]) -> dict[str, float]:
 
 
 def load(args) -> list[tuple[SimSetup, PreprocessReport]]:
-    settings = PreprocessSettings(dt=args.dt, cutoff=args.cutoff or None, order=args.order,
-                                  smooth_window=args.smooth or None)
     extra = parse_sets(args.set)
+    over = {}
+    for it in args.cutoff_channel:
+        if "=" not in it:
+            raise SystemExit(f"error: --cutoff-channel '{it}' is not CHANNEL=HZ")
+        k, v = it.split("=", 1)
+        try:
+            over[k.strip()] = float(v) or None
+        except ValueError:
+            raise SystemExit(f"error: --cutoff-channel '{it}': '{v}' is not a number") from None
     out = []
     for p in args.tests:
         test = read_test(p, args.preset)
+        per = {test.preset.step_channel: args.cutoff_input or None, **over}
+        settings = PreprocessSettings(dt=args.dt, cutoff=args.cutoff or None, order=args.order,
+                                      smooth_window=args.smooth or None, cutoff_per_channel=tuple(per.items()))
         tp, rep = preprocess(test, settings)
         s = build_setup(tp, args.fmu_dir, pulsation=args.pulsation, tolerance=args.tolerance,
                         extra_start_values=extra, weight_start=args.from_time, fmu=args.fmu)

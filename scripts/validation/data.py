@@ -53,6 +53,7 @@ class MeasuredTest:
     delays: dict[str, float] = field(default_factory=dict)  # s, per channel, removed by alignment
     high_pressure_port: str = "B"
     nominal_current: float | None = None  # A
+    preprocessing: object | None = None  # PreprocessSettings applied (None: raw)
 
     @property
     def name(self) -> str:

@@ -33,11 +33,19 @@ class PreprocessSettings:
     order: int = 4
     smooth_window: float | None = None  # s, Savitzky-Golay window; None = off
     channels: tuple[str, ...] | None = None  # channels to filter/smooth (default: all)
+    cutoff_per_channel: tuple[tuple[str, float | None], ...] = ()  # (channel, Hz or None = no low-pass) overrides
+
+    def cutoff_of(self, channel: str) -> float | None:
+        for c, f in self.cutoff_per_channel:
+            if c == channel:
+                return f
+        return self.cutoff
 
     def describe(self) -> str:
+        over = "".join(f", {c} {'off' if f is None else f'{f:g} Hz'}" for c, f in self.cutoff_per_channel)
         parts = [f"resample dt = {self.dt:g} s" if self.dt else "no resampling",
-                 f"zero-phase Butterworth low-pass order {self.order} at {self.cutoff:g} Hz" if self.cutoff else
-                 "no low-pass",
+                 (f"zero-phase Butterworth low-pass order {self.order} at {self.cutoff:g} Hz" if self.cutoff else
+                  "no low-pass") + over,
                  f"Savitzky-Golay smoothing over {self.smooth_window:g} s" if self.smooth_window else "no smoothing"]
         return "; ".join(parts)
 
@@ -143,6 +151,19 @@ def _change(step: str, ch: str, before: np.ndarray, after: np.ndarray) -> StepCh
                       float(np.ptp(before)), float(np.ptp(after)))
 
 
+def apply_target_filter(t: np.ndarray, x: np.ndarray, settings: PreprocessSettings | None, target: str) -> np.ndarray:
+    """The filtering the target channel got, applied to a simulated target: both then carry the same
+    (zero-phase) smoothing, so the filter does not show up as a model error."""
+    if settings is None:
+        return x
+    fc = settings.cutoff_of(target)
+    if fc:
+        x = lowpass(t, x, fc, settings.order)
+    if settings.smooth_window:
+        x = smooth(t, x, settings.smooth_window)
+    return x
+
+
 def preprocess(test: MeasuredTest, settings: PreprocessSettings) -> tuple[MeasuredTest, PreprocessReport]:
     """Returns the preprocessed test (new arrays) and the change report."""
     rep = PreprocessReport(settings)
@@ -162,16 +183,19 @@ def preprocess(test: MeasuredTest, settings: PreprocessSettings) -> tuple[Measur
             rep.changes.append(_change("resample", k, v, back))
             chans[k] = xn
         t = tn
-    for step, fn in (("lowpass", (lambda x: lowpass(t, x, settings.cutoff, settings.order)) if settings.cutoff
-                      else None),
-                     ("smooth", (lambda x: smooth(t, x, settings.smooth_window)) if settings.smooth_window
-                      else None)):
-        if fn is None:
-            continue
+    for k in which:
+        fc = settings.cutoff_of(k)
+        if fc:
+            y = lowpass(t, chans[k], fc, settings.order)
+            rep.changes.append(_change("lowpass", k, chans[k], y))
+            chans[k] = y
+    if settings.smooth_window:
         for k in which:
-            y = fn(chans[k])
-            rep.changes.append(_change(step, k, chans[k], y))
+            y = smooth(t, chans[k], settings.smooth_window)
+            rep.changes.append(_change("smooth", k, chans[k], y))
             chans[k] = y
     for c in shape_channels:
         rep.rise_times[c] = (rise_before[c], rise_time_of_largest_step(t, chans[c]))
-    return test.copy_with(t, chans), rep
+    out = test.copy_with(t, chans)
+    out.preprocessing = settings
+    return out, rep

@@ -56,6 +56,7 @@ class SimSetup:
     kin_map: tuple[np.ndarray, np.ndarray] | None = None  # (travel [m], angle [rad]) sorted by travel
     controller_fmu: str | None = None
     weight_start: float = 0.0  # s, objective counts from here
+    preprocessing: object | None = None  # PreprocessSettings of the data: the same target filter is applied to the simulation
     outputs: list[str] = field(default_factory=list)
 
     @property
@@ -138,7 +139,7 @@ def build_setup(test: MeasuredTest, fmu_dir: str | Path, pulsation: str = "mean"
     if pre.controller_fmu:
         ctrl = str(fmu_path(Path(fmu_dir) if fmu_dir else path.parent, pre.controller_fmu))
     s = SimSetup(str(path), pre, test.name, test.time - test.time[0], machine_inputs(test), sv, float(d[0]),
-                 tolerance, test.sensor, target, None, None, ctrl, weight_start)
+                 tolerance, test.sensor, target, None, None, ctrl, weight_start, test.preprocessing)
     s.outputs = ["swivel_angle", "swivel_velocity", "setting_piston_A.position", "swivel_state"] + TORQUES
     if pre.target_output == "swivel_angle":
         s.angle_measured = target
@@ -390,7 +391,9 @@ class Comparison:
 def compare(setup: SimSetup, result: np.ndarray) -> Comparison:
     t = setup.time
     out = setup.preset.target_output
-    sim_target = setup.sensor.dynamics(t, result[out])
+    from .preprocess import apply_target_filter
+    sim_target = apply_target_filter(t, setup.sensor.dynamics(t, result[out]), setup.preprocessing,
+                                     setup.preset.target)
     if setup.kin_map is not None:
         ang = travel_to_angle(setup.kin_map, sim_target)
     else:
