@@ -5,7 +5,7 @@ Generates a synthetic PVplus 360 test-1-like profile (start at max, steps
 down to ~0.1 of max (about 2 deg) and back up, hold phases, a slow ramp;
 2.4 s; model output with known friction read by an LVDT model, with noise -
 not rig data), preprocesses it like tune.py (1 ms grid, 40 Hz zero-phase
-low-pass) and runs the GA with the thesis's settings (50 individuals,
+low-pass, 150 Hz on the compensator pressure) and runs the GA with the thesis's settings (50 individuals,
 reproduction ratio 75 %, 22 generations, mutation probability 25 %,
 amplitude 0.3) on a dask LocalCluster of --workers processes. Prints a
 progress line per generation, then wall time, evaluations and evaluations/s.
@@ -41,6 +41,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--generations", type=int, default=22, help="generations (default 22)")
     ap.add_argument("--seeds", type=int, nargs="+", default=[1],
                     help="GA runs (one per seed; default 1: one full run; the tuner's default is 1 2 3)")
+    ap.add_argument("--amplitude-final", type=float, default=1.0,
+                    help="mutation amplitude at the last generation / first (default 1: constant, thesis)")
     ap.add_argument("--pulsation", choices=["mean", "table"], default="mean", help="pulsation module (default mean)")
     ap.add_argument("--snapshot", action="store_true", help="start evaluations from the warm-up FMU state")
     a = ap.parse_args(argv)
@@ -49,9 +51,9 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     d = Path(tempfile.mkdtemp(prefix="bench_ga_"))
     p = make_pvplus_test(d / "synthetic_test1.csv", a.fmu)
-    tp, _ = preprocess(read_test(p), PreprocessSettings(dt=1e-3, cutoff=40.0))
+    tp, _ = preprocess(read_test(p), PreprocessSettings(dt=1e-3, cutoff=40.0, cutoff_per_channel=(("p_control", 150.0),)))
     s = build_setup(tp, a.fmu.parent, pulsation=a.pulsation, fmu=a.fmu)
-    st = GASettings(pop_size=a.pop, generations=a.generations, seeds=tuple(a.seeds))
+    st = GASettings(pop_size=a.pop, generations=a.generations, seeds=tuple(a.seeds), amplitude_final=a.amplitude_final)
     print(f"synthetic profile {s.stop:.2f} s on a {s.step * 1e3:g} ms grid; known friction "
           + ", ".join(f"{k}={v:g}" for k, v in TRUE_FRICTION.items()))
     print(f"GA {st.pop_size} x {st.generations}, {st.n_offsprings} offspring/generation, seeds {st.seeds}: "

@@ -35,6 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from validation import metrics  # noqa: E402
 from validation.cli import ROOT, add_data_options, load, run_main  # noqa: E402
+from validation.crosscheck import leave_one_out  # noqa: E402
 from validation.paramfile import write_description  # noqa: E402
 from validation.report import html_page, test_section  # noqa: E402
 from validation.sensitivity import sensitivity_at  # noqa: E402
@@ -61,7 +62,8 @@ def parse_bounds(items: list[str], specs: list[ParamSpec]) -> list[ParamSpec]:
 def tune(pool: Pool, a, progress: Progress):
     if a.method == "ga":
         st = GASettings(pop_size=a.pop, reproduction_ratio=a.reproduction, generations=a.generations,
-                        mutation_prob=a.mutation_prob, mutation_amplitude=a.mutation_amplitude, seeds=tuple(a.seeds))
+                        mutation_prob=a.mutation_prob, mutation_amplitude=a.mutation_amplitude, seeds=tuple(a.seeds),
+                        mutation_per=a.mutation_per, amplitude_final=a.amplitude_final)
         progress.line(f"GA: {st.pop_size} individuals, {st.n_offsprings} offspring per generation, "
                       f"{st.generations} generations, seeds {st.seeds}: {st.evaluations_per_seed()} evaluations "
                       f"per seed on {pool.n_workers} workers")
@@ -99,6 +101,12 @@ def main(argv: list[str] | None = None) -> int:
                    help="GA: probability that a variable of an offspring mutates (default 0.25)")
     g.add_argument("--mutation-amplitude", type=float, default=0.3,
                    help="GA: standard deviation of a mutation as a fraction of the range (default 0.3)")
+    g.add_argument("--mutation-per", choices=["individual", "variable"], default="individual",
+                   help="GA: 'individual' (default): an offspring mutates with --mutation-prob, then all its "
+                        "variables; 'variable': every variable of every offspring mutates with --mutation-prob")
+    g.add_argument("--amplitude-final", type=float, default=1.0,
+                   help="GA: mutation amplitude at the last generation as a fraction of the first, falling "
+                        "linearly (default 1 = constant, as in the thesis; e.g. 0.05 refines the end)")
     g.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3],
                    help="GA: one run per seed, the best wins (default 1 2 3)")
     g.add_argument("--start", action="append", default=[], metavar="NAME=VALUE",
@@ -161,23 +169,15 @@ def main(argv: list[str] | None = None) -> int:
         (a.out / "sensitivity.txt").write_text(sens.table() + "\n")
     loo = []
     if a.leave_one_out and len(setups) > 1:
-        for k in range(len(setups)):
-            rest = [s for i, s in enumerate(setups) if i != k]
-            with Pool(rest, specs, penalty_weight=a.penalty_weight, scheduler=a.scheduler, n_workers=a.workers,
-                      snapshot=a.snapshot) as pool:
-                prog.line(f"leave-one-out: tuning without '{setups[k].test_name}'")
-                rk = tune(pool, a, Progress(label="  "))
-            ev = Evaluator(setups[k])
-            c = compare(setups[k], ev.simulate(rk.as_dict()))
-            ev.close()
-            m = metrics.compute(setups[k].time, c.angle_measured, c.angle_simulated, t_from=setups[k].weight_start)
-            loo.append({"left_out": str(a.tests[k]), "x": rk.as_dict(), "objective_train": rk.objective,
-                        "rms_left_out_deg": float(np.degrees(m.rms)), "max_left_out_deg": float(np.degrees(m.max)),
-                        "integral_sq_left_out": m.integral_sq})
-            print(f"  cross-check on '{setups[k].test_name}': RMS {np.degrees(m.rms):.4f} deg, max "
-                  f"{np.degrees(m.max):.4f} deg, J = {m.integral_sq:.4g} rad^2 s with "
-                  + ", ".join(f"{n}={v:.4g}" for n, v in rk.as_dict().items()))
+        ccs = leave_one_out(setups, specs, lambda pl: tune(pl, a, Progress(label="  ")),
+                            dict(penalty_weight=a.penalty_weight, scheduler=a.scheduler, n_workers=a.workers,
+                                 snapshot=a.snapshot), prog.line)
+        loo = [{"left_out": c.left_out, "x": c.params, "objective_train": c.objective_train,
+                "rms_left_out_deg": float(np.degrees(c.metrics.rms)), "max_left_out_deg": float(np.degrees(c.metrics.max)),
+                "integral_sq_left_out": c.metrics.integral_sq} for c in ccs]
         summary["leave_one_out"] = loo
+    elif a.leave_one_out:
+        print("warning: --leave-one-out needs at least two tests; skipped")
     # report at the tuned point
     sections = []
     for k, (s, rep) in enumerate(loaded):

@@ -39,7 +39,7 @@ def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Pat
         a.plot(t, v * scale, lw=0.8)
         a.set_ylabel(f"{k}\n[{unit}]", fontsize=8)
         a.grid(True)
-    ax[0].set_title(f"{setup.test_name}: inputs (preprocessed)")
+    ax[0].set_title(f"{setup.test_name}: inputs (preprocessed)", fontsize=9)
     ax[-1].set_xlabel("time [s]")
     fig.tight_layout()
     p = out / f"{stem}_inputs.png"
@@ -52,7 +52,7 @@ def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Pat
     ax[0].set_ylabel("swivel angle [deg]")
     ax[0].legend()
     ax[0].grid(True)
-    ax[0].set_title(f"{setup.test_name}: measured vs simulated")
+    ax[0].set_title(f"{setup.test_name}: measured vs simulated", fontsize=9)
     ax[1].plot(t, comp.error * DEG, "b", lw=0.8)
     ax[1].set_ylabel("error sim - meas [deg]")
     ax[1].set_xlabel("time [s]")
@@ -70,7 +70,7 @@ def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Pat
     ax.set_xlabel("time [s]")
     ax.legend(fontsize=8, ncol=4)
     ax.grid(True)
-    ax.set_title(f"{setup.test_name}: individual torques (simulated)")
+    ax.set_title(f"{setup.test_name}: individual torques (simulated)", fontsize=9)
     fig.tight_layout()
     p = out / f"{stem}_torques.png"
     fig.savefig(p, dpi=100)

@@ -84,6 +84,9 @@ class GASettings:
     seeds: tuple[int, ...] = (1, 2, 3)
     crossover_prob: float = 0.9
     crossover_eta: float = 15.0
+    mutation_per: str = "individual"  # "individual": an offspring mutates with mutation_prob, then every variable;
+    #                                   "variable": each variable of every offspring mutates with mutation_prob
+    amplitude_final: float = 1.0  # amplitude at the last generation / at the first (1 = constant)
 
     @property
     def n_offsprings(self) -> int:
@@ -291,19 +294,35 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
                     progress.line(f"seed {seed} gen {algorithm.n_gen:3d}/{settings.generations}  evals {n:5d}  "
                                   f"best J = {opt.F[0]:.5g} rad^2 s  ({xs})  {n / max(el, 1e-9):.1f} evals/s")
 
+        if settings.mutation_per == "individual":
+            mut = GaussianMutation(sigma=settings.mutation_amplitude, prob=settings.mutation_prob, prob_var=1.0)
+        else:
+            mut = GaussianMutation(sigma=settings.mutation_amplitude, prob=1.0, prob_var=settings.mutation_prob)
         alg = GA(pop_size=settings.pop_size, n_offsprings=settings.n_offsprings,
-                 crossover=SBX(prob=settings.crossover_prob, eta=settings.crossover_eta),
-                 mutation=GaussianMutation(sigma=settings.mutation_amplitude, prob=1.0,
-                                           prob_var=settings.mutation_prob),
+                 crossover=SBX(prob=settings.crossover_prob, eta=settings.crossover_eta), mutation=mut,
                  eliminate_duplicates=True)
-        res = minimize(_P(), alg, ("n_gen", settings.generations), seed=seed, callback=_CB(), verbose=False)
+        cb = _CB()
+        if settings.amplitude_final != 1.0:
+            base_notify = cb.notify
+
+            def notify(algorithm, _base=base_notify):
+                _base(algorithm)
+                frac = min(1.0, algorithm.n_gen / max(1, settings.generations - 1))
+                from pymoo.core.variable import Real
+                # the algorithm works on a copy of the operators: change the one it uses
+                algorithm.mating.mutation.sigma = Real(
+                    settings.mutation_amplitude * (1 + (settings.amplitude_final - 1) * frac),
+                    bounds=(0.0, 1.0), strict=(0.0, 1.0))
+            cb.notify = notify
+        res = minimize(_P(), alg, ("n_gen", settings.generations), seed=seed, callback=cb, verbose=False)
         f = float(res.F[0])
         per_seed.append((seed, np.array(res.X, float), f))
         if f < best_f:
             best_x, best_f = np.array(res.X, float), f
     return TuneResult("ga", pool.names, best_x, best_f, pool.evaluations - ev0, time.time() - t0, history, per_seed,
                       message=f"GA {settings.pop_size} x {settings.generations}, offspring {settings.n_offsprings}/gen, "
-                              f"mutation p = {settings.mutation_prob:g} sigma = {settings.mutation_amplitude:g} range, "
+                              f"mutation p = {settings.mutation_prob:g} per {settings.mutation_per}, sigma = "
+                              f"{settings.mutation_amplitude:g} range (x {settings.amplitude_final:g} at the end), "
                               f"seeds {', '.join(map(str, settings.seeds))}")
 
 

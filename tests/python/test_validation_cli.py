@@ -1,0 +1,89 @@
+"""Command-line tools: exit status and message on bad data, the tuned description file, sweeps."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PY = sys.executable
+EXAMPLE = ROOT / "scripts" / "validation" / "examples" / "pvplus_360_synthetic_test1.csv"
+sys.path.insert(0, str(ROOT / "scripts"))
+
+
+def run(args: list[str], fmu_dir: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "FMU_DIR": str(fmu_dir)}
+    return subprocess.run([PY, *args], capture_output=True, text=True, env=env, cwd=ROOT, timeout=300)
+
+
+@pytest.mark.parametrize("script", ["validate.py", "tune.py", "appendix_a_sweeps.py", "bench_ga.py"])
+def test_help_explains_options(script: str, pv360: Path) -> None:
+    r = run([f"scripts/{script}", "--help"], pv360.parent)
+    assert r.returncode == 0
+    assert "--out" in r.stdout or "--workers" in r.stdout
+
+
+def test_bad_file_exits_1_with_the_place(tmp_path: Path, pv360: Path) -> None:
+    bad = tmp_path / "bad.csv"
+    lines = EXAMPLE.read_text().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("time,"))
+    lines[i + 5] = lines[i + 5].replace(lines[i + 5].split(",")[0], "0", 1)  # time goes back
+    bad.write_text("\n".join(lines) + "\n")
+    r = run(["scripts/validate.py", str(bad), "--out", str(tmp_path / "o")], pv360.parent)
+    assert r.returncode == 1
+    assert f"line {i + 6}" in r.stderr and "column 1 (time)" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_validate_writes_report(tmp_path: Path, pv360: Path) -> None:
+    r = run(["scripts/validate.py", str(EXAMPLE), "--out", str(tmp_path)], pv360.parent)
+    assert r.returncode == 0, r.stderr
+    html = (tmp_path / "report.html").read_text()
+    assert html.count("data:image/png;base64,") == 3
+    assert "rise" in r.stdout and "RMS error" in r.stdout
+
+
+def test_tune_small_ga_writes_description_the_packer_accepts(tmp_path: Path, pv360: Path) -> None:
+    r = run(["scripts/tune.py", str(EXAMPLE), "--method", "ga", "--pop", "8", "--generations", "2", "--seeds", "1",
+             "--out", str(tmp_path)], pv360.parent)
+    assert r.returncode == 0, r.stderr
+    assert "gen   2/2" in r.stdout and "evals/s" in r.stdout
+    out = json.loads((tmp_path / "tuned.json").read_text())
+    x = out["result"]["x"]
+    desc = json.loads((tmp_path / "pvplus_360_tuned.json").read_text())
+    lib = json.loads((ROOT / "machines" / "pvplus_360.json").read_text())
+    assert desc["model_identifier"] == "PVplus_360_tuned"
+    assert set(desc) == set(lib)  # no field the packer does not know
+    for name in ("friction.viscous", "friction.coulomb", "friction.stiction"):
+        e = desc["parameters"][name]
+        assert set(e) <= {"value", "unit", "provenance", "note"}
+        assert e["provenance"] == "derived" and "tuned by ga against" in e["note"]
+        assert e["unit"] == lib["parameters"][name]["unit"]
+        assert e["value"] == pytest.approx(x[name], rel=1e-5)
+    untouched = [k for k in lib["parameters"] if not k.startswith("friction.")]
+    assert all(desc["parameters"][k] == lib["parameters"][k] for k in untouched)
+    for res in desc["resources"]:
+        assert (tmp_path / "resources" / res).is_file()
+    assert "--set friction.coulomb=" in r.stdout
+    assert "sensitivity" in r.stdout
+
+
+def test_mass_sweep_is_linear_and_orifice_names_missing_parameter(tmp_path: Path, pv360: Path) -> None:
+    r = run(["scripts/appendix_a_sweeps.py", "mass", "--fmu", str(pv360), "--out", str(tmp_path)], pv360.parent)
+    assert r.returncode == 0, r.stderr
+    d = np.loadtxt(tmp_path / "mass.csv", delimiter=",", skiprows=1)
+    slope, icpt = np.polyfit(d[:, 0], d[:, 1], 1)
+    assert np.max(np.abs(d[:, 1] - (slope * d[:, 0] + icpt))) < 1e-6 * np.max(np.abs(d[:, 1]))
+    assert abs(icpt) < 1e-6 * np.max(np.abs(d[:, 1])), "inertia torque proportional to the piston mass"
+    assert (tmp_path / "mass.png").stat().st_size > 1000
+    r = run(["scripts/appendix_a_sweeps.py", "orifice", "--fmu", str(pv360), "--out", str(tmp_path)], pv360.parent)
+    from fmpy import read_model_description
+    has = any(v.name.startswith("chamber_A.lubrication") for v in read_model_description(str(pv360)).modelVariables)
+    if not has:
+        assert r.returncode == 1 and "chamber_A.lubrication_diameter" in r.stderr
+    else:
+        assert r.returncode == 0 and (tmp_path / "orifice.png").is_file()
