@@ -265,17 +265,19 @@ class Evaluator:
     def __del__(self):
         self.close()
 
-    def _run_fmpy(self, start_values: dict[str, float], t0: float, stop: float, state=None):
+    def _run_fmpy(self, start_values: dict[str, float], t0: float, stop: float, state=None,
+                  terminate: bool = True):
         from fmpy import simulate_fmu
         s = self.setup
-        if not self._fresh:
-            self.fmu.reset()
-        self._fresh = False
         kw = dict(model_description=self.md, fmu_instance=self.fmu, start_time=t0, stop_time=stop,
                   output_interval=s.step, input=self.input, output=s.outputs, relative_tolerance=s.tolerance,
-                  validate=False)
+                  validate=False, terminate=terminate, set_stop_time=terminate)
         if state is None:
+            if not self._fresh:
+                self.fmu.reset()
+            self._fresh = False
             return simulate_fmu(self.unzip, start_values=start_values, **kw)
+        # the instance stays in step mode (never terminated): restore the state, set the tunable parameters
         self.fmu.setFMUstate(state)
         names = list(start_values)
         self.fmu.setReal([self.vr[n] for n in names], [float(start_values[n]) for n in names])
@@ -311,9 +313,8 @@ class Evaluator:
                 ref = y
             elif np.max(np.abs(y - ref)) > 1e-9:
                 return  # warm-up depends on the parameters: run every evaluation from t = 0
-        # state at tw with any parameters; keep it
-        self.fmu.reset()
-        r = self._run_fmpy({**s.start_values, **params}, 0.0, tw)
+        # state at tw with any parameters; keep it (instance left in step mode)
+        r = self._run_fmpy({**s.start_values, **params}, 0.0, tw, terminate=False)
         self._head = r
         self._state = self.fmu.getFMUstate()
         self._t_snap = tw
@@ -329,7 +330,7 @@ class Evaluator:
             if self.snapshot_enabled and self._state is None:
                 self._prepare_snapshot(params)
             if self._state is not None and self.snapshot_enabled:
-                tail = self._run_fmpy(params, self._t_snap, s.stop, state=self._state)
+                tail = self._run_fmpy(params, self._t_snap, s.stop, state=self._state, terminate=False)
                 r = np.concatenate([self._head[:-1], tail])
             else:
                 r = self._run_fmpy({**s.start_values, **params}, 0.0, s.stop)

@@ -6,11 +6,16 @@ pressure 0.1 bar, speed 2 rpm; seed 1), preprocessed (40 Hz zero-phase
 low-pass, 150 Hz on the compensator pressure; the simulated LVDT gets the same
 40 Hz filter), tuned back by the GA and by the trf gradient method.
 
-Settings (CI-sized, stated): bounds viscous 0..10 N.m.s/rad, Coulomb 0..40
-N.m, stiction 0..60 N.m; GA with the thesis's operators (reproduction ratio
-75 %, mutation probability 25 %, amplitude 0.3) but 40 individuals x 16
-generations and one seed (610 evaluations instead of 50 x 22 x 3); gradient
-method trf from viscous 3.6, Coulomb 13.8, stiction 23 (+20 %, +15 %, +15 %).
+Settings (stated): bounds from the library's assumed friction of the PVplus
+360 (machines/pvplus_360.json: viscous 2 N.m.s/rad, Coulomb 15 N.m, stiction
+25 N.m) divided and multiplied by 2.5: viscous 0.8..5, Coulomb 6..37.5,
+stiction 10..62.5. GA: the thesis's 50 individuals, reproduction ratio 75 %,
+mutation probability 25 % (per individual) and amplitude 0.3, but the
+amplitude falls linearly to 0.05 x 0.3 over the run and 40 generations, one
+seed (1532 evaluations instead of 50 x 22 x 3 = 2544): with the thesis's
+constant amplitude and 22 generations the GA ends 5-15 % off in the
+viscous/Coulomb valley (see docs/validation.md). Gradient method trf from
+viscous 3.6, Coulomb 13.8, stiction 23 (+20 %, +15 %, +15 %).
 Goal: every tuned value within 5 % of the known one.
 """
 from __future__ import annotations
@@ -30,8 +35,8 @@ from validation.simulate import build_setup  # noqa: E402
 from validation.synthetic import TRUE_FRICTION, make_pvplus_test  # noqa: E402
 from validation.tuning import GASettings, ParamSpec, Pool, run_ga, run_gradient  # noqa: E402
 
-SPECS = [ParamSpec("friction.viscous", 0.0, 10.0, "N.m.s/rad"), ParamSpec("friction.coulomb", 0.0, 40.0, "N.m"),
-         ParamSpec("friction.stiction", 0.0, 60.0, "N.m")]
+SPECS = [ParamSpec("friction.viscous", 0.8, 5.0, "N.m.s/rad"), ParamSpec("friction.coulomb", 6.0, 37.5, "N.m"),
+         ParamSpec("friction.stiction", 10.0, 62.5, "N.m")]
 TRUE = np.array([TRUE_FRICTION[s.name] for s in SPECS])
 START = np.array([3.6, 13.8, 23.0])
 
@@ -63,10 +68,10 @@ def test_profile_has_stick_phases_and_both_directions(pool) -> None:
 
 
 def test_ga_recovers_known_friction(pool) -> None:
-    res = run_ga(pool, GASettings(pop_size=40, generations=16, seeds=(1,)))
+    res = run_ga(pool, GASettings(pop_size=50, generations=40, seeds=(1,), amplitude_final=0.05))
     err = _errors(res.x)
     print("GA tuned", dict(zip(pool.names, res.x)), "errors %", err, "J", res.objective, "evals", res.evaluations)
-    assert res.evaluations <= 40 + 15 * 30
+    assert res.evaluations == 50 + 39 * 38
     assert np.all(np.abs(err) < 5.0), err
 
 
@@ -78,3 +83,18 @@ def test_gradient_recovers_known_friction_from_start_point(pool) -> None:
     sens = sensitivity_at(pool, res.x)
     print(sens.table())
     assert sens.condition > 1 and np.all(np.isfinite(sens.rse))
+
+
+def test_snapshot_start_equals_full_run(pool) -> None:
+    """A run from the warm-up FMU state gives the run from t = 0 (and the warm-up check found it valid)."""
+    from validation.simulate import Evaluator
+    s = pool.setups[0]
+    full, snap = Evaluator(s), Evaluator(s, snapshot=True)
+    for prm in (TRUE_FRICTION, {"friction.viscous": 4.0, "friction.coulomb": 10.0, "friction.stiction": 30.0}):
+        a = full.simulate(prm)
+        b = snap.simulate(prm)
+        b = snap.simulate(prm)  # second run starts from the stored state
+        assert snap.snapshot_enabled and 0 < snap._t_snap < 0.15
+        np.testing.assert_allclose(b["swivel_angle"], a["swivel_angle"], atol=1e-9)
+    full.close()
+    snap.close()
