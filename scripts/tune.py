@@ -40,7 +40,7 @@ from validation.paramfile import write_description  # noqa: E402
 from validation.report import html_page, test_section  # noqa: E402
 from validation.sensitivity import sensitivity_at  # noqa: E402
 from validation.simulate import Evaluator, compare  # noqa: E402
-from validation.tuning import FRICTION, SCALES, GASettings, ParamSpec, Pool, Progress, run_ga, run_gradient  # noqa: E402
+from validation.tuning import FRICTION, SCALES, GASettings, ParamSpec, Pool, Progress, run_ga, run_gradient, run_multistart  # noqa: E402
 
 
 def parse_bounds(items: list[str], specs: list[ParamSpec]) -> list[ParamSpec]:
@@ -68,9 +68,20 @@ def tune(pool: Pool, a, progress: Progress):
                       f"{st.generations} generations, seeds {st.seeds}: {st.evaluations_per_seed()} evaluations "
                       f"per seed on {pool.n_workers} workers")
         return run_ga(pool, st, progress)
-    x0 = np.array([a.start[s.name] if s.name in a.start else 0.5 * (s.lower + s.upper) for s in pool.specs])
-    progress.line(f"{a.method} from " + ", ".join(f"{n}={v:g}" for n, v in zip(pool.names, x0)))
-    return run_gradient(pool, x0, a.method, fd_step=a.fd_step, max_iter=a.max_iter, progress=progress)
+    def point(d: dict[str, float]) -> np.ndarray:
+        return np.array([d[s.name] if s.name in d else 0.5 * (s.lower + s.upper) for s in pool.specs])
+
+    starts = [point(a.start)]
+    for e in a.extra_start:
+        try:
+            starts.append(point({k.strip(): float(v) for k, v in (kv.split("=", 1) for kv in e.split(","))}))
+        except ValueError:
+            raise SystemExit(f"error: --extra-start '{e}' is not NAME=V,NAME=V,...") from None
+    for x0 in starts:
+        progress.line(f"{a.method} from " + ", ".join(f"{n}={v:g}" for n, v in zip(pool.names, x0)))
+    if len(starts) == 1:
+        return run_gradient(pool, starts[0], a.method, fd_step=a.fd_step, max_iter=a.max_iter, progress=progress)
+    return run_multistart(pool, starts, a.method, fd_step=a.fd_step, max_iter=a.max_iter, progress=progress)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -111,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
                    help="GA: one run per seed, the best wins (default 1 2 3)")
     g.add_argument("--start", action="append", default=[], metavar="NAME=VALUE",
                    help="gradient method: start value (SI) of a parameter (repeat); default: middle of its bounds")
+    g.add_argument("--extra-start", action="append", default=[], metavar="NAME=V,NAME=V,...",
+                   help="gradient method: another start point (repeat); every start runs, the lowest objective "
+                        "wins (multi-start: the Karnopp friction makes the objective multimodal)")
     g.add_argument("--fd-step", type=float, default=0.01,
                    help="gradient method and sensitivity: finite-difference step as a fraction of the range "
                         "(default 0.01; the Karnopp friction makes the objective rough at smaller steps)")

@@ -398,3 +398,19 @@ def run_gradient(pool: Pool, x0: np.ndarray, method: str = "trf", fd_step: float
     f = float(pool.map(np.array([lo + rg * z]))[0][0])
     return TuneResult(method, pool.names, lo + rg * z, f, pool.evaluations - ev0, time.time() - t0, history,
                       start=np.asarray(x0, float), message=f"{method}: {msg}")
+
+
+def run_multistart(pool: Pool, starts: Sequence[np.ndarray], method: str = "trf", fd_step: float = 0.01,
+                   max_iter: int = 30, progress: Progress | None = None) -> TuneResult:
+    """The gradient method from each start point; the lowest objective wins (a local method made
+    more global: the Karnopp friction makes J multimodal). ``per_seed`` lists (start index, x, J)."""
+    t0 = time.time()
+    ev0 = pool.evaluations
+    runs = [run_gradient(pool, np.asarray(x0, float), method, fd_step, max_iter, progress) for x0 in starts]
+    k_best = int(np.argmin([r.objective for r in runs]))
+    best = runs[k_best]
+    best.per_seed = [(k, r.x, r.objective) for k, r in enumerate(runs)]
+    best.evaluations = pool.evaluations - ev0
+    best.wall_time = time.time() - t0
+    best.message = f"{method} from {len(starts)} start points, best from start {k_best + 1}: {best.message}"
+    return best

@@ -2,8 +2,11 @@
 
 Test A: the twin-experiment profile (noise seed 2). Test B: the same profile
 at another noise seed (3), with the compensator-pressure channel recorded
-3 ms late (declared in the file, removed by the alignment). Gradient method
-trf from the stated start point (viscous 3.6, Coulomb 13.8, stiction 23).
+3 ms late (declared in the file, removed by the alignment). Joint tuning:
+gradient method trf from the stated start point (viscous 3.6, Coulomb 13.8,
+stiction 23). Leave-one-out folds (one test each, less information, more
+local optima): trf from that point and from the library values (2, 15, 25),
+the better fit wins.
 """
 from __future__ import annotations
 
@@ -20,10 +23,11 @@ from validation.data import read_test  # noqa: E402
 from validation.preprocess import PreprocessSettings, preprocess  # noqa: E402
 from validation.simulate import build_setup  # noqa: E402
 from validation.synthetic import TRUE_FRICTION, make_pvplus_test  # noqa: E402
-from validation.tuning import ParamSpec, Pool, run_gradient  # noqa: E402
+from validation.tuning import ParamSpec, Pool, run_gradient, run_multistart  # noqa: E402
 
-SPECS = [ParamSpec("friction.viscous", 0.0, 10.0, "N.m.s/rad"), ParamSpec("friction.coulomb", 0.0, 40.0, "N.m"),
-         ParamSpec("friction.stiction", 0.0, 60.0, "N.m")]
+# the twin experiment's bounds (library friction /x 2.5)
+SPECS = [ParamSpec("friction.viscous", 0.8, 5.0, "N.m.s/rad"), ParamSpec("friction.coulomb", 6.0, 37.5, "N.m"),
+         ParamSpec("friction.stiction", 10.0, 62.5, "N.m")]
 TRUE = np.array([TRUE_FRICTION[s.name] for s in SPECS])
 START = np.array([3.6, 13.8, 23.0])
 LIBRARY = {"friction.viscous": 2.0, "friction.coulomb": 15.0, "friction.stiction": 25.0}  # machines/pvplus_360.json
@@ -44,11 +48,12 @@ def test_joint_tuning_and_leave_one_out(setups) -> None:
     err = 100 * (joint.x - TRUE) / TRUE
     print("joint", joint.as_dict(), "errors %", err)
     assert np.all(np.abs(err) < 5.0), err
-    ccs = leave_one_out(setups, SPECS, lambda pl: run_gradient(pl, START, "trf"), dict(n_workers=2), print)
+    lib = np.array([LIBRARY[s.name] for s in SPECS])
+    ccs = leave_one_out(setups, SPECS, lambda pl: run_multistart(pl, [START, lib], "trf"), dict(n_workers=2), print)
     assert len(ccs) == 2
     for cc, s in zip(ccs, setups):
-        lib = evaluate(s, LIBRARY)
+        ref = evaluate(s, LIBRARY)
         # the parameters tuned on the other test predict this one far better than the library values,
         # and to within the noise-level error (0.05 deg RMS)
-        assert cc.metrics.rms < lib.rms / 3, (cc.metrics.rms, lib.rms)
+        assert cc.metrics.rms < ref.rms / 3, (cc.metrics.rms, ref.rms)
         assert np.degrees(cc.metrics.rms) < 0.05, np.degrees(cc.metrics.rms)
