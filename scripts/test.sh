@@ -18,7 +18,7 @@ if [ ${#need_apt[@]} -gt 0 ]; then
 fi
 
 VENV="$ROOT/.venv"
-if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import fmpy, numpy, matplotlib, pytest" >/dev/null 2>&1; then
+if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import fmpy, numpy, matplotlib, pytest, scipy, pymoo, distributed" >/dev/null 2>&1; then
   echo "== creating Python venv in .venv"
   python3 -m venv "$VENV"
   "$VENV/bin/pip" install -q --upgrade pip
