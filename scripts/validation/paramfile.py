@@ -40,8 +40,7 @@ def write_description(library_file: str | Path, out_dir: str | Path, values: dic
         entry["provenance"] = "derived"
         entry["note"] = note
         params[name] = entry
-        sets.append(f"--set {name}={v:.6g}" + ("" if unit in (None, "1") else unit.replace("%", "")
-                                                if False else ""))
+        sets.append(f"--set {name}={v / f:.6g}" + ("" if unit in (None, "1") else unit))
     if model_identifier:
         d["model_identifier"] = model_identifier
         d["title"] = d.get("title", "") + " (tuned)"
