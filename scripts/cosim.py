@@ -212,18 +212,23 @@ class CoSim:
         return s.getString([v.valueReference])[0]
 
     def get_many(self, refs: Sequence[str]) -> list[float]:
-        by_fmu: dict[str, list[tuple[int, int]]] = {}
+        """Values of Real, Integer and Enumeration variables (as floats), read
+        with one call per FMU and type."""
+        by_fmu: dict[tuple[str, bool], list[tuple[int, int]]] = {}
         for i, r in enumerate(refs):
             fmu, _ = _split_ref(r)
             v = self.var(r)
-            if v.type != "Real":
-                raise ValueError(f"recorded variable '{r}' is {v.type}; only Real variables are recorded")
-            by_fmu.setdefault(fmu, []).append((i, v.valueReference))
+            if v.type not in ("Real", "Integer", "Enumeration"):
+                raise ValueError(f"recorded variable '{r}' is {v.type}; only Real, Integer and Enumeration "
+                                 "variables are recorded")
+            by_fmu.setdefault((fmu, v.type == "Real"), []).append((i, v.valueReference))
         out = [0.0] * len(refs)
-        for fmu, items in by_fmu.items():
-            vals = self.inst[fmu].slave.getReal([vr for _, vr in items])
+        for (fmu, real), items in by_fmu.items():
+            s = self.inst[fmu].slave
+            vrs = [vr for _, vr in items]
+            vals = s.getReal(vrs) if real else s.getInteger(vrs)
             for (i, _), x in zip(items, vals):
-                out[i] = x
+                out[i] = float(x)
         return out
 
     def exchange(self) -> int:

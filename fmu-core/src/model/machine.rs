@@ -250,9 +250,17 @@ pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
                 &format!("chamber_{c}.leak_conductance"),
                 "m3/(s.Pa)",
                 G_CHAMBER,
-                "Laminar leakage (lubrication orifice) from the chamber to the case",
+                "Laminar clearance leakage from the chamber to the case",
             )
             .range(0.0, 1e-8),
+            p(
+                &format!("chamber_{c}.lubrication_d"),
+                "m",
+                G_CHAMBER,
+                "Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges' Cd; 0: none)",
+            )
+            .range(0.0, 5e-3)
+            .default(0.0, Provenance::Assumed, "no lubrication orifice (the thesis's appendix A varies it)"),
             p(
                 &format!("chamber_{c}.p_start"),
                 "Pa",
@@ -451,7 +459,7 @@ fn output_specs(choice: &Choice) -> Vec<OutputSpec> {
             o(
                 &format!("chamber_{c}.Q_leak"),
                 "m3/s",
-                "Leakage from the setting chamber to the case",
+                "Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)",
                 vec![m, "p_case".into()],
             ),
         ]);
@@ -786,6 +794,8 @@ pub struct ChamberData {
     pub dead_volume: f64,
     /// Leakage conductance to the case [m3/(s.Pa)].
     pub leak: f64,
+    /// Area of the lubrication orifice to the case [m2] (0: none).
+    pub lubrication_area: f64,
     /// Index of the piston the chamber feeds.
     pub piston: usize,
 }
@@ -875,6 +885,10 @@ impl Machine {
                 chambers.push(ChamberData {
                     dead_volume: g(&format!("chamber_{name}.dead_volume")),
                     leak: g(&format!("chamber_{name}.leak_conductance")),
+                    lubrication_area: {
+                        let d = g(&format!("chamber_{name}.lubrication_d"));
+                        std::f64::consts::PI * d * d / 4.0
+                    },
                     piston: i,
                 });
                 PistonPressure::Chamber(chambers.len() - 1)
@@ -1051,7 +1065,14 @@ impl Machine {
                 inp.p_meas[c]
             };
             f.p_ch[c] = p;
-            f.q_leak[c] = ch.leak * (p - inp.pcase);
+            f.q_leak[c] = ch.leak * (p - inp.pcase)
+                + orifice_flow(
+                    ch.lubrication_area,
+                    p - inp.pcase,
+                    self.cd,
+                    self.rho,
+                    self.dp_t,
+                );
             if self.valve_mode {
                 let qs = orifice_flow(inp.a_p[c], inp.p_sup - p, self.cd, self.rho, self.dp_t);
                 let qt = orifice_flow(inp.a_t[c], p - inp.p_tank, self.cd, self.rho, self.dp_t);
@@ -1993,7 +2014,7 @@ pub fn documentation_html(
           <code>p</code> the piston's chamber pressure (or system pressure). In <code>control_mode = measured_pressure</code> a chamber pressure is the input \
           <code>chamber_X.p_measured</code>. In <code>valve</code> mode the machine owns it: \
           <code>dp/dt = K_eff(p)/(V0 + A_control x) (Q_PX - Q_XT - Q_leak - A_control dx/dt)</code>, <code>Q = Cd A sqrt(2/&rho;) dp / (dp&sup2; + dp_t&sup2;)^(1/4)</code> per metering edge, \
-          <code>K_eff = K (1 - exp(-p/p_knee))</code>, <code>Q_leak = G (p - p_case)</code>.</p>";
+          <code>K_eff = K (1 - exp(-p/p_knee))</code>, <code>Q_leak = G (p - p_case) + Q_orifice(&pi; d_lub&sup2;/4, p - p_case)</code> (clearance leakage and lubrication orifice).</p>";
     for sp in &m.pistons {
         s += &format!("<h3>Setting piston {}</h3>", sp.name);
         s += &sp.mechanism.equations_html();

@@ -1391,3 +1391,56 @@ fn drained_chamber_pressure_is_never_negative() {
         );
     }
 }
+
+#[test]
+fn lubrication_orifice_drains_the_chamber_by_the_orifice_law() {
+    // measured-pressure mode holds the chamber pressure: the reported leak
+    // is the laminar leakage plus the orifice law at the lubrication area
+    let d = 0.8e-3;
+    let m = model_with(
+        "pvplus_360.json",
+        &[
+            ("chamber_A.p_measured", 120e5),
+            ("p_case", 2e5),
+            ("chamber_A.lubrication_d", d),
+        ],
+    );
+    let g = m
+        .registry()
+        .by_name("chamber_A.leak_conductance")
+        .unwrap()
+        .slot;
+    let g = m.values().reals[g];
+    let dp = 118e5;
+    let a = std::f64::consts::PI * d * d / 4.0;
+    let expect = g * dp + crate::model::chamber::orifice_flow(a, dp, 0.7, 870.0, 0.2e5);
+    assert!((get(&m, "chamber_A.Q_leak") / expect - 1.0).abs() < 1e-12);
+    // valve mode: a larger lubrication orifice makes the pump stroke back
+    // faster when the chamber is vented only through it (setting time study)
+    let settle = |d: f64| {
+        let mut m = model_with(
+            "pvplus_360.json",
+            &[
+                ("module.control_mode", 2.0),
+                ("p_B", 100e5),
+                ("valve.p_supply", 100e5),
+                ("chamber_A.p_start", 100e5),
+                ("swivel.beta_start", 0.0),
+                ("chamber_A.lubrication_d", d),
+            ],
+        );
+        let mut log = VecLogger::default();
+        for i in 0..4000 {
+            m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
+            if state(&m) == 3 {
+                return i;
+            }
+        }
+        4000
+    };
+    let (slow, fast) = (settle(0.5e-3), settle(1.0e-3));
+    assert!(
+        fast < slow && fast < 4000,
+        "setting time {slow} ms vs {fast} ms"
+    );
+}
