@@ -70,6 +70,19 @@ def test_tune_small_ga_writes_description_the_packer_accepts(tmp_path: Path, pv3
         assert (tmp_path / "resources" / res).is_file()
     assert "--set friction.coulomb=" in r.stdout
     assert "sensitivity" in r.stdout
+    # the packer builds an FMU from the tuned description, and that FMU
+    # carries the tuned values as its start values
+    exe = ROOT / "target" / "release" / "fmu-export"
+    if not exe.exists():
+        pytest.skip("fmu-export binary not built")
+    b = subprocess.run([str(exe), "build-one", str(tmp_path / "pvplus_360_tuned.json"), "--out", str(tmp_path / "fmu")],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert b.returncode == 0, b.stderr
+    from fmpy import read_model_description
+    fmu = next((tmp_path / "fmu").glob("*.fmu"))
+    starts = {v.name: v.start for v in read_model_description(str(fmu)).modelVariables}
+    for name in ("friction.viscous", "friction.coulomb", "friction.stiction"):
+        assert float(starts[name]) == pytest.approx(x[name], rel=1e-5)
 
 
 def test_mass_sweep_is_linear_and_orifice_sweep_follows_the_orifice_area(tmp_path: Path, pv360: Path) -> None:
