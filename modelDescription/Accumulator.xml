@@ -74,38 +74,50 @@
       <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 10 -->
-    <ScalarVariable name="Q_out_1" valueReference="9" description="Flow out of the accumulator (a neighbour&apos;s flow named positive into itself; 0 if unused)" causality="input" variability="continuous">
+    <ScalarVariable name="Q_out_1" valueReference="9" description="Flow out of the accumulator at outlet 1 (a neighbour&apos;s flow named positive into itself; 0 if unused)" causality="input" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="pressure" valueReference="10" description="Oil pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="Q_out_2" valueReference="10" description="Flow out of the accumulator at outlet 2 (a neighbour&apos;s flow named positive into itself; 0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="V_oil" valueReference="11" description="Oil volume in the accumulator" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="Q_out_3" valueReference="11" description="Flow out of the accumulator at outlet 3 (a neighbour&apos;s flow named positive into itself; 0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="energy.stored" valueReference="12" description="Energy in the gas (0 at the precharge) plus the compression energy of the port oil" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="Q_out_4" valueReference="12" description="Flow out of the accumulator at outlet 4 (a neighbour&apos;s flow named positive into itself; 0 if unused)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 14 -->
-    <ScalarVariable name="power.in" valueReference="13" description="Hydraulic power into the accumulator, p (Q_in_1 + Q_in_2 - Q_out_1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pressure" valueReference="13" description="Oil pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 15 -->
+    <ScalarVariable name="V_oil" valueReference="14" description="Oil volume in the accumulator" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
+    </ScalarVariable>
+    <!-- Index 16 -->
+    <ScalarVariable name="energy.stored" valueReference="15" description="Energy in the gas (0 at the precharge) plus the compression energy of the port oil" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- Index 17 -->
+    <ScalarVariable name="power.in" valueReference="16" description="Hydraulic power into the accumulator, p (Q_in_1 + Q_in_2 - sum of Q_out_k)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies="8 9 10"/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies="8 9 10 11 12 13"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="11" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="14" dependencies="1 2 3 4 5 6 7 8 9 10"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -38,6 +38,7 @@ DEG = math.pi / 180
 METRICS = {
     "mmc_load_steps": ("pump.swivel_angle", 20 * DEG, "line.pressure", 200e5),
     "c24_over_centre": ("c24.swivel_angle", 80 * DEG, None, 1.0),
+    "regeneration": ("motor.swivel_angle", 80 * DEG, "acc.pressure", 200e5),
 }
 
 

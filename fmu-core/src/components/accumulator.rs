@@ -135,11 +135,13 @@ impl Component for Accumulator {
                     .range(Some(-100.0), Some(100.0))
             })
             .collect();
-        v.push(
-            VarSpec::real_input("Q_out_1", u("m3/s"), 0.0)
-                .describe("Flow out of the accumulator (a neighbour's flow named positive into itself; 0 if unused)")
-                .range(Some(-100.0), Some(100.0)),
-        );
+        v.extend((1..=OUTLETS).map(|k| {
+            VarSpec::real_input(&format!("Q_out_{k}"), u("m3/s"), 0.0)
+                .describe(&format!(
+                    "Flow out of the accumulator at outlet {k} (a neighbour's flow named positive into itself; 0 if unused)"
+                ))
+                .range(Some(-100.0), Some(100.0))
+        }));
         v
     }
 
@@ -150,8 +152,8 @@ impl Component for Accumulator {
             VarSpec::real_output("energy.stored", u("J"))
                 .describe("Energy in the gas (0 at the precharge) plus the compression energy of the port oil"),
             VarSpec::real_output("power.in", u("W"))
-                .describe("Hydraulic power into the accumulator, p (Q_in_1 + Q_in_2 - Q_out_1)")
-                .depends(&["Q_in_1", "Q_in_2", "Q_out_1"]),
+                .describe("Hydraulic power into the accumulator, p (Q_in_1 + Q_in_2 - sum of Q_out_k)")
+                .depends(&["Q_in_1", "Q_in_2", "Q_out_1", "Q_out_2", "Q_out_3", "Q_out_4"]),
         ]
     }
 
@@ -162,7 +164,7 @@ impl Component for Accumulator {
     fn equations_html() -> String {
         "<h2>Equations</h2><p>Polytropic gas <code>p V_g^n = p0 V0^n</code>; oil volume \
          <code>V_oil = V0 (1 - (p0/p)^(1/n))</code> for <code>p &gt; p0</code>, else 0. \
-         <code>dp/dt = (Q_in_1 + Q_in_2 - Q_out_1) / (dV_oil/dp + V_port/K_eff(p))</code>. \
+         <code>dp/dt = (Q_in_1 + Q_in_2 - &Sigma; Q_out_k) / (dV_oil/dp + V_port/K_eff(p))</code>. \
          Stored energy: gas <code>p0 V0/(n-1) ((p/p0)^((n-1)/n) - 1)</code> (reversible: no loss; heat exchange is not modelled) \
          plus the port oil's compression energy as in <code>volume</code>.</p>"
             .into()
@@ -202,7 +204,7 @@ impl Component for Accumulator {
     }
 
     fn rhs(&self, u: &[f64], x: &[f64], dx: &mut [f64]) {
-        dx[0] = (u[0] + u[1] - u[2]) / self.capacitance(x[0]);
+        dx[0] = net_inflow(u) / self.capacitance(x[0]);
     }
 
     fn outputs_at(&self, u: &[f64], x: &[f64], y: &mut [f64]) {
@@ -210,10 +212,17 @@ impl Component for Accumulator {
         y[0] = p;
         y[1] = self.v_oil(p);
         y[2] = self.gas_energy(p) + self.port.energy(p);
-        y[3] = p * (u[0] + u[1] - u[2]);
+        y[3] = p * net_inflow(u);
     }
 
     fn state_scale(&self, _i: usize) -> f64 {
         1e5
     }
+}
+
+/// Outflow inputs (`Q_out_k`), after the two inflows.
+pub const OUTLETS: usize = 4;
+
+fn net_inflow(u: &[f64]) -> f64 {
+    u[0] + u[1] - u[2..2 + OUTLETS].iter().sum::<f64>()
 }
