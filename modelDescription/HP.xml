@@ -120,7 +120,7 @@
       <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1e-14" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 15 -->
-    <ScalarVariable name="fluid.Cd" valueReference="14" description="Discharge coefficient (the machine&apos;s chamber.Cd)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fluid.Cd" valueReference="14" description="Discharge coefficient of the metering edges (the machine&apos;s chamber.Cd)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.7" min="0.1" max="1.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
@@ -128,7 +128,7 @@
       <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
-    <ScalarVariable name="fluid.dp_transition" valueReference="16" description="Laminar-turbulent transition (the machine&apos;s chamber.dp_transition)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fluid.dp_transition" valueReference="16" description="Laminar-turbulent transition of the edges (the machine&apos;s chamber.dp_transition)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 18 -->

@@ -21,7 +21,7 @@
 //! orifice is adjusted by using a look up table").
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{leak_area, orifice_factor, HoleShape};
+use crate::components::metering::{fluid_params, leak_area, orifice_factor, HoleShape};
 use crate::model::chamber::orifice_flow;
 use crate::params::ParamSpec;
 use crate::registry::{Provenance, VarSpec};
@@ -219,36 +219,14 @@ impl Component for D1fb {
                 .range(1e-7, 1.0),
             );
         }
-        v.extend([
-            p(
-                "leak.conductance",
-                "m3/(s.Pa)",
-                G_FLUID,
-                "Laminar leakage conductance over each land",
-            )
-            .range(0.0, 1e-9),
-            p(
-                "fluid.Cd",
-                "1",
-                G_FLUID,
-                "Discharge coefficient of the metering edges (the machine's chamber.Cd)",
-            )
-            .range(0.1, 1.0),
-            p(
-                "fluid.rho",
-                "kg/m3",
-                G_FLUID,
-                "Oil density (the machine's chamber.rho)",
-            )
-            .range(500.0, 1500.0),
-            p(
-                "fluid.dp_transition",
-                "Pa",
-                G_FLUID,
-                "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)",
-            )
-            .range(1.0, 1e6),
-        ]);
+        v.extend([p(
+            "leak.conductance",
+            "m3/(s.Pa)",
+            G_FLUID,
+            "Laminar leakage conductance over each land",
+        )
+        .range(0.0, 1e-9)]);
+        v.extend(fluid_params(G_FLUID));
         v
     }
 

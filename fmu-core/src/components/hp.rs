@@ -18,7 +18,9 @@
 //! follow from them (calculated parameters).
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{leak_area, stop_contact, stop_energy};
+use crate::components::metering::{
+    fluid_params, leak_area, stop_contact, stop_energy, stop_params,
+};
 use crate::params::ParamSpec;
 use crate::registry::{Provenance, VarSpec};
 use crate::units::u;
@@ -126,7 +128,7 @@ impl Component for Hp {
 
     fn params() -> Vec<ParamSpec> {
         let p = ParamSpec::new;
-        vec![
+        let mut v = vec![
             p("control.p_threshold", "Pa", G_CTRL, "Threshold pilot pressure (over case): below it the motor stays at maximum displacement")
                 .range(1e5, 1e8),
             p("control.p_range", "Pa", G_CTRL, "Modulating pressure range: the pilot pressure rise over which the displacement falls from maximum to minimum")
@@ -146,16 +148,14 @@ impl Component for Hp {
             p("metering.overlap", "m", G_METER, "Overlap of each edge at the null (0: zero lap, negative: underlap)").range(-1e-3, 1e-3),
             p("metering.area_max", "m2", G_METER, "Largest open area of an edge").range(1e-9, 1e-2),
             p("leak.conductance", "m3/(s.Pa)", G_FLUID, "Laminar leakage conductance over each land").range(0.0, 1e-9),
-            p("fluid.Cd", "1", G_FLUID, "Discharge coefficient (the machine's chamber.Cd)").range(0.1, 1.0),
-            p("fluid.rho", "kg/m3", G_FLUID, "Oil density (the machine's chamber.rho)").range(500.0, 1500.0),
-            p("fluid.dp_transition", "Pa", G_FLUID, "Laminar-turbulent transition (the machine's chamber.dp_transition)").range(1.0, 1e6),
-            p("stop.stiffness", "N/m", G_STOP, "Contact stiffness of the spool end stops")
-                .range(1e4, 1e10)
-                .default(1e8, Provenance::Assumed, "stiff steel contact"),
-            p("stop.damping", "N.s/m", G_STOP, "Contact damping of the spool end stops")
-                .range(0.0, 1e6)
-                .default(1e3, Provenance::Assumed, "about critical for the default mass and stiffness"),
-        ]
+        ];
+        v.extend(fluid_params(G_FLUID));
+        v.extend(stop_params(
+            G_STOP,
+            1e3,
+            "a third of critical for the default mass and stiffness",
+        ));
+        v
     }
 
     fn inputs() -> Vec<VarSpec> {

@@ -24,7 +24,9 @@
 //! equivalent area of the laminar clearance leakage over the lands.
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{leak_area, stop_contact, stop_energy};
+use crate::components::metering::{
+    fluid_params, leak_area, stop_contact, stop_energy, stop_params,
+};
 use crate::params::ParamSpec;
 use crate::registry::{Provenance, VarSpec};
 use crate::sim::NEVENT;
@@ -191,7 +193,7 @@ impl Component for Mmc {
 
     fn params() -> Vec<ParamSpec> {
         let p = ParamSpec::new;
-        vec![
+        let mut v = vec![
             p("spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)").range(1e-3, 0.1),
             p("spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses").range(1e-4, 10.0),
             p("spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)")
@@ -219,15 +221,14 @@ impl Component for Mmc {
                 .range(0.0, 3.0)
                 .tunable()
                 .default(1.0, Provenance::Assumed, "no scaling"),
-            p("fluid.Cd", "1", G_FLUID, "Discharge coefficient of the metering edges (the machine's chamber.Cd)").range(0.1, 1.0),
-            p("fluid.rho", "kg/m3", G_FLUID, "Oil density (the machine's chamber.rho)").range(500.0, 1500.0),
-            p("fluid.dp_transition", "Pa", G_FLUID, "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)")
-                .range(1.0, 1e6),
-            p("stop.stiffness", "N/m", G_STOP, "Contact stiffness of the spool end stops").range(1e4, 1e10)
-                .default(1e8, Provenance::Assumed, "stiff steel contact; penetration below 0.1 mm at 10 kN"),
-            p("stop.damping", "N.s/m", G_STOP, "Contact damping of the spool end stops").range(0.0, 1e6)
-                .default(3e3, Provenance::Assumed, "about critical for the default mass and stiffness"),
-        ]
+        ];
+        v.extend(fluid_params(G_FLUID));
+        v.extend(stop_params(
+            G_STOP,
+            3e3,
+            "about critical for the default mass and stiffness",
+        ));
+        v
     }
 
     fn inputs() -> Vec<VarSpec> {
