@@ -117,3 +117,37 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
         assert y == ref, f"{fmu.stem}: after '{what}' and reset the run differs"
         s.terminate()
         s.freeInstance()
+
+
+@pytest.mark.parametrize("fmu", all_fmus(), ids=lambda p: p.stem)
+def test_bad_input_values_are_refused_with_the_variable_named(fmu: Path, tmp_path: Path,
+                                                             capfd: pytest.CaptureFixture) -> None:
+    """NaN and values outside an input's declared min/max give fmi2Error with a
+    log line naming the variable; the instance recovers after fmi2Reset."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(fmu))
+    d = extract(str(fmu), str(tmp_path / "x"))
+    inputs = [v for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
+    assert inputs, f"{fmu.stem} has no Real input"
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="bad")
+    s.instantiate(loggingOn=True)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    v = next((x for x in inputs if x.max is not None), inputs[0])
+    for bad in [float("nan")] + ([float(v.max) * 2 + 1] if v.max is not None else []):
+        capfd.readouterr()
+        with pytest.raises(Exception):
+            s.setReal([v.valueReference], [bad])
+        log = capfd.readouterr()
+        assert v.name in log.out + log.err, f"{fmu.stem}: the error log must name '{v.name}'"
+        s.reset()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
+    s.terminate()
+    s.freeInstance()
