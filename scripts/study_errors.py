@@ -5,9 +5,11 @@ at several communication steps against a fine-step reference.
 For each study (studies/<name>.json) and each communication step the study
 runs (a) through fmpy's SSP runner (scripts/run_ssp.py: Jacobi, every output
 reaches its inputs one step later) and (b) through scripts/cosim.py (the
-exchange iterated within a step). Reference: scripts/cosim.py at
-`--ref-step` (default 1e-5 s). This reference is a converged fine-step
-co-simulation, not a monolithic integration of all states in one solver.
+exchange iterated within a step). Reference: the monolithic run (every state
+of the circuit in one solver, fmu-core's `reference` module through the
+example `monolithic`, rtol 1e-8) where the study has one (mmc_load_steps);
+otherwise scripts/cosim.py at `--ref-step` (default 1e-5 s), a converged
+fine-step co-simulation.
 Reported: RMS error of the swivel angle (percent of the machine's swivel
 range) and of the system pressure (percent of the pressure setting) over the
 run; a run that fails (fmi2Discard, error) or whose error exceeds 10 % marks
@@ -47,9 +49,38 @@ def rms_error(t_ref: np.ndarray, y_ref: np.ndarray, t: np.ndarray, y: np.ndarray
     return float(np.sqrt(np.mean((y - np.interp(t, t_ref, y_ref)) ** 2)))
 
 
+MONOLITHIC = {"mmc_load_steps"}
+
+
+def monolithic(name: str, dt: float = 1e-4, rtol: float = 1e-8) -> dict[str, np.ndarray]:
+    """The study's monolithic reference (built by cargo if needed)."""
+    import subprocess
+    import tempfile
+    exe = ROOT / "target" / "release" / "examples" / "monolithic"
+    with tempfile.TemporaryDirectory() as d:
+        out = Path(d) / "ref.csv"
+        args = [name, str(out), repr(dt), repr(rtol)]
+        if exe.exists():
+            cmd = [str(exe), *args]
+        else:
+            cmd = ["cargo", "run", "--release", "--quiet", "-p", "fmu-core", "--example", "monolithic", "--", *args]
+        r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"monolithic reference of {name} failed: {r.stderr.strip()}")
+        data = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    return {k: np.asarray(data[k]) for k in data.dtype.names}
+
+
+def reference(name: str, ref_step: float) -> tuple[dict[str, np.ndarray], str]:
+    if name in MONOLITHIC:
+        return monolithic(name), "monolithic (one solver, rtol 1e-8)"
+    return run_ssp.run_cosim(name, ref_step), f"cosim.py at {ref_step:g} s"
+
+
 def errors(name: str, steps: list[float], ref_step: float) -> list[dict]:
     ang, ang_range, pv, p_scale = METRICS[name]
-    ref = run_ssp.run_cosim(name, ref_step)
+    ref, what = reference(name, ref_step)
+    print(f"  {name}: reference {what}", flush=True)
     rows = []
     for h in steps:
         for runner in ("ssp", "cosim"):
@@ -88,7 +119,6 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("steps must be > 0")
     rows = []
     for name in a.study or sorted(METRICS):
-        print(f"{name}: reference at {a.ref_step:g} s ...", flush=True)
         rows += errors(name, steps, a.ref_step)
         stable = [r["step"] for r in rows if r["study"] == name and r["runner"] == "ssp" and r["stable"]]
         print(f"{name}: largest stable step through the SSP runner {max(stable) if stable else 'none'} s")

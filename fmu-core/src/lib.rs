@@ -14,6 +14,7 @@ pub mod fmi2;
 pub mod model;
 pub mod models;
 pub mod params;
+pub mod reference;
 pub mod registry;
 pub mod sim;
 pub mod slave;

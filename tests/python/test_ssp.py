@@ -79,13 +79,18 @@ def test_c24_over_centre_through_the_ssp_runner() -> None:
 
 
 def test_coupling_error_at_the_documented_steps() -> None:
-    """Study 1 at its documented step (2e-4 s) within 1 % of the swivel range
-    and 2 % of the pressure setting against a fine-step (2e-5 s) reference;
-    the error falls as the step falls (first order: Jacobi coupling)."""
-    rows = study_errors.errors("mmc_load_steps", [1e-4, 2e-4], 2e-5)
+    """Study 1 at its documented step (1e-4 s) within 1 % of the swivel range
+    and 2 % of the pressure setting against the monolithic reference (all
+    states in one solver); the co-simulation converges to it at first order
+    (Jacobi coupling: halving the step about halves the error)."""
+    rows = study_errors.errors("mmc_load_steps", [5e-5, 1e-4, 2e-4], 2e-5)
     ssp = {r["step"]: r for r in rows if r["runner"] == "ssp"}
-    assert ssp[2e-4]["angle_rms_pct"] < 1.0 and ssp[2e-4]["pressure_rms_pct"] < 2.0
-    assert ssp[1e-4]["angle_rms_pct"] < 0.7 * ssp[2e-4]["angle_rms_pct"]
+    cos = {r["step"]: r for r in rows if r["runner"] == "cosim"}
+    assert ssp[1e-4]["angle_rms_pct"] < 1.0 and ssp[1e-4]["pressure_rms_pct"] < 2.0
+    for r in (ssp, cos):
+        for a, b in ((5e-5, 1e-4), (1e-4, 2e-4)):
+            ratio = r[a]["angle_rms_pct"] / r[b]["angle_rms_pct"]
+            assert 0.35 < ratio < 0.65, f"error ratio {ratio:.2f} between {a} and {b} s: not first order"
     rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5)
     assert all(r["angle_rms_pct"] < 2.0 for r in rows)
 

@@ -1264,6 +1264,107 @@ impl OdeSystem for Piece<'_> {
     }
 }
 
+/// A circuit integrated in the same solver as the machine: a monolithic
+/// system, the reference against which co-simulation studies measure their
+/// coupling error. Its states follow the machine's in the state vector.
+pub trait Circuit {
+    /// Number of circuit states (machine states + these <= `NMAX`).
+    fn dim(&self) -> usize;
+    /// The machine's inputs at a state: `base` holds what the circuit does
+    /// not set, `x` the circuit states, `p_chamber` the machine's chamber
+    /// pressures (a controller reads them).
+    fn machine_inputs(&self, base: &Inputs, x: &[f64], p_chamber: [f64; 2]) -> Inputs;
+    /// Circuit state derivatives with the machine's flows at that state.
+    fn rhs(&self, x: &[f64], machine: &CoupledFlows, dx: &mut [f64]);
+    /// Absolute tolerance of circuit state `i` at relative tolerance `rtol`.
+    fn atol(&self, i: usize, rtol: f64) -> f64;
+}
+
+/// What a circuit sees of the machine at a state.
+#[derive(Debug, Clone, Copy)]
+pub struct CoupledFlows {
+    /// Port flows (into the machine) and shaft torque.
+    pub ports: PortResult,
+    /// Flow drawn from the control supply and returned to tank (valve mode) [m3/s].
+    pub q_supply: f64,
+    pub q_tank: f64,
+    /// Chamber pressures [Pa].
+    pub p_chamber: [f64; 2],
+}
+
+/// The machine's ODE piece with a circuit's states appended.
+struct CoupledPiece<'a> {
+    m: &'a Machine,
+    base: &'a Inputs,
+    mode: SwivelMode,
+    rtol: f64,
+    circuit: &'a dyn Circuit,
+}
+
+impl CoupledPiece<'_> {
+    fn nm(&self) -> usize {
+        3 + self.m.chambers.len()
+    }
+
+    fn inputs_at(&self, y: &State) -> Inputs {
+        self.circuit.machine_inputs(
+            self.base,
+            &y[self.nm()..self.nm() + self.circuit.dim()],
+            pstate(y),
+        )
+    }
+
+    fn piece<'b>(&'b self, inp: &'b Inputs) -> Piece<'b> {
+        Piece {
+            m: self.m,
+            inp,
+            mode: self.mode,
+            rtol: self.rtol,
+        }
+    }
+}
+
+impl OdeSystem for CoupledPiece<'_> {
+    fn dim(&self) -> usize {
+        self.nm() + self.circuit.dim()
+    }
+
+    fn rhs(&self, y: &State, dy: &mut State) {
+        let inp = self.inputs_at(y);
+        self.piece(&inp).rhs(y, dy);
+        let dbeta = if matches!(self.mode, SwivelMode::Free { .. }) {
+            y[IV]
+        } else {
+            0.0
+        };
+        let f = self.m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(y));
+        let flows = CoupledFlows {
+            ports: self.m.ports(&inp, y[IB]),
+            q_supply: f.q_sup,
+            q_tank: f.q_tank,
+            p_chamber: f.p_ch,
+        };
+        let (nm, nc) = (self.nm(), self.circuit.dim());
+        let mut dx = [0.0; NMAX];
+        self.circuit.rhs(&y[nm..nm + nc], &flows, &mut dx[..nc]);
+        dy[nm..nm + nc].copy_from_slice(&dx[..nc]);
+    }
+
+    fn events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize {
+        let inp = self.inputs_at(y);
+        self.piece(&inp).events(y, g)
+    }
+
+    fn atol(&self) -> State {
+        let inp = self.inputs_at(&[0.0; NMAX]);
+        let mut a = self.piece(&inp).atol();
+        for i in 0..self.circuit.dim() {
+            a[self.nm() + i] = self.circuit.atol(i, self.rtol);
+        }
+        a
+    }
+}
+
 /// Dynamic state of a machine instance.
 #[derive(Debug, Clone)]
 struct Dynamic {
@@ -1741,6 +1842,118 @@ impl MachineModel {
         StepOutcome::Discard {
             last_successful_time: t,
         }
+    }
+}
+
+impl MachineModel {
+    /// Number of the machine's own states.
+    pub fn machine_dim(&self) -> usize {
+        self.machine.as_ref().map_or(0, |m| 3 + m.chambers.len())
+    }
+
+    /// Write the inputs a coupled circuit set, so outputs and a later
+    /// stand-alone step see them.
+    fn set_inputs(&mut self, inp: &Inputs) {
+        let s = self.slots.clone();
+        let r = &mut self.values.reals;
+        r[s.w] = inp.w;
+        r[s.pa] = inp.pa;
+        r[s.pb] = inp.pb;
+        r[s.pcase] = inp.pcase;
+        for c in 0..2 {
+            for (slot, v) in [
+                (s.p_meas[c], inp.p_meas[c]),
+                (s.a_p[c], inp.a_p[c]),
+                (s.a_t[c], inp.a_t[c]),
+            ] {
+                if let Some(k) = slot {
+                    r[k] = v;
+                }
+            }
+        }
+        r[s.p_sup] = inp.p_sup;
+        r[s.p_tank] = inp.p_tank;
+    }
+
+    /// Advance the machine and `circuit` together from `t` to `t + h` in one
+    /// solver (monolithic): the circuit states `x` and the machine's inputs
+    /// they set change continuously within the step, with the machine's
+    /// events (stops, stick and slip) located as in a stand-alone step. The
+    /// inputs the circuit does not set are held. Used as the reference of
+    /// the co-simulation studies, not by the FMI layer.
+    pub fn do_step_coupled(
+        &mut self,
+        t: f64,
+        h: f64,
+        circuit: &dyn Circuit,
+        x: &mut [f64],
+        log: &mut dyn Logger,
+    ) -> Result<(), ModelError> {
+        let Some(m) = self.machine.clone() else {
+            return Err(ModelError("machine is not initialized".into()));
+        };
+        let nm = 3 + m.chambers.len();
+        let nc = circuit.dim();
+        if nm + nc > NMAX || x.len() != nc {
+            return Err(ModelError(format!(
+                "coupled circuit: {nc} states given {} (machine {nm}, at most {NMAX} together)",
+                x.len()
+            )));
+        }
+        let base = self.inputs();
+        let mut y = self.dynamic.y;
+        y[nm..nm + nc].copy_from_slice(x);
+        let t_end = t + h;
+        let mut tt = t;
+        let inputs_at = |y: &State| circuit.machine_inputs(&base, &y[nm..nm + nc], pstate(y));
+        self.dynamic.y[IPHI] = self.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
+        y[IPHI] = self.dynamic.y[IPHI];
+        self.settle_mode(&m, &inputs_at(&y), log, tt);
+        let mut events = 0u32;
+        while tt < t_end {
+            let piece = CoupledPiece {
+                m: &m,
+                base: &base,
+                mode: self.dynamic.mode,
+                rtol: self.rtol,
+                circuit,
+            };
+            let mut integ = std::mem::take(&mut self.dynamic.integrator);
+            integ.h_max = h.max(1e-9);
+            let r = integ.advance_budget(&piece, &mut y, tt, t_end, self.rtol, STEP_BUDGET);
+            self.dynamic.integrator = integ;
+            let (t_reached, adv) = r.map_err(|e| ModelError(e.0))?;
+            // the machine's mode logic works on its own states
+            self.dynamic.y[..nm].copy_from_slice(&y[..nm]);
+            tt = t_reached;
+            let inp = inputs_at(&y);
+            match adv {
+                Advance::Done => self.stick_band(&m, &inp, tt, log),
+                Advance::Event(k) => {
+                    self.handle_event(&m, &inp, k, tt, log);
+                    events += 1;
+                    if events > 10_000 {
+                        return Err(ModelError(format!(
+                            "more than 10000 swivel events in one step at t = {tt} s"
+                        )));
+                    }
+                }
+                Advance::Budget => {
+                    return Err(ModelError(format!("step budget exhausted at t = {tt} s")));
+                }
+            }
+            y[..nm].copy_from_slice(&self.dynamic.y[..nm]);
+        }
+        let b = self.dynamic.y[IB];
+        if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
+            self.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
+        }
+        x.copy_from_slice(&y[nm..nm + nc]);
+        let inp = inputs_at(&y);
+        self.set_inputs(&inp);
+        self.dynamic.time = t_end;
+        self.write_outputs();
+        Ok(())
     }
 }
 

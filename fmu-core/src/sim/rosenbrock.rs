@@ -1,9 +1,8 @@
 //! Rosenbrock 2(3) integrator with event location.
 
-use nalgebra::{SMatrix, SVector};
-
-/// Largest state dimension.
-pub const NMAX: usize = 6;
+/// Largest state dimension (a machine with two chambers has 5 states; a
+/// machine integrated together with its circuit, 8).
+pub const NMAX: usize = 8;
 /// Largest number of event functions.
 pub const NEVENT: usize = 4;
 
@@ -34,8 +33,71 @@ pub struct Integrator {
     pub h_max: f64,
 }
 
-type M = SMatrix<f64, NMAX, NMAX>;
-type V = SVector<f64, NMAX>;
+type M = [[f64; NMAX]; NMAX];
+
+/// LU factorisation with partial pivoting of the leading `n` x `n` block of
+/// a matrix (the states in use); the rest is never touched, so the cost
+/// follows the system's dimension, not `NMAX`.
+struct Lu {
+    a: M,
+    piv: [usize; NMAX],
+    n: usize,
+}
+
+impl Lu {
+    fn factor(mut a: M, n: usize) -> Option<Lu> {
+        let mut piv = [0usize; NMAX];
+        for k in 0..n {
+            let mut p = k;
+            for r in k + 1..n {
+                if a[r][k].abs() > a[p][k].abs() {
+                    p = r;
+                }
+            }
+            if a[p][k] == 0.0 || !a[p][k].is_finite() {
+                return None;
+            }
+            piv[k] = p;
+            a.swap(k, p);
+            let d = a[k][k];
+            for r in k + 1..n {
+                let f = a[r][k] / d;
+                a[r][k] = f;
+                if f != 0.0 {
+                    let (top, bottom) = a.split_at_mut(r);
+                    for (x, &p) in bottom[0][k + 1..n].iter_mut().zip(&top[k][k + 1..n]) {
+                        *x -= f * p;
+                    }
+                }
+            }
+        }
+        Some(Lu { a, piv, n })
+    }
+
+    /// Solve `A x = b` for the first `n` components.
+    fn solve(&self, b: &State) -> State {
+        let (a, n) = (&self.a, self.n);
+        let mut x = *b;
+        for k in 0..n {
+            x.swap(k, self.piv[k]);
+        }
+        for r in 1..n {
+            let mut s = x[r];
+            for c in 0..r {
+                s -= a[r][c] * x[c];
+            }
+            x[r] = s;
+        }
+        for r in (0..n).rev() {
+            let mut s = x[r];
+            for c in r + 1..n {
+                s -= a[r][c] * x[c];
+            }
+            x[r] = s / a[r][r];
+        }
+        x
+    }
+}
 
 const D: f64 = 0.292_893_218_813_452_5; // 1 / (2 + sqrt 2)
 /// Accepted steps a Jacobian is used for before it is formed again.
@@ -66,7 +128,7 @@ impl Integrator {
     }
 
     fn jacobian<S: OdeSystem>(&mut self, sys: &S, y: &State, f0: &State, n: usize) -> M {
-        let mut j = M::zeros();
+        let mut j: M = [[0.0; NMAX]; NMAX];
         let atol = sys.atol();
         let mut yp = *y;
         let mut fp = [0.0; NMAX];
@@ -76,7 +138,7 @@ impl Integrator {
             sys.rhs(&yp, &mut fp);
             self.rhs_evals += 1;
             for r in 0..n {
-                j[(r, c)] = (fp[r] - f0[r]) / d;
+                j[r][c] = (fp[r] - f0[r]) / d;
             }
             yp[c] = y[c];
         }
@@ -96,24 +158,29 @@ impl Integrator {
         rtol: f64,
         n: usize,
     ) -> Option<(State, f64, State)> {
-        let mut w = M::identity();
+        let mut w: M = [[0.0; NMAX]; NMAX];
         for r in 0..n {
             for c in 0..n {
-                w[(r, c)] -= h * D * j[(r, c)];
+                w[r][c] = -h * D * j[r][c];
             }
+            w[r][r] += 1.0;
         }
-        let lu = w.lu();
-        let to_v = |a: &State| V::from_column_slice(a);
-        let fv0 = to_v(f0);
-        let k1 = lu.solve(&fv0)?;
+        let lu = Lu::factor(w, n)?;
+        let k1 = lu.solve(f0);
         let mut y1 = *y;
         for i in 0..n {
             y1[i] = y[i] + 0.5 * h * k1[i];
         }
         let mut f1 = [0.0; NMAX];
         sys.rhs(&y1, &mut f1);
-        let fv1 = to_v(&f1);
-        let k2 = lu.solve(&(fv1 - k1))? + k1;
+        let mut b = [0.0; NMAX];
+        for i in 0..n {
+            b[i] = f1[i] - k1[i];
+        }
+        let mut k2 = lu.solve(&b);
+        for i in 0..n {
+            k2[i] += k1[i];
+        }
         let mut ynew = *y;
         for i in 0..n {
             ynew[i] = y[i] + h * k2[i];
@@ -121,8 +188,10 @@ impl Integrator {
         let mut f2 = [0.0; NMAX];
         sys.rhs(&ynew, &mut f2);
         self.rhs_evals += 2;
-        let fv2 = to_v(&f2);
-        let k3 = lu.solve(&(fv2 - (k2 - fv1) * E32 - (k1 - fv0) * 2.0))?;
+        for i in 0..n {
+            b[i] = f2[i] - (k2[i] - f1[i]) * E32 - (k1[i] - f0[i]) * 2.0;
+        }
+        let k3 = lu.solve(&b);
         let atol = sys.atol();
         let mut err = 0.0;
         for i in 0..n {
@@ -388,7 +457,8 @@ mod tests {
     #[test]
     fn stiff_problem_accurate_with_few_steps() {
         let mut it = Integrator::new(1.0);
-        let mut y = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let mut y = [0.0; NMAX];
+        y[0] = 1.0;
         it.advance(&Stiff, &mut y, 0.0, 2.0, 1e-6).unwrap();
         // slow manifold u = cos t + sin t / k + O(1/k^2)
         let exact = 2f64.cos() + 2f64.sin() / 1e4;
@@ -418,7 +488,8 @@ mod tests {
     #[test]
     fn event_located_in_time() {
         let mut it = Integrator::new(1.0);
-        let mut y = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let mut y = [0.0; NMAX];
+        y[0] = 1.0;
         let (t, a) = it.advance(&Fall, &mut y, 0.0, 2.0, 1e-8).unwrap();
         assert_eq!(a, Advance::Event(0));
         let exact = (2.0 / 9.81f64).sqrt();
