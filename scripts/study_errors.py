@@ -7,7 +7,8 @@ runs (a) through fmpy's SSP runner (scripts/run_ssp.py: Jacobi, every output
 reaches its inputs one step later) and (b) through scripts/cosim.py (the
 exchange iterated within a step). Reference: the monolithic run (every state
 of the circuit in one solver, fmu-core's `reference` module through the
-example `monolithic`, rtol 1e-8) where the study has one (mmc_load_steps);
+example `monolithic`, rtol 1e-8) where the study has one (mmc_load_steps,
+c24_over_centre; regeneration has two machines);
 otherwise scripts/cosim.py at `--ref-step` (default 1e-5 s), a converged
 fine-step co-simulation.
 Reported: RMS error of the swivel angle (percent of the machine's swivel
@@ -49,7 +50,7 @@ def rms_error(t_ref: np.ndarray, y_ref: np.ndarray, t: np.ndarray, y: np.ndarray
     return float(np.sqrt(np.mean((y - np.interp(t, t_ref, y_ref)) ** 2)))
 
 
-MONOLITHIC = {"mmc_load_steps"}
+MONOLITHIC = {"mmc_load_steps", "c24_over_centre"}
 
 
 def monolithic(name: str, dt: float = 1e-4, rtol: float = 1e-8) -> dict[str, np.ndarray]:

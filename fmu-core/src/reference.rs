@@ -11,13 +11,15 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use crate::components::angle_controller::AngleController;
+use crate::components::d1fb::D1fb;
 use crate::components::framework::ComponentModel;
 use crate::components::mmc::Mmc;
 use crate::components::orifice::Orifice;
 use crate::components::volume::{Volume, PORTS};
 use crate::components::Component;
 use crate::description::Description;
-use crate::model::machine::{Circuit, CoupledFlows, Inputs, MachineModel};
+use crate::model::machine::{Circuit, CoupledFlows, Inputs, MachineModel, MachineView};
 use crate::registry::Store;
 use crate::slave::{NullLogger, SimModel};
 
@@ -46,6 +48,28 @@ const MMC_CONNECTIONS: &[&str] = &[
     "pump.chamber_A.pressure -> mmc.p_A",
     "mmc.valve.area_PA -> pump.valve.area_PA",
     "mmc.valve.area_AT -> pump.valve.area_AT",
+];
+
+/// Variables the C24 study's reference records (the study's names).
+pub const C24_RECORD: &[&str] = &[
+    "c24.swivel_angle",
+    "c24.Q_A",
+    "c24.shaft_torque",
+    "c24.chamber_A.pressure",
+    "c24.chamber_B.pressure",
+    "ctl.command",
+];
+
+/// The connections the C24 reference implements.
+const C24_CONNECTIONS: &[&str] = &[
+    "c24.swivel_angle -> ctl.angle",
+    "ctl.command -> valve.command",
+    "c24.chamber_A.pressure -> valve.p_A",
+    "c24.chamber_B.pressure -> valve.p_B",
+    "valve.valve.area_PA -> c24.valve.area_PA",
+    "valve.valve.area_AT -> c24.valve.area_AT",
+    "valve.valve.area_PB -> c24.valve.area_PB",
+    "valve.valve.area_BT -> c24.valve.area_BT",
 ];
 
 /// Study description fields the reference reads.
@@ -172,6 +196,72 @@ fn component<C: Component>(
     Ok((c, m.state().to_vec()))
 }
 
+fn load_study(
+    root: &Path,
+    name: &str,
+    want: &[&str],
+) -> Result<(std::path::PathBuf, StudyFile), String> {
+    let file = root.join("studies").join(format!("{name}.json"));
+    let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let s: StudyFile =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", file.display()))?;
+    check_connections(&file, &s.connections, want)?;
+    Ok((file, s))
+}
+
+impl StudyFile {
+    fn id(&self, file: &Path, inst: &str) -> Result<String, String> {
+        self.components
+            .get(inst)
+            .cloned()
+            .ok_or_else(|| format!("{}: no component '{inst}'", file.display()))
+    }
+
+    /// The machine instance `inst` with the study's parameters, not yet
+    /// initialized (the caller sets the inputs its circuit drives).
+    fn machine(
+        &self,
+        file: &Path,
+        machines: &Path,
+        inst: &str,
+        rtol: f64,
+    ) -> Result<MachineModel, String> {
+        let (d, _) = description_of(machines, &self.id(file, inst)?)?;
+        let mut m = MachineModel::new(&d, Some(&machines.join("resources")))?;
+        m.setup_experiment(Some(rtol), 0.0);
+        apply(&mut m, inst, &self.parameters)?;
+        Ok(m)
+    }
+
+    /// A study parameter, or the start value of the variable in the
+    /// instance's description.
+    fn value(&self, machines: &Path, file: &Path, inst: &str, var: &str) -> Result<f64, String> {
+        if let Some(v) = self.parameters.get(&format!("{inst}.{var}")) {
+            return Ok(*v);
+        }
+        let (d, _) = description_of(machines, &self.id(file, inst)?)?;
+        let reg = crate::models::registry_for(&d, Some(&machines.join("resources")))?;
+        let v = reg
+            .by_name(var)
+            .ok_or(format!("{inst}: no variable {var}"))?;
+        Ok(reg.start_values().reals[v.slot])
+    }
+
+    fn signal(&self, input: &str) -> Vec<[f64; 2]> {
+        self.inputs
+            .get(input)
+            .map(|i| i.signal.clone())
+            .unwrap_or_default()
+    }
+}
+
+fn get(m: &MachineModel, n: &str) -> f64 {
+    m.registry()
+        .by_name(n)
+        .map(|v| m.values().reals[v.slot])
+        .unwrap_or(f64::NAN)
+}
+
 /// PVplus 360 + MMC + line volume + load orifice as one circuit: states
 /// `[line pressure, MMC spool position, MMC spool velocity]`.
 pub struct MmcCircuit {
@@ -195,11 +285,11 @@ impl Circuit for MmcCircuit {
         1 + Mmc::n_states()
     }
 
-    fn machine_inputs(&self, base: &Inputs, x: &[f64], p_chamber: [f64; 2]) -> Inputs {
+    fn machine_inputs(&self, base: &Inputs, x: &[f64], m: &MachineView) -> Inputs {
         let p = x[0].max(0.0);
         let mut y = [0.0; 12];
         self.mmc
-            .outputs_at(&self.mmc_inputs(p, p_chamber[0]), &x[1..3], &mut y);
+            .outputs_at(&self.mmc_inputs(p, m.p_chamber[0]), &x[1..3], &mut y);
         let mut inp = *base;
         inp.pb = p;
         inp.p_sup = p;
@@ -216,8 +306,11 @@ impl Circuit for MmcCircuit {
         u[PORTS + 1] = q_load;
         u[PORTS + 2] = m.q_supply;
         self.volume.rhs(&u, &x[..1], &mut dx[..1]);
-        self.mmc
-            .rhs(&self.mmc_inputs(p, m.p_chamber[0]), &x[1..3], &mut dx[1..3]);
+        self.mmc.rhs(
+            &self.mmc_inputs(p, m.view.p_chamber[0]),
+            &x[1..3],
+            &mut dx[1..3],
+        );
     }
 
     fn atol(&self, i: usize, rtol: f64) -> f64 {
@@ -336,6 +429,153 @@ pub fn mmc_load_steps(
     Ok(rows)
 }
 
+/// C24 + D1FB + angle controller as one circuit: states `[D1FB spool
+/// position, velocity, controller integral, controller measurement filter]`.
+pub struct C24Circuit {
+    pub valve: D1fb,
+    pub ctl: AngleController,
+    pub p_supply: f64,
+    pub p_tank: f64,
+    /// Angle set point, held over a call [rad].
+    pub angle_set: f64,
+}
+
+impl C24Circuit {
+    fn command(&self, x: &[f64], m: &MachineView) -> f64 {
+        let mut y = [0.0; 4];
+        self.ctl
+            .outputs_at(&[self.angle_set, m.beta], &x[2..4], &mut y);
+        y[0]
+    }
+
+    fn valve_inputs(&self, command: f64, m: &MachineView) -> [f64; 5] {
+        [
+            command,
+            self.p_supply,
+            self.p_tank,
+            m.p_chamber[0],
+            m.p_chamber[1],
+        ]
+    }
+}
+
+impl Circuit for C24Circuit {
+    fn dim(&self) -> usize {
+        D1fb::n_states() + AngleController::n_states()
+    }
+
+    fn machine_inputs(&self, base: &Inputs, x: &[f64], m: &MachineView) -> Inputs {
+        let u = self.valve_inputs(self.command(x, m), m);
+        let mut y = [0.0; 12];
+        self.valve.outputs_at(&u, &x[0..2], &mut y);
+        let mut inp = *base;
+        inp.a_p = [y[0], y[2]];
+        inp.a_t = [y[1], y[3]];
+        inp
+    }
+
+    fn rhs(&self, x: &[f64], m: &CoupledFlows, dx: &mut [f64]) {
+        let u = self.valve_inputs(self.command(x, &m.view), &m.view);
+        self.valve.rhs(&u, &x[0..2], &mut dx[0..2]);
+        self.ctl
+            .rhs(&[self.angle_set, m.view.beta], &x[2..4], &mut dx[2..4]);
+    }
+
+    fn atol(&self, i: usize, rtol: f64) -> f64 {
+        rtol * if i < 2 {
+            self.valve.state_scale(i)
+        } else {
+            self.ctl.state_scale(i - 2)
+        }
+    }
+}
+
+/// Monolithic run of the study `c24_over_centre`: samples of
+/// [`C24_RECORD`] every `dt` seconds up to `stop` (default 0.8 s).
+pub fn c24_over_centre(
+    root: &Path,
+    dt: f64,
+    stop: Option<f64>,
+    rtol: f64,
+) -> Result<Vec<Row>, String> {
+    let (file, s) = load_study(root, "c24_over_centre", C24_CONNECTIONS)?;
+    let machines = root.join("machines");
+    let mut c24 = s.machine(&file, &machines, "c24", rtol)?;
+    c24.exit_initialization(&mut NullLogger).map_err(|e| e.0)?;
+    let beta0 = get(&c24, "swivel_angle");
+    let pa0 = get(&c24, "chamber_A.pressure");
+    let pb0 = get(&c24, "chamber_B.pressure");
+    let p_supply = s.value(&machines, &file, "valve", "p_P")?;
+    let p_tank = s.value(&machines, &file, "valve", "p_T")?;
+    let signal = s.signal("angle_set");
+    let set0 = if signal.is_empty() {
+        beta0
+    } else {
+        signal_at(&signal, 0.0)
+    };
+    let (ctl, x_ctl) = component::<AngleController>(
+        &machines,
+        &s.id(&file, "ctl")?,
+        "ctl",
+        &s.parameters,
+        &[("angle_set", set0), ("angle", beta0)],
+        rtol,
+    )?;
+    let mut c = C24Circuit {
+        valve: component::<D1fb>(
+            &machines,
+            &s.id(&file, "valve")?,
+            "valve",
+            &s.parameters,
+            &[],
+            rtol,
+        )?
+        .0,
+        ctl,
+        p_supply,
+        p_tank,
+        angle_set: set0,
+    };
+    // the valve starts at rest at the controller's start command
+    let view = MachineView {
+        beta: beta0,
+        dbeta: 0.0,
+        p_chamber: [pa0, pb0],
+    };
+    let cmd0 = c.command(&[0.0, 0.0, x_ctl[0], x_ctl[1]], &view);
+    let x0 = c.valve.target(cmd0);
+    let mut x = vec![x0, 0.0, x_ctl[0], x_ctl[1]];
+    let stop = stop.unwrap_or(0.8);
+    let n = (stop / dt).round() as usize;
+    let rec = |m: &MachineModel, c: &C24Circuit, x: &[f64], t: f64| -> Row {
+        let view = MachineView {
+            beta: get(m, "swivel_angle"),
+            dbeta: 0.0,
+            p_chamber: [get(m, "chamber_A.pressure"), get(m, "chamber_B.pressure")],
+        };
+        vec![
+            t,
+            view.beta,
+            get(m, "Q_A"),
+            get(m, "shaft_torque"),
+            view.p_chamber[0],
+            view.p_chamber[1],
+            c.command(x, &view),
+        ]
+    };
+    let mut rows = vec![rec(&c24, &c, &x, 0.0)];
+    for k in 0..n {
+        let t = k as f64 * dt;
+        if !signal.is_empty() {
+            c.angle_set = signal_at(&signal, t);
+        }
+        c24.do_step_coupled(t, dt, &c, &mut x, &mut NullLogger)
+            .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
+        rows.push(rec(&c24, &c, &x, t + dt));
+    }
+    Ok(rows)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -376,7 +616,7 @@ mod tests {
         fn dim(&self) -> usize {
             1
         }
-        fn machine_inputs(&self, base: &Inputs, x: &[f64], _p: [f64; 2]) -> Inputs {
+        fn machine_inputs(&self, base: &Inputs, x: &[f64], _m: &MachineView) -> Inputs {
             let mut i = *base;
             i.pb = x[0];
             i
@@ -446,6 +686,32 @@ mod tests {
         // swivel angle within 0.05 % of the 20 deg range, pressure 0.05 % of 200 bar
         assert!(rms(2) < 5e-4 * 20f64.to_radians(), "angle {}", rms(2));
         assert!(rms(1) < 5e-4 * 200e5, "pressure {}", rms(1));
+    }
+
+    #[test]
+    fn monolithic_c24_goes_over_centre_and_settles_without_a_limit_cycle() {
+        let rows = c24_over_centre(&root(), 1e-4, None, 1e-8).unwrap();
+        let deg = std::f64::consts::PI / 180.0;
+        let crossing = rows
+            .windows(2)
+            .find(|w| w[0][1] > 0.0 && w[1][1] <= 0.0)
+            .map(|w| w[1][0]);
+        assert!(
+            matches!(crossing, Some(t) if t > 0.05 && t < 0.2),
+            "{crossing:?}"
+        );
+        let end: Vec<f64> = rows.iter().filter(|r| r[0] > 0.7).map(|r| r[1]).collect();
+        let (lo, hi) = end
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        assert!(
+            hi - lo < 0.05 * deg,
+            "limit cycle of {} deg",
+            (hi - lo) / deg
+        );
+        assert!((end[end.len() - 1] + 10.0 * deg).abs() < 0.1 * deg);
+        // flow into A changes sign with the angle (motor -> pump)
+        assert!(rows[10][2] > 0.0 && rows[rows.len() - 1][2] < 0.0);
     }
 
     #[test]

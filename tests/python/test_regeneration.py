@@ -55,6 +55,41 @@ def test_energy_balance_closes_within_one_percent() -> None:
     assert b.kinetic_given > 50e3 and 0.5 * b.kinetic_given < b.recovered < b.kinetic_given
 
 
+def test_pump_motor_against_an_ideal_motor_and_an_ideal_pump() -> None:
+    """Thesis appendix B: with the swivel held, the C24 behaves as an ideal
+    motor (at +40 deg) or an ideal pump (at -15 deg) of the same displacement,
+    short of its losses: torque and flow differ from the ideal by a few
+    percent, in the direction the losses give, and the flywheel's
+    acceleration follows the delivered torque exactly."""
+    r = result()
+    t = r["time"]
+    w, disp = r["fly.speed"], r["motor.displacement"]
+    dp = r["acc.pressure"] - 1 * BAR  # port A (accumulator) over port B (tank)
+    t_ideal = disp * dp / (2 * math.pi)   # torque an ideal machine gives the shaft (motor > 0)
+    q_ideal = disp * w / (2 * math.pi)    # flow into A of an ideal machine
+    torque = -r["motor.shaft_torque"]     # torque the C24 applies to the flywheel
+    motor = (t > 0.5) & (t < rg.T_BRAKE - 0.05)
+    pump = t > rg.T_BRAKE + 0.4
+    assert np.all(np.abs(r["motor.swivel_angle"][motor] - 40 * DEG) < 0.05 * DEG), "held at +40 deg"
+    assert np.all(np.abs(r["motor.swivel_angle"][pump] + 15 * DEG) < 0.2 * DEG), "held at -15 deg"
+    # motor: less torque than ideal, more flow than ideal (friction, leakage)
+    eff_m = torque[motor] / t_ideal[motor]
+    vol_m = q_ideal[motor] / r["motor.Q_A"][motor]
+    assert np.all((eff_m > 0.9) & (eff_m < 1.0)), (eff_m.min(), eff_m.max())
+    assert np.all((vol_m > 0.9) & (vol_m < 1.0)), (vol_m.min(), vol_m.max())
+    # pump: more torque absorbed than ideal, less flow delivered into A
+    eff_p = t_ideal[pump] / torque[pump]       # both negative: braking torque
+    vol_p = r["motor.Q_A"][pump] / q_ideal[pump]
+    assert np.all((eff_p > 0.9) & (eff_p < 1.0)), (eff_p.min(), eff_p.max())
+    assert np.all((vol_p > 0.85) & (vol_p < 1.0)), (vol_p.min(), vol_p.max())
+    # the flywheel: J dw/dt = torque - bearing friction
+    j = 8.0
+    acc = np.gradient(w, t)
+    fric = r["fly.power.loss"] / np.maximum(w, 1e-6)
+    sel = motor | pump
+    np.testing.assert_allclose(j * acc[sel], torque[sel] - fric[sel], rtol=0.02, atol=5.0)
+
+
 def test_script_prints_the_balance(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     assert rg.main(["--stop", "2.8", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out

@@ -91,8 +91,9 @@ def test_coupling_error_at_the_documented_steps() -> None:
         for a, b in ((5e-5, 1e-4), (1e-4, 2e-4)):
             ratio = r[a]["angle_rms_pct"] / r[b]["angle_rms_pct"]
             assert 0.35 < ratio < 0.65, f"error ratio {ratio:.2f} between {a} and {b} s: not first order"
-    rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5)
+    rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5)  # against its monolithic reference
     assert all(r["angle_rms_pct"] < 2.0 for r in rows)
+    assert next(r for r in rows if r["runner"] == "ssp")["angle_rms_pct"] < 1.0
 
 
 def test_run_ssp_cli_writes_csv_and_png(tmp_path: Path) -> None:

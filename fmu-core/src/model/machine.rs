@@ -1271,18 +1271,44 @@ pub trait Circuit {
     /// Number of circuit states (machine states + these <= `NMAX`).
     fn dim(&self) -> usize;
     /// The machine's inputs at a state: `base` holds what the circuit does
-    /// not set, `x` the circuit states, `p_chamber` the machine's chamber
-    /// pressures (a controller reads them).
-    fn machine_inputs(&self, base: &Inputs, x: &[f64], p_chamber: [f64; 2]) -> Inputs;
+    /// not set, `x` the circuit states, `m` what a controller reads of the
+    /// machine's state (swivel angle, chamber pressures).
+    fn machine_inputs(&self, base: &Inputs, x: &[f64], m: &MachineView) -> Inputs;
     /// Circuit state derivatives with the machine's flows at that state.
     fn rhs(&self, x: &[f64], machine: &CoupledFlows, dx: &mut [f64]);
     /// Absolute tolerance of circuit state `i` at relative tolerance `rtol`.
     fn atol(&self, i: usize, rtol: f64) -> f64;
 }
 
+/// The machine's states a circuit's controllers read.
+#[derive(Debug, Clone, Copy)]
+pub struct MachineView {
+    /// Swivel angle [rad] and its rate [rad/s].
+    pub beta: f64,
+    pub dbeta: f64,
+    /// Chamber pressures [Pa] (0 for a chamber the machine lacks).
+    pub p_chamber: [f64; 2],
+}
+
+impl MachineView {
+    fn of(y: &State, mode: SwivelMode) -> MachineView {
+        MachineView {
+            beta: y[IB],
+            dbeta: if matches!(mode, SwivelMode::Free { .. }) {
+                y[IV]
+            } else {
+                0.0
+            },
+            p_chamber: pstate(y),
+        }
+    }
+}
+
 /// What a circuit sees of the machine at a state.
 #[derive(Debug, Clone, Copy)]
 pub struct CoupledFlows {
+    /// The machine's state as controllers read it.
+    pub view: MachineView,
     /// Port flows (into the machine) and shaft torque.
     pub ports: PortResult,
     /// Flow drawn from the control supply and returned to tank (valve mode) [m3/s].
@@ -1310,7 +1336,7 @@ impl CoupledPiece<'_> {
         self.circuit.machine_inputs(
             self.base,
             &y[self.nm()..self.nm() + self.circuit.dim()],
-            pstate(y),
+            &MachineView::of(y, self.mode),
         )
     }
 
@@ -1339,6 +1365,7 @@ impl OdeSystem for CoupledPiece<'_> {
         };
         let f = self.m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(y));
         let flows = CoupledFlows {
+            view: MachineView::of(y, self.mode),
             ports: self.m.ports(&inp, y[IB]),
             q_supply: f.q_sup,
             q_tank: f.q_tank,
@@ -1905,10 +1932,12 @@ impl MachineModel {
         y[nm..nm + nc].copy_from_slice(x);
         let t_end = t + h;
         let mut tt = t;
-        let inputs_at = |y: &State| circuit.machine_inputs(&base, &y[nm..nm + nc], pstate(y));
+        let inputs_at = |y: &State, mode: SwivelMode| {
+            circuit.machine_inputs(&base, &y[nm..nm + nc], &MachineView::of(y, mode))
+        };
         self.dynamic.y[IPHI] = self.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
         y[IPHI] = self.dynamic.y[IPHI];
-        self.settle_mode(&m, &inputs_at(&y), log, tt);
+        self.settle_mode(&m, &inputs_at(&y, self.dynamic.mode), log, tt);
         let mut events = 0u32;
         while tt < t_end {
             let piece = CoupledPiece {
@@ -1926,7 +1955,7 @@ impl MachineModel {
             // the machine's mode logic works on its own states
             self.dynamic.y[..nm].copy_from_slice(&y[..nm]);
             tt = t_reached;
-            let inp = inputs_at(&y);
+            let inp = inputs_at(&y, self.dynamic.mode);
             match adv {
                 Advance::Done => self.stick_band(&m, &inp, tt, log),
                 Advance::Event(k) => {
@@ -1949,7 +1978,7 @@ impl MachineModel {
             self.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
         }
         x.copy_from_slice(&y[nm..nm + nc]);
-        let inp = inputs_at(&y);
+        let inp = inputs_at(&y, self.dynamic.mode);
         self.set_inputs(&inp);
         self.dynamic.time = t_end;
         self.write_outputs();

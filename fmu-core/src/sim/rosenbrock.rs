@@ -1,8 +1,8 @@
 //! Rosenbrock 2(3) integrator with event location.
 
 /// Largest state dimension (a machine with two chambers has 5 states; a
-/// machine integrated together with its circuit, 8).
-pub const NMAX: usize = 8;
+/// machine integrated together with its circuit, up to 10).
+pub const NMAX: usize = 10;
 /// Largest number of event functions.
 pub const NEVENT: usize = 4;
 
