@@ -7,10 +7,11 @@ runs (a) through fmpy's SSP runner (scripts/run_ssp.py: Jacobi, every output
 reaches its inputs one step later) and (b) through scripts/cosim.py (the
 exchange iterated within a step). Reference: the monolithic run (every state
 of the circuit in one solver, fmu-core's `reference` module through the
-example `monolithic`, rtol 1e-8) where the study has one (mmc_load_steps,
-c24_over_centre; regeneration has two machines);
-otherwise scripts/cosim.py at `--ref-step` (default 1e-5 s), a converged
-fine-step co-simulation.
+example `monolithic`, rtol 1e-8) for every study: mmc_load_steps,
+c24_over_centre and regeneration (both machines, the accumulator, the
+controllers, the flywheel and the prime mover in one solver). `--ref-step`
+(default 1e-5 s) is the step of a fine co-simulation (scripts/cosim.py) used
+instead for a study without one.
 Reported: RMS error of the swivel angle (percent of the machine's swivel
 range) and of the system pressure (percent of the pressure setting) over the
 run; a run that fails (fmi2Discard, error) or whose error exceeds 10 % marks
@@ -50,7 +51,7 @@ def rms_error(t_ref: np.ndarray, y_ref: np.ndarray, t: np.ndarray, y: np.ndarray
     return float(np.sqrt(np.mean((y - np.interp(t, t_ref, y_ref)) ** 2)))
 
 
-MONOLITHIC = {"mmc_load_steps", "c24_over_centre"}
+MONOLITHIC = {"mmc_load_steps", "c24_over_centre", "regeneration"}
 
 
 def monolithic(name: str, dt: float = 1e-4, rtol: float = 1e-8) -> dict[str, np.ndarray]:
@@ -109,7 +110,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="study to evaluate; repeat (default: all)")
     ap.add_argument("--steps", default="5e-5,1e-4,2e-4,5e-4,1e-3,2e-3",
                     help="comma-separated communication steps in s (default: %(default)s)")
-    ap.add_argument("--ref-step", type=float, default=1e-5, help="step of the reference run in s (default: %(default)s)")
+    ap.add_argument("--ref-step", type=float, default=1e-5, help="step of the fine co-simulation used as reference for a study without a monolithic one, in s (default: %(default)s)")
     ap.add_argument("--out", type=Path, default=OUT, help="CSV file to write (default: %(default)s)")
     a = ap.parse_args(argv)
     try:

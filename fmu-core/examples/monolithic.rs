@@ -1,6 +1,6 @@
 //! Monolithic reference of a system study, all states in one solver:
 //! `cargo run --release -p fmu-core --example monolithic -- STUDY OUT.csv [DT] [RTOL]`
-//! (STUDY: mmc_load_steps or c24_over_centre)
+//! (STUDY: mmc_load_steps, c24_over_centre or regeneration)
 //! writes the study's recorded variables every DT seconds (default 1e-4) at
 //! relative tolerance RTOL (default 1e-8). Used by scripts/study_errors.py.
 
@@ -9,12 +9,14 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use axial_piston_fmu::reference::{c24_over_centre, mmc_load_steps, C24_RECORD, MMC_RECORD};
+use axial_piston_fmu::reference::{
+    c24_over_centre, mmc_load_steps, regeneration, C24_RECORD, MMC_RECORD, REGEN_RECORD,
+};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.len() < 2 || args[0] == "--help" || args[0] == "-h" {
-        eprintln!("usage: monolithic <study> <out.csv> [dt] [rtol]\nstudies with a monolithic reference: mmc_load_steps, c24_over_centre");
+        eprintln!("usage: monolithic <study> <out.csv> [dt] [rtol]\nstudies with a monolithic reference: mmc_load_steps, c24_over_centre, regeneration");
         return ExitCode::from(2);
     }
     let num = |i: usize, d: f64| -> Result<f64, String> {
@@ -41,9 +43,10 @@ fn main() -> ExitCode {
     let (rows, record) = match args[0].as_str() {
         "mmc_load_steps" => (mmc_load_steps(&root, dt, None, rtol), MMC_RECORD),
         "c24_over_centre" => (c24_over_centre(&root, dt, None, rtol), C24_RECORD),
+        "regeneration" => (regeneration(&root, dt, None, rtol), REGEN_RECORD),
         other => (
             Err(format!(
-                "no monolithic reference for study '{other}' (available: mmc_load_steps, c24_over_centre)"
+                "no monolithic reference for study '{other}' (available: mmc_load_steps, c24_over_centre, regeneration)"
             )),
             MMC_RECORD,
         ),

@@ -1,6 +1,6 @@
 //! Monolithic references of the system studies: the same models as the
 //! FMUs, with every state of the circuit in one solver
-//! ([`MachineModel::do_step_coupled`]), so the co-simulation error of a study
+//! ([`CoupledSolver`]), so the co-simulation error of a study
 //! can be measured against a solution without coupling error.
 //!
 //! The study's parameters and input signals are read from its description
@@ -11,15 +11,20 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use crate::components::accumulator::Accumulator;
 use crate::components::angle_controller::AngleController;
 use crate::components::d1fb::D1fb;
 use crate::components::framework::ComponentModel;
 use crate::components::mmc::Mmc;
 use crate::components::orifice::Orifice;
+use crate::components::prime_mover::PrimeMover;
+use crate::components::rotary_load::RotaryLoad;
 use crate::components::volume::{Volume, PORTS};
 use crate::components::Component;
 use crate::description::Description;
-use crate::model::machine::{Circuit, CoupledFlows, Inputs, MachineModel, MachineView};
+use crate::model::machine::{
+    Circuit, CoupledFlows, CoupledSolver, Inputs, MachineModel, MachineView,
+};
 use crate::registry::Store;
 use crate::slave::{NullLogger, SimModel};
 
@@ -247,6 +252,60 @@ impl StudyFile {
         Ok(reg.start_values().reals[v.slot])
     }
 
+    /// The D1FB (`valve`) and angle controller (`ctl`) of `motor` (initialized)
+    /// at supply pressure `p_supply`, and their start states: the controller
+    /// from the set point and the angle at the start, the valve at rest at
+    /// the controller's start command.
+    fn d1fb_controls(
+        &self,
+        file: &Path,
+        machines: &Path,
+        motor: &MachineModel,
+        p_supply: f64,
+        signal: &[[f64; 2]],
+        rtol: f64,
+    ) -> Result<(C24Circuit, [f64; 4]), String> {
+        let view = MachineView {
+            beta: get(motor, "swivel_angle"),
+            dbeta: 0.0,
+            p_chamber: [
+                get(motor, "chamber_A.pressure"),
+                get(motor, "chamber_B.pressure"),
+            ],
+        };
+        let set0 = if signal.is_empty() {
+            view.beta
+        } else {
+            signal_at(signal, 0.0)
+        };
+        let (ctl, x_ctl) = component::<AngleController>(
+            machines,
+            &self.id(file, "ctl")?,
+            "ctl",
+            &self.parameters,
+            &[("angle_set", set0), ("angle", view.beta)],
+            rtol,
+        )?;
+        let (valve, _) = component::<D1fb>(
+            machines,
+            &self.id(file, "valve")?,
+            "valve",
+            &self.parameters,
+            &[],
+            rtol,
+        )?;
+        let c = C24Circuit {
+            valve,
+            ctl,
+            p_supply,
+            p_tank: self.value(machines, file, "valve", "p_T")?,
+            angle_set: set0,
+        };
+        let cmd0 = c.command(&[0.0, 0.0, x_ctl[0], x_ctl[1]], &view);
+        let x0 = [c.valve.target(cmd0), 0.0, x_ctl[0], x_ctl[1]];
+        Ok((c, x0))
+    }
+
     fn signal(&self, input: &str) -> Vec<[f64; 2]> {
         self.inputs
             .get(input)
@@ -285,7 +344,8 @@ impl Circuit for MmcCircuit {
         1 + Mmc::n_states()
     }
 
-    fn machine_inputs(&self, base: &Inputs, x: &[f64], m: &MachineView) -> Inputs {
+    fn machine_inputs(&self, _k: usize, base: &Inputs, x: &[f64], v: &[MachineView]) -> Inputs {
+        let m = &v[0];
         let p = x[0].max(0.0);
         let mut y = [0.0; 12];
         self.mmc
@@ -298,7 +358,8 @@ impl Circuit for MmcCircuit {
         inp
     }
 
-    fn rhs(&self, x: &[f64], m: &CoupledFlows, dx: &mut [f64]) {
+    fn rhs(&self, x: &[f64], f: &[CoupledFlows], dx: &mut [f64]) {
+        let m = &f[0];
         let p = x[0].max(0.0);
         let q_load = self.orifice.flow(self.area, p, self.p_tank);
         let mut u = [0.0; 2 * PORTS];
@@ -417,12 +478,14 @@ pub fn mmc_load_steps(
         ]
     };
     let mut rows = vec![rec(&pump, &circuit, &x, 0.0)];
+    let mut solver = CoupledSolver::new(rtol);
     for k in 0..n {
         let t = k as f64 * dt;
         if !signal.is_empty() {
             circuit.area = signal_at(&signal, t);
         }
-        pump.do_step_coupled(t, dt, &circuit, &mut x, &mut NullLogger)
+        solver
+            .step(&mut [&mut pump], t, dt, &circuit, &mut x, &mut NullLogger)
             .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
         rows.push(rec(&pump, &circuit, &x, t + dt));
     }
@@ -448,10 +511,10 @@ impl C24Circuit {
         y[0]
     }
 
-    fn valve_inputs(&self, command: f64, m: &MachineView) -> [f64; 5] {
+    fn valve_inputs(&self, command: f64, p_supply: f64, m: &MachineView) -> [f64; 5] {
         [
             command,
-            self.p_supply,
+            p_supply,
             self.p_tank,
             m.p_chamber[0],
             m.p_chamber[1],
@@ -464,24 +527,43 @@ impl Circuit for C24Circuit {
         D1fb::n_states() + AngleController::n_states()
     }
 
-    fn machine_inputs(&self, base: &Inputs, x: &[f64], m: &MachineView) -> Inputs {
-        let u = self.valve_inputs(self.command(x, m), m);
-        let mut y = [0.0; 12];
-        self.valve.outputs_at(&u, &x[0..2], &mut y);
+    fn machine_inputs(&self, _k: usize, base: &Inputs, x: &[f64], v: &[MachineView]) -> Inputs {
+        let m = &v[0];
         let mut inp = *base;
-        inp.a_p = [y[0], y[2]];
-        inp.a_t = [y[1], y[3]];
+        self.set_areas(&mut inp, self.p_supply, x, m);
         inp
     }
 
-    fn rhs(&self, x: &[f64], m: &CoupledFlows, dx: &mut [f64]) {
-        let u = self.valve_inputs(self.command(x, &m.view), &m.view);
-        self.valve.rhs(&u, &x[0..2], &mut dx[0..2]);
-        self.ctl
-            .rhs(&[self.angle_set, m.view.beta], &x[2..4], &mut dx[2..4]);
+    fn rhs(&self, x: &[f64], f: &[CoupledFlows], dx: &mut [f64]) {
+        let m = &f[0];
+        self.spool_rhs(self.p_supply, x, &m.view, dx);
     }
 
     fn atol(&self, i: usize, rtol: f64) -> f64 {
+        self.spool_atol(i, rtol)
+    }
+}
+
+impl C24Circuit {
+    /// The D1FB's edge areas into the machine's inputs, at supply pressure
+    /// `p_supply` and states `x` (spool, controller).
+    fn set_areas(&self, inp: &mut Inputs, p_supply: f64, x: &[f64], m: &MachineView) {
+        let u = self.valve_inputs(self.command(x, m), p_supply, m);
+        let mut y = [0.0; 12];
+        self.valve.outputs_at(&u, &x[0..2], &mut y);
+        inp.a_p = [y[0], y[2]];
+        inp.a_t = [y[1], y[3]];
+    }
+
+    /// Derivatives of the spool and controller states.
+    fn spool_rhs(&self, p_supply: f64, x: &[f64], m: &MachineView, dx: &mut [f64]) {
+        let u = self.valve_inputs(self.command(x, m), p_supply, m);
+        self.valve.rhs(&u, &x[0..2], &mut dx[0..2]);
+        self.ctl
+            .rhs(&[self.angle_set, m.beta], &x[2..4], &mut dx[2..4]);
+    }
+
+    fn spool_atol(&self, i: usize, rtol: f64) -> f64 {
         rtol * if i < 2 {
             self.valve.state_scale(i)
         } else {
@@ -502,49 +584,10 @@ pub fn c24_over_centre(
     let machines = root.join("machines");
     let mut c24 = s.machine(&file, &machines, "c24", rtol)?;
     c24.exit_initialization(&mut NullLogger).map_err(|e| e.0)?;
-    let beta0 = get(&c24, "swivel_angle");
-    let pa0 = get(&c24, "chamber_A.pressure");
-    let pb0 = get(&c24, "chamber_B.pressure");
     let p_supply = s.value(&machines, &file, "valve", "p_P")?;
-    let p_tank = s.value(&machines, &file, "valve", "p_T")?;
     let signal = s.signal("angle_set");
-    let set0 = if signal.is_empty() {
-        beta0
-    } else {
-        signal_at(&signal, 0.0)
-    };
-    let (ctl, x_ctl) = component::<AngleController>(
-        &machines,
-        &s.id(&file, "ctl")?,
-        "ctl",
-        &s.parameters,
-        &[("angle_set", set0), ("angle", beta0)],
-        rtol,
-    )?;
-    let mut c = C24Circuit {
-        valve: component::<D1fb>(
-            &machines,
-            &s.id(&file, "valve")?,
-            "valve",
-            &s.parameters,
-            &[],
-            rtol,
-        )?
-        .0,
-        ctl,
-        p_supply,
-        p_tank,
-        angle_set: set0,
-    };
-    // the valve starts at rest at the controller's start command
-    let view = MachineView {
-        beta: beta0,
-        dbeta: 0.0,
-        p_chamber: [pa0, pb0],
-    };
-    let cmd0 = c.command(&[0.0, 0.0, x_ctl[0], x_ctl[1]], &view);
-    let x0 = c.valve.target(cmd0);
-    let mut x = vec![x0, 0.0, x_ctl[0], x_ctl[1]];
+    let (mut c, x0) = s.d1fb_controls(&file, &machines, &c24, p_supply, &signal, rtol)?;
+    let mut x = x0.to_vec();
     let stop = stop.unwrap_or(0.8);
     let n = (stop / dt).round() as usize;
     let rec = |m: &MachineModel, c: &C24Circuit, x: &[f64], t: f64| -> Row {
@@ -564,14 +607,365 @@ pub fn c24_over_centre(
         ]
     };
     let mut rows = vec![rec(&c24, &c, &x, 0.0)];
+    let mut solver = CoupledSolver::new(rtol);
     for k in 0..n {
         let t = k as f64 * dt;
         if !signal.is_empty() {
             c.angle_set = signal_at(&signal, t);
         }
-        c24.do_step_coupled(t, dt, &c, &mut x, &mut NullLogger)
+        solver
+            .step(&mut [&mut c24], t, dt, &c, &mut x, &mut NullLogger)
             .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
         rows.push(rec(&c24, &c, &x, t + dt));
+    }
+    Ok(rows)
+}
+
+/// Variables the regeneration study's reference records: the study's names
+/// (as `scripts/regeneration.py` reads them), then the reference's exact
+/// energy integrals (`ref.*`, integrated as states of the solver).
+pub const REGEN_RECORD: &[&str] = &[
+    "acc.pressure",
+    "acc.energy.stored",
+    "fly.speed",
+    "fly.energy.stored",
+    "fly.power.loss",
+    "motor.swivel_angle",
+    "motor.Q_A",
+    "motor.Q_B",
+    "motor.Q_case",
+    "motor.shaft_torque",
+    "motor.power.loss",
+    "motor.valve.Q_supply",
+    "motor.valve.Q_tank",
+    "pump.Q_A",
+    "pump.Q_B",
+    "pump.Q_case",
+    "pump.power.loss",
+    "pump.valve.Q_supply",
+    "pump.valve.Q_tank",
+    "pump.swivel_angle",
+    "pm.energy.delivered",
+    "ctl.command",
+    "ref.energy.machine_loss",
+    "ref.energy.setting_circuits",
+    "ref.energy.tank",
+    "ref.energy.flywheel_loss",
+];
+
+/// The connections the regeneration reference implements.
+const REGEN_CONNECTIONS: &[&str] = &[
+    "pm.speed -> pump.shaft_speed",
+    "pump.shaft_torque -> pm.torque_load",
+    "acc.pressure -> pump.p_B",
+    "acc.pressure -> pump.valve.p_supply",
+    "pump.Q_B -> acc.Q_out_1",
+    "pump.valve.Q_supply -> acc.Q_out_2",
+    "acc.pressure -> mmc.p_sys",
+    "pump.chamber_A.pressure -> mmc.p_A",
+    "mmc.valve.area_PA -> pump.valve.area_PA",
+    "mmc.valve.area_AT -> pump.valve.area_AT",
+    "acc.pressure -> motor.p_A",
+    "motor.Q_A -> acc.Q_out_3",
+    "acc.pressure -> motor.valve.p_supply",
+    "motor.valve.Q_supply -> acc.Q_out_4",
+    "acc.pressure -> valve.p_P",
+    "motor.chamber_A.pressure -> valve.p_A",
+    "motor.chamber_B.pressure -> valve.p_B",
+    "valve.valve.area_PA -> motor.valve.area_PA",
+    "valve.valve.area_AT -> motor.valve.area_AT",
+    "valve.valve.area_PB -> motor.valve.area_PB",
+    "valve.valve.area_BT -> motor.valve.area_BT",
+    "motor.swivel_angle -> ctl.angle",
+    "ctl.command -> valve.command",
+    "fly.speed -> motor.shaft_speed",
+    "motor.shaft_torque -> fly.torque_load",
+];
+
+/// Circuit states of [`RegenerationCircuit`]: accumulator pressure, MMC
+/// spool (2), D1FB spool (2), angle controller (2), flywheel speed, prime
+/// mover (speed, energy delivered), then the energy integrals.
+const RX_ACC: usize = 0;
+const RX_MMC: usize = 1;
+const RX_D1FB: usize = 3;
+const RX_FLY: usize = 7;
+const RX_PM: usize = 8;
+const RX_ENERGY: usize = 10;
+/// Energy integrals: machine friction and leakage, setting circuits, power
+/// into the tank, flywheel bearing [J].
+const N_ENERGY: usize = 4;
+
+/// PVplus 360 + MMC (machine 0) and C24 + D1FB + angle controller
+/// (machine 1) on one accumulator, with the prime mover and the flywheel.
+pub struct RegenerationCircuit {
+    pub mmc: Mmc,
+    pub mmc_p_ref: f64,
+    pub mmc_p_tank: f64,
+    pub acc: Accumulator,
+    /// The C24's D1FB and angle controller (its `p_supply` unused: the
+    /// valve is fed from the accumulator).
+    pub c24: C24Circuit,
+    pub fly: RotaryLoad,
+    pub pm: PrimeMover,
+    pub pm_speed_set: f64,
+    /// Pressure the setting circuits and the machines return to [Pa].
+    pub p_tank: f64,
+}
+
+impl RegenerationCircuit {
+    fn p_acc(x: &[f64]) -> f64 {
+        x[RX_ACC].max(0.0)
+    }
+
+    fn mmc_inputs(&self, p: f64, p_chamber: f64) -> [f64; 4] {
+        [p, self.mmc_p_ref, self.mmc_p_tank, p_chamber]
+    }
+}
+
+impl Circuit for RegenerationCircuit {
+    fn dim(&self) -> usize {
+        RX_ENERGY + N_ENERGY
+    }
+
+    fn machine_inputs(&self, k: usize, base: &Inputs, x: &[f64], v: &[MachineView]) -> Inputs {
+        let p = Self::p_acc(x);
+        let mut inp = *base;
+        inp.p_sup = p;
+        if k == 0 {
+            let mut y = [0.0; 12];
+            self.mmc.outputs_at(
+                &self.mmc_inputs(p, v[0].p_chamber[0]),
+                &x[RX_MMC..RX_MMC + 2],
+                &mut y,
+            );
+            inp.w = x[RX_PM];
+            inp.pb = p;
+            inp.a_p[0] = y[0];
+            inp.a_t[0] = y[1];
+        } else {
+            inp.w = x[RX_FLY];
+            inp.pa = p;
+            self.c24
+                .set_areas(&mut inp, p, &x[RX_D1FB..RX_D1FB + 4], &v[1]);
+        }
+        inp
+    }
+
+    fn rhs(&self, x: &[f64], f: &[CoupledFlows], dx: &mut [f64]) {
+        let p = Self::p_acc(x);
+        let (pump, motor) = (&f[0], &f[1]);
+        let u_acc = [
+            0.0,
+            0.0,
+            pump.ports.q_b,
+            pump.q_supply,
+            motor.ports.q_a,
+            motor.q_supply,
+        ];
+        self.acc
+            .rhs(&u_acc, &x[RX_ACC..RX_ACC + 1], &mut dx[RX_ACC..RX_ACC + 1]);
+        self.mmc.rhs(
+            &self.mmc_inputs(p, pump.view.p_chamber[0]),
+            &x[RX_MMC..RX_MMC + 2],
+            &mut dx[RX_MMC..RX_MMC + 2],
+        );
+        self.c24.spool_rhs(
+            p,
+            &x[RX_D1FB..RX_D1FB + 4],
+            &motor.view,
+            &mut dx[RX_D1FB..RX_D1FB + 4],
+        );
+        let u_fly = [0.0, motor.ports.torque];
+        self.fly
+            .rhs(&u_fly, &x[RX_FLY..RX_FLY + 1], &mut dx[RX_FLY..RX_FLY + 1]);
+        self.pm.rhs(
+            &[self.pm_speed_set, pump.ports.torque],
+            &x[RX_PM..RX_PM + 2],
+            &mut dx[RX_PM..RX_PM + 2],
+        );
+        // exact energy integrals, as scripts/regeneration.py books them
+        let mut y_fly = [0.0; 5];
+        self.fly
+            .outputs_at(&u_fly, &x[RX_FLY..RX_FLY + 1], &mut y_fly);
+        let pt = self.p_tank;
+        let q_tank = -(pump.ports.q_a + pump.ports.q_case) - (motor.ports.q_b + motor.ports.q_case)
+            + pump.q_tank
+            + motor.q_tank;
+        let e = &mut dx[RX_ENERGY..RX_ENERGY + N_ENERGY];
+        e[0] = pump.ports.loss_total() + motor.ports.loss_total();
+        e[1] = p * (pump.q_supply + motor.q_supply) - pt * (pump.q_tank + motor.q_tank);
+        e[2] = pt * q_tank;
+        e[3] = y_fly[2];
+    }
+
+    fn atol(&self, i: usize, rtol: f64) -> f64 {
+        rtol * match i {
+            RX_ACC => 1e5,
+            RX_MMC | 2 => self.mmc.state_scale(i - RX_MMC),
+            3..=6 => self.c24.spool_atol(i - RX_D1FB, 1.0),
+            RX_FLY => self.fly.state_scale(0),
+            8 | 9 => self.pm.state_scale(i - RX_PM),
+            _ => 1e3,
+        }
+    }
+}
+
+/// Monolithic run of the study `regeneration`: samples of
+/// [`REGEN_RECORD`] every `dt` seconds up to `stop` (default 5 s): both
+/// machines, the accumulator, the controllers, the flywheel and the prime
+/// mover in one solver, with each machine's swivel events located.
+pub fn regeneration(
+    root: &Path,
+    dt: f64,
+    stop: Option<f64>,
+    rtol: f64,
+) -> Result<Vec<Row>, String> {
+    let (file, s) = load_study(root, "regeneration", REGEN_CONNECTIONS)?;
+    let machines = root.join("machines");
+    let (acc, x_acc) = component::<Accumulator>(
+        &machines,
+        &s.id(&file, "acc")?,
+        "acc",
+        &s.parameters,
+        &[],
+        rtol,
+    )?;
+    let p0 = x_acc[0];
+    let (pm, x_pm) = component::<PrimeMover>(
+        &machines,
+        &s.id(&file, "pm")?,
+        "pm",
+        &s.parameters,
+        &[],
+        rtol,
+    )?;
+    let (fly, x_fly) = component::<RotaryLoad>(
+        &machines,
+        &s.id(&file, "fly")?,
+        "fly",
+        &s.parameters,
+        &[],
+        rtol,
+    )?;
+    let set = |m: &mut MachineModel, var: &str, v: f64| -> Result<(), String> {
+        let slot = m
+            .registry()
+            .by_name(var)
+            .ok_or(format!("{}: no variable {var}", file.display()))?
+            .slot;
+        m.values_mut().reals[slot] = v;
+        Ok(())
+    };
+    // the machines' inputs the circuit sets, at the start
+    let mut pump = s.machine(&file, &machines, "pump", rtol)?;
+    set(&mut pump, "p_B", p0)?;
+    set(&mut pump, "valve.p_supply", p0)?;
+    set(&mut pump, "shaft_speed", x_pm[0])?;
+    pump.exit_initialization(&mut NullLogger).map_err(|e| e.0)?;
+    let mut motor = s.machine(&file, &machines, "motor", rtol)?;
+    set(&mut motor, "p_A", p0)?;
+    set(&mut motor, "valve.p_supply", p0)?;
+    set(&mut motor, "shaft_speed", x_fly[0])?;
+    motor
+        .exit_initialization(&mut NullLogger)
+        .map_err(|e| e.0)?;
+    let (mmc, x_mmc) = component::<Mmc>(
+        &machines,
+        &s.id(&file, "mmc")?,
+        "mmc",
+        &s.parameters,
+        &[("p_sys", p0), ("p_A", get(&pump, "chamber_A.pressure"))],
+        rtol,
+    )?;
+    let signal = s.signal("angle_set");
+    let (c24, x_c24) = s.d1fb_controls(&file, &machines, &motor, p0, &signal, rtol)?;
+    let mut c = RegenerationCircuit {
+        mmc,
+        mmc_p_ref: s.value(&machines, &file, "mmc", "p_ref")?,
+        mmc_p_tank: s.value(&machines, &file, "mmc", "p_tank")?,
+        acc,
+        c24,
+        fly,
+        pm,
+        pm_speed_set: s.value(&machines, &file, "pm", "speed_set")?,
+        p_tank: s.value(&machines, &file, "valve", "p_T")?,
+    };
+    let mut x = vec![0.0; c.dim()];
+    x[RX_ACC] = p0;
+    x[RX_MMC..RX_MMC + 2].copy_from_slice(&x_mmc[..2]);
+    x[RX_D1FB..RX_D1FB + 4].copy_from_slice(&x_c24);
+    x[RX_FLY] = x_fly[0];
+    x[RX_PM..RX_PM + 2].copy_from_slice(&x_pm[..2]);
+    let rec = |pump: &MachineModel,
+               motor: &MachineModel,
+               c: &RegenerationCircuit,
+               x: &[f64],
+               t: f64|
+     -> Row {
+        let p = RegenerationCircuit::p_acc(x);
+        let mut y_acc = [0.0; 4];
+        c.acc
+            .outputs_at(&[0.0; 6], &x[RX_ACC..RX_ACC + 1], &mut y_acc);
+        let u_fly = [0.0, get(motor, "shaft_torque")];
+        let mut y_fly = [0.0; 5];
+        c.fly.outputs_at(&u_fly, &x[RX_FLY..RX_FLY + 1], &mut y_fly);
+        let view = MachineView {
+            beta: get(motor, "swivel_angle"),
+            dbeta: 0.0,
+            p_chamber: [
+                get(motor, "chamber_A.pressure"),
+                get(motor, "chamber_B.pressure"),
+            ],
+        };
+        let mut row = vec![t, p, y_acc[2], x[RX_FLY], y_fly[1], y_fly[2]];
+        for n in [
+            "swivel_angle",
+            "Q_A",
+            "Q_B",
+            "Q_case",
+            "shaft_torque",
+            "power.loss",
+            "valve.Q_supply",
+            "valve.Q_tank",
+        ] {
+            row.push(get(motor, n));
+        }
+        for n in [
+            "Q_A",
+            "Q_B",
+            "Q_case",
+            "power.loss",
+            "valve.Q_supply",
+            "valve.Q_tank",
+            "swivel_angle",
+        ] {
+            row.push(get(pump, n));
+        }
+        row.push(x[RX_PM + 1]);
+        row.push(c.c24.command(&x[RX_D1FB..RX_D1FB + 4], &view));
+        row.extend_from_slice(&x[RX_ENERGY..RX_ENERGY + N_ENERGY]);
+        row
+    };
+    let stop = stop.unwrap_or(5.0);
+    let n = (stop / dt).round() as usize;
+    let mut rows = vec![rec(&pump, &motor, &c, &x, 0.0)];
+    let mut solver = CoupledSolver::new(rtol);
+    for k in 0..n {
+        let t = k as f64 * dt;
+        if !signal.is_empty() {
+            c.c24.angle_set = signal_at(&signal, t);
+        }
+        solver
+            .step(
+                &mut [&mut pump, &mut motor],
+                t,
+                dt,
+                &c,
+                &mut x,
+                &mut NullLogger,
+            )
+            .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
+        rows.push(rec(&pump, &motor, &c, &x, t + dt));
     }
     Ok(rows)
 }
@@ -616,12 +1010,18 @@ mod tests {
         fn dim(&self) -> usize {
             1
         }
-        fn machine_inputs(&self, base: &Inputs, x: &[f64], _m: &MachineView) -> Inputs {
+        fn machine_inputs(
+            &self,
+            _k: usize,
+            base: &Inputs,
+            x: &[f64],
+            _v: &[MachineView],
+        ) -> Inputs {
             let mut i = *base;
             i.pb = x[0];
             i
         }
-        fn rhs(&self, _x: &[f64], _m: &CoupledFlows, dx: &mut [f64]) {
+        fn rhs(&self, _x: &[f64], _f: &[CoupledFlows], dx: &mut [f64]) {
             dx[0] = 0.0;
         }
         fn atol(&self, _i: usize, rtol: f64) -> f64 {
@@ -630,9 +1030,11 @@ mod tests {
     }
 
     #[test]
-    fn coupled_stepping_reproduces_the_stand_alone_machine() {
-        // the same step response (with stick phases and stop contacts) once
-        // as the FMU steps it and once through do_step_coupled
+    fn coupled_stepping_reproduces_the_stand_alone_machines() {
+        // the same step responses (with stick phases and stop contacts) once
+        // as the FMU steps them and once through the coupled solver: one
+        // machine alone, and two machines whose events fall at different
+        // times in one solver (the second machine's events dispatched to it)
         let machines = root().join("machines");
         let (d, _) = description_of(&machines, "PVplus_360").unwrap();
         let res = machines.join("resources");
@@ -644,31 +1046,57 @@ mod tests {
             m.values_mut().reals[s] = 200e5;
             m
         };
-        let (mut a, mut b) = (mk(), mk());
-        let mut x = [200e5];
-        let pm = a.registry().by_name("chamber_A.p_measured").unwrap().slot;
-        let sa = a.registry().by_name("swivel_angle").unwrap().slot;
-        let st = a.registry().by_name("swivel_state").unwrap().slot;
-        let mut max_diff: f64 = 0.0;
-        for k in 0..4000 {
-            let t = k as f64 * 1e-4;
-            let p = if t < 0.05 {
+        let profile = |t: f64, shift: f64| {
+            if t < 0.05 + shift {
                 20e5
-            } else if t < 0.2 {
+            } else if t < 0.2 + shift {
                 60e5
             } else {
                 45e5
-            };
-            a.values_mut().reals[pm] = p;
-            b.values_mut().reals[pm] = p;
-            a.do_step(t, 1e-4, &mut NullLogger).unwrap();
-            b.do_step_coupled(t, 1e-4, &HeldOutlet, &mut x, &mut NullLogger)
-                .unwrap();
-            max_diff = max_diff.max((a.values().reals[sa] - b.values().reals[sa]).abs());
+            }
+        };
+        let pm = mk()
+            .registry()
+            .by_name("chamber_A.p_measured")
+            .unwrap()
+            .slot;
+        let sa = mk().registry().by_name("swivel_angle").unwrap().slot;
+        let st = mk().registry().by_name("swivel_state").unwrap().slot;
+        for n in [1usize, 2] {
+            let mut alone: Vec<MachineModel> = (0..n).map(|_| mk()).collect();
+            let mut coupled: Vec<MachineModel> = (0..n).map(|_| mk()).collect();
+            let mut x = [200e5];
+            let mut max_diff: f64 = 0.0;
+            let mut solver = CoupledSolver::new(1e-9);
+            for k in 0..4000 {
+                let t = k as f64 * 1e-4;
+                for i in 0..n {
+                    let p = profile(t, 0.037 * i as f64);
+                    alone[i].values_mut().reals[pm] = p;
+                    coupled[i].values_mut().reals[pm] = p;
+                    alone[i].do_step(t, 1e-4, &mut NullLogger).unwrap();
+                }
+                let mut refs: Vec<&mut MachineModel> = coupled.iter_mut().collect();
+                solver
+                    .step(&mut refs, t, 1e-4, &HeldOutlet, &mut x, &mut NullLogger)
+                    .unwrap();
+                for i in 0..n {
+                    let diff = alone[i].values().reals[sa] - coupled[i].values().reals[sa];
+                    max_diff = max_diff.max(diff.abs());
+                }
+            }
+            assert!(
+                max_diff < 1e-7,
+                "{n} machines: swivel angles differ by {max_diff} rad"
+            );
+            for i in 0..n {
+                assert_eq!(
+                    alone[i].values().integers[st],
+                    coupled[i].values().integers[st]
+                );
+            }
+            assert_eq!(x[0], 200e5);
         }
-        assert!(max_diff < 1e-7, "swivel angles differ by {max_diff} rad");
-        assert_eq!(a.values().integers[st], b.values().integers[st]);
-        assert_eq!(x[0], 200e5);
     }
 
     #[test]
@@ -712,6 +1140,93 @@ mod tests {
         assert!((end[end.len() - 1] + 10.0 * deg).abs() < 0.1 * deg);
         // flow into A changes sign with the angle (motor -> pump)
         assert!(rows[10][2] > 0.0 && rows[rows.len() - 1][2] < 0.0);
+    }
+
+    #[test]
+    fn monolithic_regeneration_closes_its_energy_balance_and_converges() {
+        let col = |n: &str| REGEN_RECORD.iter().position(|r| *r == n).unwrap() + 1;
+        let a = regeneration(&root(), 1e-3, None, 1e-7).unwrap();
+        let (first, last) = (&a[0], &a[a.len() - 1]);
+        let d = |n: &str| last[col(n)] - first[col(n)];
+        // energy in = storage changes + the exact integrals of every loss
+        // output: the models' loss and storage outputs account for all of it
+        let e_in = d("pm.energy.delivered");
+        let residual = e_in
+            - d("acc.energy.stored")
+            - d("fly.energy.stored")
+            - [
+                "ref.energy.machine_loss",
+                "ref.energy.setting_circuits",
+                "ref.energy.tank",
+                "ref.energy.flywheel_loss",
+            ]
+            .iter()
+            .map(|n| d(n))
+            .sum::<f64>();
+        assert!(e_in > 1e5, "{e_in} J in");
+        assert!(
+            residual.abs() < 1e-5 * e_in,
+            "residual {residual} J of {e_in} J"
+        );
+        // the flywheel accelerates while the C24 motors, then brakes after
+        // the set point goes over centre at 2.5 s
+        let speed: Vec<f64> = a.iter().map(|r| r[col("fly.speed")]).collect();
+        let k_peak = (0..speed.len())
+            .max_by(|&i, &j| speed[i].total_cmp(&speed[j]))
+            .unwrap();
+        let t_peak = a[k_peak][0];
+        assert!((2.5..2.8).contains(&t_peak), "peak speed at {t_peak} s");
+        assert!(speed[speed.len() - 1] < 0.5 * speed[k_peak]);
+        let beta = col("motor.swivel_angle");
+        let crossing = a
+            .windows(2)
+            .find(|w| w[0][beta] > 0.0 && w[1][beta] <= 0.0)
+            .map(|w| w[1][0]);
+        assert!(
+            matches!(crossing, Some(t) if t > 2.5 && t < 2.7),
+            "{crossing:?}"
+        );
+        // motoring takes oil from the accumulator, pumping returns it
+        let q_a = col("motor.Q_A");
+        assert!(a[2000][q_a] > 0.0 && last[q_a] < 0.0);
+        let e_acc = col("acc.energy.stored");
+        assert!(last[e_acc] > a[2500][e_acc] + 5e4, "energy recovered");
+        // converged: a tighter tolerance changes the energy in and the peak
+        // speed by less than 0.05 %
+        let b = regeneration(&root(), 1e-3, None, 1e-8).unwrap();
+        let rel = |x: f64, y: f64| ((x - y) / y).abs();
+        let db = b[b.len() - 1][col("pm.energy.delivered")];
+        assert!(rel(last[col("pm.energy.delivered")], db) < 5e-4);
+        let peak_b = b.iter().map(|r| r[col("fly.speed")]).fold(0.0, f64::max);
+        assert!(rel(speed[k_peak], peak_b) < 5e-4);
+    }
+
+    #[test]
+    fn a_coupled_system_of_wrong_size_is_refused_with_the_reason() {
+        let machines = root().join("machines");
+        let (d, _) = description_of(&machines, "PVplus_360").unwrap();
+        let mk = || {
+            let mut m = MachineModel::new(&d, Some(&machines.join("resources"))).unwrap();
+            m.exit_initialization(&mut NullLogger).unwrap();
+            m
+        };
+        let (mut a, mut b, mut c) = (mk(), mk(), mk());
+        let mut solver = CoupledSolver::new(1e-6);
+        let mut step = |ms: &mut [&mut MachineModel], x: &mut [f64]| {
+            solver
+                .step(ms, 0.0, 1e-4, &HeldOutlet, x, &mut NullLogger)
+                .unwrap_err()
+                .0
+        };
+        let e = step(&mut [&mut a, &mut b, &mut c], &mut [1e5]);
+        assert!(e.contains("3 machines given, 1 to 2"), "{e}");
+        let e = step(&mut [], &mut [1e5]);
+        assert!(e.contains("0 machines given"), "{e}");
+        let e = step(&mut [&mut a], &mut [1e5, 1e5]);
+        assert!(
+            e.contains("2 circuit states given, the circuit has 1"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -18,6 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
 import regeneration as rg  # noqa: E402
 import run_ssp  # noqa: E402
+import study_errors  # noqa: E402
 
 BAR, DEG = 1e5, math.pi / 180
 
@@ -53,6 +54,24 @@ def test_energy_balance_closes_within_one_percent() -> None:
     # every loss is a loss; the storages changed as the physics says
     assert min(b.loss_pump, b.loss_motor, b.loss_fly, b.control) > 0
     assert b.kinetic_given > 50e3 and 0.5 * b.kinetic_given < b.recovered < b.kinetic_given
+
+
+def test_energy_terms_agree_with_the_monolithic_reference() -> None:
+    """The monolithic reference (both machines, accumulator, controllers,
+    flywheel and prime mover in one solver) books the same energies as the
+    co-simulated FMUs: its own balance closes, and the co-simulation's energy
+    in, recovered energy and peak speed agree with it."""
+    ref = study_errors.monolithic("regeneration")
+    m = rg.balance(ref)
+    assert abs(m.residual) < 1e-4 * m.e_in, [(n, v / 1e3) for n, v in m.rows()]
+    # the reference's exact loss integrals (solver states) against the
+    # trapezoidal integrals of its sampled loss outputs
+    assert ref["ref.energy.machine_loss"][-1] == pytest.approx(m.loss_pump + m.loss_motor, rel=1e-3)
+    assert ref["ref.energy.setting_circuits"][-1] == pytest.approx(m.control, rel=1e-2)
+    b = rg.balance(result())
+    assert b.e_in == pytest.approx(m.e_in, rel=0.01)
+    assert b.recovered == pytest.approx(m.recovered, rel=0.01)
+    assert b.speed_peak == pytest.approx(m.speed_peak, rel=0.005)
 
 
 def test_pump_motor_against_an_ideal_motor_and_an_ideal_pump() -> None:

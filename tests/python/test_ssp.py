@@ -82,7 +82,8 @@ def test_coupling_error_at_the_documented_steps() -> None:
     """Study 1 at its documented step (1e-4 s) within 1 % of the swivel range
     and 2 % of the pressure setting against the monolithic reference (all
     states in one solver); the co-simulation converges to it at first order
-    (Jacobi coupling: halving the step about halves the error)."""
+    (Jacobi coupling: halving the step about halves the error). Studies 2 and
+    3 at their documented steps against theirs."""
     rows = study_errors.errors("mmc_load_steps", [5e-5, 1e-4, 2e-4], 2e-5)
     ssp = {r["step"]: r for r in rows if r["runner"] == "ssp"}
     cos = {r["step"]: r for r in rows if r["runner"] == "cosim"}
@@ -94,6 +95,11 @@ def test_coupling_error_at_the_documented_steps() -> None:
     rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5)  # against its monolithic reference
     assert all(r["angle_rms_pct"] < 2.0 for r in rows)
     assert next(r for r in rows if r["runner"] == "ssp")["angle_rms_pct"] < 1.0
+    # study 3 (two machines) at its documented step against its monolithic reference
+    rows = study_errors.errors("regeneration", [2e-4], 2e-5)
+    ssp = next(r for r in rows if r["runner"] == "ssp")
+    assert ssp["angle_rms_pct"] < 1.0 and ssp["pressure_rms_pct"] < 2.0
+    assert all(r["stable"] for r in rows)
 
 
 def test_run_ssp_cli_writes_csv_and_png(tmp_path: Path) -> None:

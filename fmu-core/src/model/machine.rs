@@ -1264,24 +1264,32 @@ impl OdeSystem for Piece<'_> {
     }
 }
 
-/// A circuit integrated in the same solver as the machine: a monolithic
-/// system, the reference against which co-simulation studies measure their
-/// coupling error. Its states follow the machine's in the state vector.
+/// State dimension of a monolithic reference: the machines' states followed
+/// by the circuit's (two machines of 4 and 5 states and a 15-state circuit).
+pub const NREF: usize = 24;
+/// Most machines one monolithic system couples (three event functions each,
+/// within `NEVENT`).
+pub const MAX_COUPLED: usize = 2;
+
+/// A circuit integrated in the same solver as one or more machines: a
+/// monolithic system, the reference against which co-simulation studies
+/// measure their coupling error. Its states follow the machines' in the
+/// state vector.
 pub trait Circuit {
-    /// Number of circuit states (machine states + these <= `NMAX`).
+    /// Number of circuit states (machine states + these <= `NREF`).
     fn dim(&self) -> usize;
-    /// The machine's inputs at a state: `base` holds what the circuit does
-    /// not set, `x` the circuit states, `m` what a controller reads of the
-    /// machine's state (swivel angle, chamber pressures).
-    fn machine_inputs(&self, base: &Inputs, x: &[f64], m: &MachineView) -> Inputs;
-    /// Circuit state derivatives with the machine's flows at that state.
-    fn rhs(&self, x: &[f64], machine: &CoupledFlows, dx: &mut [f64]);
+    /// The inputs of machine `k` at a state: `base` holds what the circuit
+    /// does not set, `x` the circuit states, `views` what a controller reads
+    /// of each machine's state (swivel angle, chamber pressures).
+    fn machine_inputs(&self, k: usize, base: &Inputs, x: &[f64], views: &[MachineView]) -> Inputs;
+    /// Circuit state derivatives with the machines' flows at that state.
+    fn rhs(&self, x: &[f64], machines: &[CoupledFlows], dx: &mut [f64]);
     /// Absolute tolerance of circuit state `i` at relative tolerance `rtol`.
     fn atol(&self, i: usize, rtol: f64) -> f64;
 }
 
 /// The machine's states a circuit's controllers read.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct MachineView {
     /// Swivel angle [rad] and its rate [rad/s].
     pub beta: f64,
@@ -1304,8 +1312,8 @@ impl MachineView {
     }
 }
 
-/// What a circuit sees of the machine at a state.
-#[derive(Debug, Clone, Copy)]
+/// What a circuit sees of a machine at a state.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct CoupledFlows {
     /// The machine's state as controllers read it.
     pub view: MachineView,
@@ -1318,77 +1326,305 @@ pub struct CoupledFlows {
     pub p_chamber: [f64; 2],
 }
 
-/// The machine's ODE piece with a circuit's states appended.
-struct CoupledPiece<'a> {
-    m: &'a Machine,
-    base: &'a Inputs,
-    mode: SwivelMode,
-    rtol: f64,
-    circuit: &'a dyn Circuit,
+/// Number of event functions a machine's piece uses in `mode`.
+fn events_in(mode: SwivelMode) -> usize {
+    match mode {
+        SwivelMode::Free { .. } => 3,
+        SwivelMode::Stuck => 2,
+        SwivelMode::AtMax | SwivelMode::AtMin => 1,
+    }
 }
 
-impl CoupledPiece<'_> {
-    fn nm(&self) -> usize {
+/// One machine of a coupled system: its model, the inputs the circuit does
+/// not set, its mode over the piece and where its states sit.
+struct CoupledMachine<'a> {
+    m: &'a Machine,
+    base: Inputs,
+    mode: SwivelMode,
+    offset: usize,
+}
+
+impl CoupledMachine<'_> {
+    fn dim(&self) -> usize {
         3 + self.m.chambers.len()
     }
 
-    fn inputs_at(&self, y: &State) -> Inputs {
-        self.circuit.machine_inputs(
-            self.base,
-            &y[self.nm()..self.nm() + self.circuit.dim()],
-            &MachineView::of(y, self.mode),
-        )
+    /// The machine's own states, at the indices its piece uses.
+    fn local(&self, y: &State<NREF>) -> State {
+        let mut l = [0.0; NMAX];
+        l[..self.dim()].copy_from_slice(&y[self.offset..self.offset + self.dim()]);
+        l
+    }
+}
+
+/// Machines and a circuit as one ODE piece (the modes held).
+struct CoupledSystem<'a> {
+    machines: &'a [CoupledMachine<'a>],
+    circuit: &'a dyn Circuit,
+    /// Index of the first circuit state.
+    x0: usize,
+    rtol: f64,
+}
+
+impl<'a> CoupledSystem<'a> {
+    fn new(
+        machines: &'a [CoupledMachine<'a>],
+        circuit: &'a dyn Circuit,
+        x0: usize,
+        rtol: f64,
+    ) -> CoupledSystem<'a> {
+        CoupledSystem {
+            machines,
+            circuit,
+            x0,
+            rtol,
+        }
     }
 
-    fn piece<'b>(&'b self, inp: &'b Inputs) -> Piece<'b> {
+    fn circuit_states<'y>(&self, y: &'y State<NREF>) -> &'y [f64] {
+        &y[self.x0..self.x0 + self.circuit.dim()]
+    }
+
+    /// Local states, views and inputs of every machine at `y`.
+    fn at(&self, y: &State<NREF>) -> [(State, Inputs); MAX_COUPLED] {
+        let mut views = [MachineView::default(); MAX_COUPLED];
+        let mut out = [([0.0; NMAX], Inputs::default()); MAX_COUPLED];
+        for (k, cm) in self.machines.iter().enumerate() {
+            out[k].0 = cm.local(y);
+            views[k] = MachineView::of(&out[k].0, cm.mode);
+        }
+        let n = self.machines.len();
+        for (k, cm) in self.machines.iter().enumerate() {
+            out[k].1 =
+                self.circuit
+                    .machine_inputs(k, &cm.base, self.circuit_states(y), &views[..n]);
+        }
+        out
+    }
+
+    fn piece<'b>(&self, cm: &'b CoupledMachine<'_>, inp: &'b Inputs) -> Piece<'b> {
         Piece {
-            m: self.m,
+            m: cm.m,
             inp,
-            mode: self.mode,
+            mode: cm.mode,
             rtol: self.rtol,
         }
     }
 }
 
-impl OdeSystem for CoupledPiece<'_> {
+impl OdeSystem<NREF> for CoupledSystem<'_> {
     fn dim(&self) -> usize {
-        self.nm() + self.circuit.dim()
+        self.x0 + self.circuit.dim()
     }
 
-    fn rhs(&self, y: &State, dy: &mut State) {
-        let inp = self.inputs_at(y);
-        self.piece(&inp).rhs(y, dy);
-        let dbeta = if matches!(self.mode, SwivelMode::Free { .. }) {
-            y[IV]
-        } else {
-            0.0
-        };
-        let f = self.m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(y));
-        let flows = CoupledFlows {
-            view: MachineView::of(y, self.mode),
-            ports: self.m.ports(&inp, y[IB]),
-            q_supply: f.q_sup,
-            q_tank: f.q_tank,
-            p_chamber: f.p_ch,
-        };
-        let (nm, nc) = (self.nm(), self.circuit.dim());
-        let mut dx = [0.0; NMAX];
-        self.circuit.rhs(&y[nm..nm + nc], &flows, &mut dx[..nc]);
-        dy[nm..nm + nc].copy_from_slice(&dx[..nc]);
+    fn rhs(&self, y: &State<NREF>, dy: &mut State<NREF>) {
+        let at = self.at(y);
+        let mut flows = [CoupledFlows::default(); MAX_COUPLED];
+        for (k, cm) in self.machines.iter().enumerate() {
+            let (yl, inp) = &at[k];
+            let mut dl = [0.0; NMAX];
+            self.piece(cm, inp).rhs(yl, &mut dl);
+            dy[cm.offset..cm.offset + cm.dim()].copy_from_slice(&dl[..cm.dim()]);
+            let view = MachineView::of(yl, cm.mode);
+            let f = cm.m.forces(inp, yl[IB], view.dbeta, yl[IPHI], pstate(yl));
+            flows[k] = CoupledFlows {
+                view,
+                ports: cm.m.ports(inp, yl[IB]),
+                q_supply: f.q_sup,
+                q_tank: f.q_tank,
+                p_chamber: f.p_ch,
+            };
+        }
+        let nc = self.circuit.dim();
+        let mut dx = [0.0; NREF];
+        self.circuit.rhs(
+            self.circuit_states(y),
+            &flows[..self.machines.len()],
+            &mut dx[..nc],
+        );
+        dy[self.x0..self.x0 + nc].copy_from_slice(&dx[..nc]);
     }
 
-    fn events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize {
-        let inp = self.inputs_at(y);
-        self.piece(&inp).events(y, g)
+    fn events(&self, y: &State<NREF>, g: &mut [f64; NEVENT]) -> usize {
+        let at = self.at(y);
+        let mut n = 0;
+        for (k, cm) in self.machines.iter().enumerate() {
+            let (yl, inp) = &at[k];
+            let mut gl = [0.0; NEVENT];
+            let ne = self.piece(cm, inp).events(yl, &mut gl);
+            g[n..n + ne].copy_from_slice(&gl[..ne]);
+            n += ne;
+        }
+        n
     }
 
-    fn atol(&self) -> State {
-        let inp = self.inputs_at(&[0.0; NMAX]);
-        let mut a = self.piece(&inp).atol();
+    fn atol(&self) -> State<NREF> {
+        let mut a = [1.0; NREF];
+        let inp = Inputs::default();
+        for cm in self.machines {
+            let al = self.piece(cm, &inp).atol();
+            a[cm.offset..cm.offset + cm.dim()].copy_from_slice(&al[..cm.dim()]);
+        }
         for i in 0..self.circuit.dim() {
-            a[self.nm() + i] = self.circuit.atol(i, self.rtol);
+            a[self.x0 + i] = self.circuit.atol(i, self.rtol);
         }
         a
+    }
+}
+
+/// Integrates machines and a circuit together (monolithic), keeping the
+/// solver's step-size memory between calls.
+#[derive(Debug, Clone)]
+pub struct CoupledSolver {
+    integrator: Integrator<NREF>,
+    /// Relative tolerance of every state.
+    pub rtol: f64,
+}
+
+impl CoupledSolver {
+    pub fn new(rtol: f64) -> CoupledSolver {
+        CoupledSolver {
+            integrator: Integrator::new(1e-3),
+            rtol,
+        }
+    }
+
+    /// Advance `machines` and `circuit` together from `t` to `t + h` in one
+    /// solver: the circuit states `x` and the machine inputs they set change
+    /// continuously within the step, with every machine's events (stops,
+    /// stick and slip) located as in a stand-alone step. The inputs the
+    /// circuit does not set are held. Used as the reference of the
+    /// co-simulation studies, not by the FMI layer.
+    pub fn step(
+        &mut self,
+        machines: &mut [&mut MachineModel],
+        t: f64,
+        h: f64,
+        circuit: &dyn Circuit,
+        x: &mut [f64],
+        log: &mut dyn Logger,
+    ) -> Result<(), ModelError> {
+        let mut models = Vec::with_capacity(machines.len());
+        for mm in machines.iter() {
+            match mm.machine.clone() {
+                Some(m) => models.push(m),
+                None => return Err(ModelError("machine is not initialized".into())),
+            }
+        }
+        let dims: Vec<usize> = models.iter().map(|m| 3 + m.chambers.len()).collect();
+        let x0: usize = dims.iter().sum();
+        let nc = circuit.dim();
+        let n = machines.len();
+        let problem = if n == 0 || n > MAX_COUPLED {
+            format!("{n} machines given, 1 to {MAX_COUPLED} allowed")
+        } else if x0 + nc > NREF {
+            format!("{x0} machine states + {nc} circuit states, at most {NREF} together")
+        } else if x.len() != nc {
+            format!("{} circuit states given, the circuit has {nc}", x.len())
+        } else {
+            String::new()
+        };
+        if !problem.is_empty() {
+            return Err(ModelError(format!("coupled system: {problem}")));
+        }
+        let offsets: Vec<usize> = dims
+            .iter()
+            .scan(0, |o, d| {
+                let at = *o;
+                *o += d;
+                Some(at)
+            })
+            .collect();
+        let bases: Vec<Inputs> = machines.iter().map(|m| m.inputs()).collect();
+        let mut y = [0.0; NREF];
+        for (k, mm) in machines.iter_mut().enumerate() {
+            mm.dynamic.y[IPHI] = mm.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
+            y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
+        }
+        y[x0..x0 + nc].copy_from_slice(x);
+        let parts_of = |modes: &[SwivelMode]| -> Vec<CoupledMachine<'_>> {
+            (0..modes.len())
+                .map(|k| CoupledMachine {
+                    m: &models[k],
+                    base: bases[k],
+                    mode: modes[k],
+                    offset: offsets[k],
+                })
+                .collect()
+        };
+        let modes_of = |machines: &[&mut MachineModel]| {
+            machines.iter().map(|m| m.dynamic.mode).collect::<Vec<_>>()
+        };
+        let rtol = self.rtol;
+        // a held swivel may be released by the inputs at the start
+        let parts = parts_of(&modes_of(machines));
+        let at = CoupledSystem::new(&parts, circuit, x0, rtol).at(&y);
+        for (k, mm) in machines.iter_mut().enumerate() {
+            mm.settle_mode(&models[k], &at[k].1, log, t);
+        }
+        let t_end = t + h;
+        let mut tt = t;
+        let mut events = 0u32;
+        while tt < t_end {
+            let modes = modes_of(machines);
+            let parts = parts_of(&modes);
+            let sys = CoupledSystem::new(&parts, circuit, x0, rtol);
+            self.integrator.h_max = h.max(1e-9);
+            let (t_reached, adv) = self
+                .integrator
+                .advance_budget(&sys, &mut y, tt, t_end, self.rtol, STEP_BUDGET)
+                .map_err(|e| ModelError(e.0))?;
+            tt = t_reached;
+            let at = sys.at(&y);
+            // each machine's mode logic works on its own states
+            for (k, mm) in machines.iter_mut().enumerate() {
+                mm.dynamic.y[..dims[k]].copy_from_slice(&y[offsets[k]..offsets[k] + dims[k]]);
+            }
+            match adv {
+                Advance::Done => {
+                    for (k, mm) in machines.iter_mut().enumerate() {
+                        mm.stick_band(&models[k], &at[k].1, tt, log);
+                    }
+                }
+                Advance::Event(e) => {
+                    let mut first_event = 0;
+                    for (k, mm) in machines.iter_mut().enumerate() {
+                        let ne = events_in(modes[k]);
+                        if e < first_event + ne {
+                            mm.handle_event(&models[k], &at[k].1, e - first_event, tt, log);
+                            break;
+                        }
+                        first_event += ne;
+                    }
+                    events += 1;
+                    if events > 10_000 {
+                        return Err(ModelError(format!(
+                            "more than 10000 swivel events in one step at t = {tt} s"
+                        )));
+                    }
+                }
+                Advance::Budget => {
+                    return Err(ModelError(format!("step budget exhausted at t = {tt} s")));
+                }
+            }
+            for (k, mm) in machines.iter().enumerate() {
+                y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
+            }
+        }
+        x.copy_from_slice(&y[x0..x0 + nc]);
+        let parts = parts_of(&modes_of(machines));
+        let at = CoupledSystem::new(&parts, circuit, x0, rtol).at(&y);
+        for (k, mm) in machines.iter_mut().enumerate() {
+            let m = &models[k];
+            let b = mm.dynamic.y[IB];
+            if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
+                mm.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
+            }
+            mm.set_inputs(&at[k].1);
+            mm.dynamic.time = t_end;
+            mm.write_outputs();
+        }
+        Ok(())
     }
 }
 
@@ -1900,89 +2136,6 @@ impl MachineModel {
         }
         r[s.p_sup] = inp.p_sup;
         r[s.p_tank] = inp.p_tank;
-    }
-
-    /// Advance the machine and `circuit` together from `t` to `t + h` in one
-    /// solver (monolithic): the circuit states `x` and the machine's inputs
-    /// they set change continuously within the step, with the machine's
-    /// events (stops, stick and slip) located as in a stand-alone step. The
-    /// inputs the circuit does not set are held. Used as the reference of
-    /// the co-simulation studies, not by the FMI layer.
-    pub fn do_step_coupled(
-        &mut self,
-        t: f64,
-        h: f64,
-        circuit: &dyn Circuit,
-        x: &mut [f64],
-        log: &mut dyn Logger,
-    ) -> Result<(), ModelError> {
-        let Some(m) = self.machine.clone() else {
-            return Err(ModelError("machine is not initialized".into()));
-        };
-        let nm = 3 + m.chambers.len();
-        let nc = circuit.dim();
-        if nm + nc > NMAX || x.len() != nc {
-            return Err(ModelError(format!(
-                "coupled circuit: {nc} states given {} (machine {nm}, at most {NMAX} together)",
-                x.len()
-            )));
-        }
-        let base = self.inputs();
-        let mut y = self.dynamic.y;
-        y[nm..nm + nc].copy_from_slice(x);
-        let t_end = t + h;
-        let mut tt = t;
-        let inputs_at = |y: &State, mode: SwivelMode| {
-            circuit.machine_inputs(&base, &y[nm..nm + nc], &MachineView::of(y, mode))
-        };
-        self.dynamic.y[IPHI] = self.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
-        y[IPHI] = self.dynamic.y[IPHI];
-        self.settle_mode(&m, &inputs_at(&y, self.dynamic.mode), log, tt);
-        let mut events = 0u32;
-        while tt < t_end {
-            let piece = CoupledPiece {
-                m: &m,
-                base: &base,
-                mode: self.dynamic.mode,
-                rtol: self.rtol,
-                circuit,
-            };
-            let mut integ = std::mem::take(&mut self.dynamic.integrator);
-            integ.h_max = h.max(1e-9);
-            let r = integ.advance_budget(&piece, &mut y, tt, t_end, self.rtol, STEP_BUDGET);
-            self.dynamic.integrator = integ;
-            let (t_reached, adv) = r.map_err(|e| ModelError(e.0))?;
-            // the machine's mode logic works on its own states
-            self.dynamic.y[..nm].copy_from_slice(&y[..nm]);
-            tt = t_reached;
-            let inp = inputs_at(&y, self.dynamic.mode);
-            match adv {
-                Advance::Done => self.stick_band(&m, &inp, tt, log),
-                Advance::Event(k) => {
-                    self.handle_event(&m, &inp, k, tt, log);
-                    events += 1;
-                    if events > 10_000 {
-                        return Err(ModelError(format!(
-                            "more than 10000 swivel events in one step at t = {tt} s"
-                        )));
-                    }
-                }
-                Advance::Budget => {
-                    return Err(ModelError(format!("step budget exhausted at t = {tt} s")));
-                }
-            }
-            y[..nm].copy_from_slice(&self.dynamic.y[..nm]);
-        }
-        let b = self.dynamic.y[IB];
-        if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
-            self.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
-        }
-        x.copy_from_slice(&y[nm..nm + nc]);
-        let inp = inputs_at(&y, self.dynamic.mode);
-        self.set_inputs(&inp);
-        self.dynamic.time = t_end;
-        self.write_outputs();
-        Ok(())
     }
 }
 

@@ -1,29 +1,32 @@
 //! Rosenbrock 2(3) integrator with event location.
 
-/// Largest state dimension (a machine with two chambers has 5 states; a
-/// machine integrated together with its circuit, up to 10).
+/// State dimension of the FMUs' models (a machine with two chambers has 5
+/// states; a machine integrated together with a small circuit, up to 10).
+/// The integrator is generic in the dimension `N`: a monolithic reference of
+/// a larger circuit uses its own.
 pub const NMAX: usize = 10;
-/// Largest number of event functions.
-pub const NEVENT: usize = 4;
+/// Largest number of event functions (two machines with three each).
+pub const NEVENT: usize = 8;
 
-pub type State = [f64; NMAX];
+/// A state vector of dimension `N`; only the leading `dim()` entries are in use.
+pub type State<const N: usize = NMAX> = [f64; N];
 
 /// A smooth ODE piece `y' = f(y)` with event functions. Inputs are held
 /// constant over a call to [`Integrator::advance`], so `f` is autonomous.
-pub trait OdeSystem {
-    /// Number of active states (<= NMAX); others are ignored.
+pub trait OdeSystem<const N: usize = NMAX> {
+    /// Number of active states (<= N); others are ignored.
     fn dim(&self) -> usize;
-    fn rhs(&self, y: &State, dy: &mut State);
+    fn rhs(&self, y: &State<N>, dy: &mut State<N>);
     /// Event functions; an event happens where one goes from <= 0 to > 0.
     /// Returns how many are in use.
-    fn events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize;
+    fn events(&self, y: &State<N>, g: &mut [f64; NEVENT]) -> usize;
     /// Absolute tolerance per state.
-    fn atol(&self) -> State;
+    fn atol(&self) -> State<N>;
 }
 
 /// Integrator statistics and step memory.
-#[derive(Debug, Clone, Default)]
-pub struct Integrator {
+#[derive(Debug, Clone)]
+pub struct Integrator<const N: usize = NMAX> {
     /// Step size to try next [s].
     pub h: f64,
     pub steps: u64,
@@ -33,20 +36,32 @@ pub struct Integrator {
     pub h_max: f64,
 }
 
-type M = [[f64; NMAX]; NMAX];
+impl<const N: usize> Default for Integrator<N> {
+    fn default() -> Self {
+        Integrator {
+            h: 0.0,
+            steps: 0,
+            rejected: 0,
+            rhs_evals: 0,
+            h_max: 0.0,
+        }
+    }
+}
+
+type M<const N: usize> = [[f64; N]; N];
 
 /// LU factorisation with partial pivoting of the leading `n` x `n` block of
 /// a matrix (the states in use); the rest is never touched, so the cost
-/// follows the system's dimension, not `NMAX`.
-struct Lu {
-    a: M,
-    piv: [usize; NMAX],
+/// follows the system's dimension, not `N`.
+struct Lu<const N: usize> {
+    a: M<N>,
+    piv: [usize; N],
     n: usize,
 }
 
-impl Lu {
-    fn factor(mut a: M, n: usize) -> Option<Lu> {
-        let mut piv = [0usize; NMAX];
+impl<const N: usize> Lu<N> {
+    fn factor(mut a: M<N>, n: usize) -> Option<Lu<N>> {
+        let mut piv = [0usize; N];
         for k in 0..n {
             let mut p = k;
             for r in k + 1..n {
@@ -75,7 +90,7 @@ impl Lu {
     }
 
     /// Solve `A x = b` for the first `n` components.
-    fn solve(&self, b: &State) -> State {
+    fn solve(&self, b: &State<N>) -> State<N> {
         let (a, n) = (&self.a, self.n);
         let mut x = *b;
         for k in 0..n {
@@ -118,8 +133,8 @@ pub enum Advance {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimError(pub String);
 
-impl Integrator {
-    pub fn new(h_max: f64) -> Integrator {
+impl<const N: usize> Integrator<N> {
+    pub fn new(h_max: f64) -> Integrator<N> {
         Integrator {
             h: 0.0,
             h_max,
@@ -127,11 +142,17 @@ impl Integrator {
         }
     }
 
-    fn jacobian<S: OdeSystem>(&mut self, sys: &S, y: &State, f0: &State, n: usize) -> M {
-        let mut j: M = [[0.0; NMAX]; NMAX];
+    fn jacobian<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        y: &State<N>,
+        f0: &State<N>,
+        n: usize,
+    ) -> M<N> {
+        let mut j: M<N> = [[0.0; N]; N];
         let atol = sys.atol();
         let mut yp = *y;
-        let mut fp = [0.0; NMAX];
+        let mut fp = [0.0; N];
         for c in 0..n {
             let d = 1.5e-8 * y[c].abs().max(atol[c] * 1e3).max(1e-12);
             yp[c] = y[c] + d;
@@ -148,17 +169,17 @@ impl Integrator {
     #[allow(clippy::too_many_arguments)]
     /// One Rosenbrock step of size `h` from `y` (with `f0 = f(y)` and Jacobian
     /// `j`); returns the new state and the scaled error norm.
-    fn attempt<S: OdeSystem>(
+    fn attempt<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &State,
-        f0: &State,
-        j: &M,
+        y: &State<N>,
+        f0: &State<N>,
+        j: &M<N>,
         h: f64,
         rtol: f64,
         n: usize,
-    ) -> Option<(State, f64, State)> {
-        let mut w: M = [[0.0; NMAX]; NMAX];
+    ) -> Option<(State<N>, f64, State<N>)> {
+        let mut w: M<N> = [[0.0; N]; N];
         for r in 0..n {
             for c in 0..n {
                 w[r][c] = -h * D * j[r][c];
@@ -171,9 +192,9 @@ impl Integrator {
         for i in 0..n {
             y1[i] = y[i] + 0.5 * h * k1[i];
         }
-        let mut f1 = [0.0; NMAX];
+        let mut f1 = [0.0; N];
         sys.rhs(&y1, &mut f1);
-        let mut b = [0.0; NMAX];
+        let mut b = [0.0; N];
         for i in 0..n {
             b[i] = f1[i] - k1[i];
         }
@@ -185,7 +206,7 @@ impl Integrator {
         for i in 0..n {
             ynew[i] = y[i] + h * k2[i];
         }
-        let mut f2 = [0.0; NMAX];
+        let mut f2 = [0.0; N];
         sys.rhs(&ynew, &mut f2);
         self.rhs_evals += 2;
         for i in 0..n {
@@ -208,10 +229,10 @@ impl Integrator {
 
     /// Integrate from `t` to `t_end`, stopping early just after the first
     /// event. Returns the time reached.
-    pub fn advance<S: OdeSystem>(
+    pub fn advance<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &mut State,
+        y: &mut State<N>,
         t: f64,
         t_end: f64,
         rtol: f64,
@@ -221,10 +242,10 @@ impl Integrator {
 
     /// As [`advance`](Self::advance), stopping with [`Advance::Budget`] after
     /// at most `max_steps` accepted steps.
-    pub fn advance_budget<S: OdeSystem>(
+    pub fn advance_budget<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &mut State,
+        y: &mut State<N>,
         t: f64,
         t_end: f64,
         rtol: f64,
@@ -242,14 +263,14 @@ impl Integrator {
         if self.h <= 0.0 || !self.h.is_finite() {
             self.h = (span * 0.1).min(1e-5);
         }
-        let mut f0 = [0.0; NMAX];
+        let mut f0 = [0.0; N];
         sys.rhs(y, &mut f0);
         self.rhs_evals += 1;
         let mut n_fail = 0;
         // The Jacobian is reused over a few accepted steps (the error
         // estimate still controls the step); it is formed afresh after a
         // rejection and at the start of every smooth piece.
-        let mut jac: Option<M> = None;
+        let mut jac: Option<M<N>> = None;
         let mut jac_age = 0u32;
         while t < t_end {
             if self.steps - first_step >= max_steps {
@@ -383,12 +404,12 @@ impl Integrator {
 
     /// Locate event `k` within a step of at most `h_hi` whose start values are `g0`.
     #[allow(clippy::too_many_arguments)]
-    fn relocate<S: OdeSystem>(
+    fn relocate<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &mut State,
-        f0: &State,
-        j: &M,
+        y: &mut State<N>,
+        f0: &State<N>,
+        j: &M<N>,
         t: f64,
         h_hi: f64,
         k: usize,
