@@ -238,6 +238,26 @@ impl StudyFile {
         Ok(m)
     }
 
+    /// The component instance `inst` with the study's parameters and the
+    /// input values `inputs` at the start, initialized; and its start state.
+    fn component<C: Component>(
+        &self,
+        file: &Path,
+        machines: &Path,
+        inst: &str,
+        inputs: &[(&str, f64)],
+        rtol: f64,
+    ) -> Result<(C, Vec<f64>), String> {
+        component::<C>(
+            machines,
+            &self.id(file, inst)?,
+            inst,
+            &self.parameters,
+            inputs,
+            rtol,
+        )
+    }
+
     /// A study parameter, or the start value of the variable in the
     /// instance's description.
     fn value(&self, machines: &Path, file: &Path, inst: &str, var: &str) -> Result<f64, String> {
@@ -278,22 +298,14 @@ impl StudyFile {
         } else {
             signal_at(signal, 0.0)
         };
-        let (ctl, x_ctl) = component::<AngleController>(
+        let (ctl, x_ctl) = self.component::<AngleController>(
+            file,
             machines,
-            &self.id(file, "ctl")?,
             "ctl",
-            &self.parameters,
             &[("angle_set", set0), ("angle", view.beta)],
             rtol,
         )?;
-        let (valve, _) = component::<D1fb>(
-            machines,
-            &self.id(file, "valve")?,
-            "valve",
-            &self.parameters,
-            &[],
-            rtol,
-        )?;
+        let (valve, _) = self.component::<D1fb>(file, machines, "valve", &[], rtol)?;
         let c = C24Circuit {
             valve,
             ctl,
@@ -312,6 +324,20 @@ impl StudyFile {
             .map(|i| i.signal.clone())
             .unwrap_or_default()
     }
+}
+
+/// Set a machine's Real input `var` (before initialization).
+fn set_input(m: &mut MachineModel, file: &Path, var: &str, v: f64) -> Result<(), String> {
+    let slot = m
+        .registry()
+        .by_name(var)
+        .ok_or(format!(
+            "{}: the machine has no variable {var}",
+            file.display()
+        ))?
+        .slot;
+    m.values_mut().reals[slot] = v;
+    Ok(())
 }
 
 fn get(m: &MachineModel, n: &str) -> f64 {
@@ -392,70 +418,31 @@ pub fn mmc_load_steps(
     stop: Option<f64>,
     rtol: f64,
 ) -> Result<Vec<Row>, String> {
-    let file = root.join("studies").join("mmc_load_steps.json");
-    let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-    let s: StudyFile =
-        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", file.display()))?;
-    check_connections(&file, &s.connections, MMC_CONNECTIONS)?;
+    let (file, s) = load_study(root, "mmc_load_steps", MMC_CONNECTIONS)?;
     let machines = root.join("machines");
-    let id = |inst: &str| {
-        s.components
-            .get(inst)
-            .cloned()
-            .ok_or_else(|| format!("{}: no component '{inst}'", file.display()))
-    };
-    let (pd, _) = description_of(&machines, &id("pump")?)?;
-    let mut pump = MachineModel::new(&pd, Some(&machines.join("resources")))?;
-    pump.setup_experiment(Some(rtol), 0.0);
-    apply(&mut pump, "pump", &s.parameters)?;
-    let (volume, x_vol) =
-        component::<Volume>(&machines, &id("line")?, "line", &s.parameters, &[], rtol)?;
-    let (orifice, _) =
-        component::<Orifice>(&machines, &id("load")?, "load", &s.parameters, &[], rtol)?;
+    let mut pump = s.machine(&file, &machines, "pump", rtol)?;
+    let (volume, x_vol) = s.component::<Volume>(&file, &machines, "line", &[], rtol)?;
+    let (orifice, _) = s.component::<Orifice>(&file, &machines, "load", &[], rtol)?;
     let p0 = x_vol[0];
-    let chamber0 = pump
-        .registry()
-        .by_name("chamber_A.p_start")
-        .map(|v| pump.values().reals[v.slot])
-        .unwrap_or(1e5);
-    let (mmc, x_mmc) = component::<Mmc>(
+    let chamber0 = get(&pump, "chamber_A.p_start");
+    let (mmc, x_mmc) = s.component::<Mmc>(
+        &file,
         &machines,
-        &id("mmc")?,
         "mmc",
-        &s.parameters,
         &[("p_sys", p0), ("p_A", chamber0)],
         rtol,
     )?;
-    let reg_of_mmc = |n: &str| -> Result<f64, String> {
-        let (d, _) = description_of(&machines, &id("mmc")?)?;
-        let m = ComponentModel::<Mmc>::new(&d)?;
-        let v = m.registry().by_name(n).ok_or(format!("MMC: no {n}"))?;
-        Ok(s.parameters
-            .get(&format!("mmc.{n}"))
-            .copied()
-            .unwrap_or(m.values().reals[v.slot]))
-    };
-    let p_ref = reg_of_mmc("p_ref")?;
-    let p_tank = reg_of_mmc("p_tank")?;
-    let signal = s
-        .inputs
-        .get("load_area")
-        .map(|i| i.signal.clone())
-        .unwrap_or_default();
-    let area0 = s.parameters.get("load.area").copied().unwrap_or(0.0);
+    let signal = s.signal("load_area");
     let mut circuit = MmcCircuit {
         mmc,
         volume,
         orifice,
-        p_ref,
-        p_tank,
-        area: area0,
+        p_ref: s.value(&machines, &file, "mmc", "p_ref")?,
+        p_tank: s.value(&machines, &file, "mmc", "p_tank")?,
+        area: s.value(&machines, &file, "load", "area")?,
     };
     // the pump's inputs the circuit sets, at the start
-    {
-        let s_pb = pump.registry().by_name("p_B").ok_or("no p_B")?.slot;
-        pump.values_mut().reals[s_pb] = p0;
-    }
+    set_input(&mut pump, &file, "p_B", p0)?;
     pump.exit_initialization(&mut NullLogger).map_err(|e| e.0)?;
     let mut x = vec![p0, x_mmc[0], x_mmc[1]];
     let stop = stop.unwrap_or(1.05);
@@ -822,58 +809,35 @@ pub fn regeneration(
 ) -> Result<Vec<Row>, String> {
     let (file, s) = load_study(root, "regeneration", REGEN_CONNECTIONS)?;
     let machines = root.join("machines");
-    let (acc, x_acc) = component::<Accumulator>(
-        &machines,
-        &s.id(&file, "acc")?,
-        "acc",
-        &s.parameters,
-        &[],
-        rtol,
-    )?;
+    let (acc, x_acc) = s.component::<Accumulator>(&file, &machines, "acc", &[], rtol)?;
     let p0 = x_acc[0];
-    let (pm, x_pm) = component::<PrimeMover>(
-        &machines,
-        &s.id(&file, "pm")?,
-        "pm",
-        &s.parameters,
-        &[],
-        rtol,
-    )?;
-    let (fly, x_fly) = component::<RotaryLoad>(
-        &machines,
-        &s.id(&file, "fly")?,
-        "fly",
-        &s.parameters,
-        &[],
-        rtol,
-    )?;
-    let set = |m: &mut MachineModel, var: &str, v: f64| -> Result<(), String> {
-        let slot = m
-            .registry()
-            .by_name(var)
-            .ok_or(format!("{}: no variable {var}", file.display()))?
-            .slot;
-        m.values_mut().reals[slot] = v;
-        Ok(())
-    };
+    let (pm, x_pm) = s.component::<PrimeMover>(&file, &machines, "pm", &[], rtol)?;
+    let (fly, x_fly) = s.component::<RotaryLoad>(&file, &machines, "fly", &[], rtol)?;
     // the machines' inputs the circuit sets, at the start
     let mut pump = s.machine(&file, &machines, "pump", rtol)?;
-    set(&mut pump, "p_B", p0)?;
-    set(&mut pump, "valve.p_supply", p0)?;
-    set(&mut pump, "shaft_speed", x_pm[0])?;
+    for (var, v) in [
+        ("p_B", p0),
+        ("valve.p_supply", p0),
+        ("shaft_speed", x_pm[0]),
+    ] {
+        set_input(&mut pump, &file, var, v)?;
+    }
     pump.exit_initialization(&mut NullLogger).map_err(|e| e.0)?;
     let mut motor = s.machine(&file, &machines, "motor", rtol)?;
-    set(&mut motor, "p_A", p0)?;
-    set(&mut motor, "valve.p_supply", p0)?;
-    set(&mut motor, "shaft_speed", x_fly[0])?;
+    for (var, v) in [
+        ("p_A", p0),
+        ("valve.p_supply", p0),
+        ("shaft_speed", x_fly[0]),
+    ] {
+        set_input(&mut motor, &file, var, v)?;
+    }
     motor
         .exit_initialization(&mut NullLogger)
         .map_err(|e| e.0)?;
-    let (mmc, x_mmc) = component::<Mmc>(
+    let (mmc, x_mmc) = s.component::<Mmc>(
+        &file,
         &machines,
-        &s.id(&file, "mmc")?,
         "mmc",
-        &s.parameters,
         &[("p_sys", p0), ("p_A", get(&pump, "chamber_A.pressure"))],
         rtol,
     )?;
