@@ -326,6 +326,44 @@ impl StudyFile {
     }
 }
 
+/// How a reference run is sampled and driven.
+struct Run<'a> {
+    dt: f64,
+    stop: f64,
+    rtol: f64,
+    /// The study's input signal, set into the circuit at each step's start.
+    signal: &'a [[f64; 2]],
+}
+
+impl Run<'_> {
+    /// Step `machines` and circuit `c` (states `x`) every `dt` to `stop`;
+    /// `set` puts the signal's value into the circuit, `rec` samples a row
+    /// at the start and after every step.
+    fn march<C: Circuit>(
+        &self,
+        machines: &mut [&mut MachineModel],
+        c: &mut C,
+        x: &mut [f64],
+        set: impl Fn(&mut C, f64),
+        rec: impl Fn(&[&mut MachineModel], &C, &[f64], f64) -> Row,
+    ) -> Result<Vec<Row>, String> {
+        let n = (self.stop / self.dt).round() as usize;
+        let mut rows = vec![rec(machines, c, x, 0.0)];
+        let mut solver = CoupledSolver::new(self.rtol);
+        for k in 0..n {
+            let t = k as f64 * self.dt;
+            if !self.signal.is_empty() {
+                set(c, signal_at(self.signal, t));
+            }
+            solver
+                .step(machines, t, self.dt, c, x, &mut NullLogger)
+                .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
+            rows.push(rec(machines, c, x, t + self.dt));
+        }
+        Ok(rows)
+    }
+}
+
 /// Set a machine's Real input `var` (before initialization).
 fn set_input(m: &mut MachineModel, file: &Path, var: &str, v: f64) -> Result<(), String> {
     let slot = m
@@ -445,9 +483,8 @@ pub fn mmc_load_steps(
     set_input(&mut pump, &file, "p_B", p0)?;
     pump.exit_initialization(&mut NullLogger).map_err(|e| e.0)?;
     let mut x = vec![p0, x_mmc[0], x_mmc[1]];
-    let stop = stop.unwrap_or(1.05);
-    let n = (stop / dt).round() as usize;
-    let rec = |pump: &MachineModel, c: &MmcCircuit, x: &[f64], t: f64| -> Row {
+    let rec = |ms: &[&mut MachineModel], c: &MmcCircuit, x: &[f64], t: f64| -> Row {
+        let pump = &*ms[0];
         let g = |n: &str| {
             pump.registry()
                 .by_name(n)
@@ -464,19 +501,19 @@ pub fn mmc_load_steps(
             g("chamber_A.pressure"),
         ]
     };
-    let mut rows = vec![rec(&pump, &circuit, &x, 0.0)];
-    let mut solver = CoupledSolver::new(rtol);
-    for k in 0..n {
-        let t = k as f64 * dt;
-        if !signal.is_empty() {
-            circuit.area = signal_at(&signal, t);
-        }
-        solver
-            .step(&mut [&mut pump], t, dt, &circuit, &mut x, &mut NullLogger)
-            .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
-        rows.push(rec(&pump, &circuit, &x, t + dt));
-    }
-    Ok(rows)
+    let run = Run {
+        dt,
+        stop: stop.unwrap_or(1.05),
+        rtol,
+        signal: &signal,
+    };
+    run.march(
+        &mut [&mut pump],
+        &mut circuit,
+        &mut x,
+        |c, v| c.area = v,
+        rec,
+    )
 }
 
 /// C24 + D1FB + angle controller as one circuit: states `[D1FB spool
@@ -575,9 +612,8 @@ pub fn c24_over_centre(
     let signal = s.signal("angle_set");
     let (mut c, x0) = s.d1fb_controls(&file, &machines, &c24, p_supply, &signal, rtol)?;
     let mut x = x0.to_vec();
-    let stop = stop.unwrap_or(0.8);
-    let n = (stop / dt).round() as usize;
-    let rec = |m: &MachineModel, c: &C24Circuit, x: &[f64], t: f64| -> Row {
+    let rec = |ms: &[&mut MachineModel], c: &C24Circuit, x: &[f64], t: f64| -> Row {
+        let m = &*ms[0];
         let view = MachineView {
             beta: get(m, "swivel_angle"),
             dbeta: 0.0,
@@ -593,19 +629,13 @@ pub fn c24_over_centre(
             c.command(x, &view),
         ]
     };
-    let mut rows = vec![rec(&c24, &c, &x, 0.0)];
-    let mut solver = CoupledSolver::new(rtol);
-    for k in 0..n {
-        let t = k as f64 * dt;
-        if !signal.is_empty() {
-            c.angle_set = signal_at(&signal, t);
-        }
-        solver
-            .step(&mut [&mut c24], t, dt, &c, &mut x, &mut NullLogger)
-            .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
-        rows.push(rec(&c24, &c, &x, t + dt));
-    }
-    Ok(rows)
+    let run = Run {
+        dt,
+        stop: stop.unwrap_or(0.8),
+        rtol,
+        signal: &signal,
+    };
+    run.march(&mut [&mut c24], &mut c, &mut x, |c, v| c.angle_set = v, rec)
 }
 
 /// Variables the regeneration study's reference records: the study's names
@@ -860,12 +890,8 @@ pub fn regeneration(
     x[RX_D1FB..RX_D1FB + 4].copy_from_slice(&x_c24);
     x[RX_FLY] = x_fly[0];
     x[RX_PM..RX_PM + 2].copy_from_slice(&x_pm[..2]);
-    let rec = |pump: &MachineModel,
-               motor: &MachineModel,
-               c: &RegenerationCircuit,
-               x: &[f64],
-               t: f64|
-     -> Row {
+    let rec = |ms: &[&mut MachineModel], c: &RegenerationCircuit, x: &[f64], t: f64| -> Row {
+        let (pump, motor) = (&*ms[0], &*ms[1]);
         let p = RegenerationCircuit::p_acc(x);
         let mut y_acc = [0.0; 4];
         c.acc
@@ -910,28 +936,19 @@ pub fn regeneration(
         row.extend_from_slice(&x[RX_ENERGY..RX_ENERGY + N_ENERGY]);
         row
     };
-    let stop = stop.unwrap_or(5.0);
-    let n = (stop / dt).round() as usize;
-    let mut rows = vec![rec(&pump, &motor, &c, &x, 0.0)];
-    let mut solver = CoupledSolver::new(rtol);
-    for k in 0..n {
-        let t = k as f64 * dt;
-        if !signal.is_empty() {
-            c.c24.angle_set = signal_at(&signal, t);
-        }
-        solver
-            .step(
-                &mut [&mut pump, &mut motor],
-                t,
-                dt,
-                &c,
-                &mut x,
-                &mut NullLogger,
-            )
-            .map_err(|e| format!("monolithic step at t = {t} s: {}", e.0))?;
-        rows.push(rec(&pump, &motor, &c, &x, t + dt));
-    }
-    Ok(rows)
+    let run = Run {
+        dt,
+        stop: stop.unwrap_or(5.0),
+        rtol,
+        signal: &signal,
+    };
+    run.march(
+        &mut [&mut pump, &mut motor],
+        &mut c,
+        &mut x,
+        |c, v| c.c24.angle_set = v,
+        rec,
+    )
 }
 
 #[cfg(test)]
