@@ -17,8 +17,10 @@ range) and of the system pressure (percent of the pressure setting) over the
 run; a run that fails (fmi2Discard, error) or whose error exceeds 10 % marks
 the step unstable.
 
-Prints a table and writes build/studies/study_errors.csv. --help explains
-every option.
+Prints a table and writes build/studies/study_errors.csv and a PNG of the
+errors against the communication step (log-log, one panel per study, the
+documented step and the study-1 bounds marked); `--from-csv` redraws the PNG
+from an earlier CSV without running anything. --help explains every option.
 """
 from __future__ import annotations
 
@@ -36,6 +38,7 @@ import run_ssp  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "build" / "studies" / "study_errors.csv"
+STUDIES = ROOT / "studies"
 DEG = math.pi / 180
 
 # per study: (swivel-angle variable, its range [rad], pressure variable or None, pressure scale [Pa])
@@ -104,6 +107,63 @@ def errors(name: str, steps: list[float], ref_step: float) -> list[dict]:
     return rows
 
 
+def documented_step(name: str) -> float:
+    """The communication step the study is documented for (its default experiment)."""
+    import json
+    return float(json.loads((STUDIES / f"{name}.json").read_text())["default_experiment"]["step_size"])
+
+
+def plot(rows: list[dict], path: Path) -> None:
+    """RMS errors against the communication step, one panel per study."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = sorted({r["study"] for r in rows})
+    fig, axes = plt.subplots(1, len(names), figsize=(4.6 * len(names), 4.2), squeeze=False)
+    for ax, name in zip(axes[0], names):
+        for runner, color in (("ssp", "C0"), ("cosim", "C1")):
+            rr = sorted((r for r in rows if r["study"] == name and r["runner"] == runner), key=lambda r: r["step"])
+            if not rr:
+                continue
+            h = np.array([r["step"] for r in rr])
+            ok = np.array([bool(r["stable"]) for r in rr])
+            for key, ls, what in (("angle_rms_pct", "-", "angle"), ("pressure_rms_pct", "--", "pressure")):
+                e = np.array([r[key] for r in rr], dtype=float)
+                if np.all(np.isnan(e)):
+                    continue
+                label = f"{'SSP runner' if runner == 'ssp' else 'cosim.py'}, {what}"
+                ax.loglog(h, e, ls, color=color, marker="o", ms=3.5, lw=1.2, label=label)
+                bad = ~ok & np.isfinite(e)
+                if bad.any():
+                    ax.loglog(h[bad], e[bad], "x", color="red", ms=8, mew=2)
+        ax.axvline(documented_step(name), color="k", lw=0.8, ls=":", label="documented step")
+        if name == "mmc_load_steps":
+            ax.axhline(1.0, color="0.4", lw=0.8, ls=":", label="bound: 1 % of swivel range")
+            ax.axhline(2.0, color="0.4", lw=0.8, ls="-.", label="bound: 2 % of pressure setting")
+        ax.set_title(name)
+        ax.set_xlabel("communication step [s]")
+        ax.set_ylabel("RMS error vs monolithic [% of range / setting]")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    fig.suptitle("Co-simulation error against the monolithic reference (red x: unstable)", fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def read_csv(path: Path) -> list[dict]:
+    """Rows of a CSV this script wrote."""
+    rows = []
+    with path.open(newline="") as f:
+        for r in csv.DictReader(f):
+            rows.append({"study": r["study"], "runner": r["runner"], "step": float(r["step"]),
+                         "angle_rms_pct": float(r["angle_rms_pct"] or "nan"),
+                         "pressure_rms_pct": float(r["pressure_rms_pct"] or "nan"),
+                         "stable": r["stable"] == "True"})
+    return rows
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--study", action="append", choices=sorted(METRICS),
@@ -112,7 +172,23 @@ def main(argv: list[str] | None = None) -> int:
                     help="comma-separated communication steps in s (default: %(default)s)")
     ap.add_argument("--ref-step", type=float, default=1e-5, help="step of the fine co-simulation used as reference for a study without a monolithic one, in s (default: %(default)s)")
     ap.add_argument("--out", type=Path, default=OUT, help="CSV file to write (default: %(default)s)")
+    ap.add_argument("--png", type=Path, default=None,
+                    help="plot to write (default: the CSV's path with .png)")
+    ap.add_argument("--from-csv", type=Path, default=None, metavar="CSV",
+                    help="only redraw the plot from a CSV an earlier run wrote")
     a = ap.parse_args(argv)
+    png = a.png or (a.from_csv or a.out).with_suffix(".png")
+    if a.from_csv is not None:
+        if not a.from_csv.is_file():
+            ap.error(f"--from-csv: {a.from_csv} is not a file")
+        try:
+            rows = read_csv(a.from_csv)
+        except (KeyError, ValueError) as e:
+            print(f"error: {a.from_csv}: not a CSV of this script ({e})", file=sys.stderr)
+            return 1
+        plot(rows, png)
+        print(f"wrote {png}")
+        return 0
     try:
         steps = [float(x) for x in a.steps.split(",")]
     except ValueError:
@@ -131,7 +207,8 @@ def main(argv: list[str] | None = None) -> int:
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in keys})
-    print(f"wrote {a.out}")
+    plot(rows, png)
+    print(f"wrote {a.out} and {png}")
     return 0
 
 

@@ -102,6 +102,18 @@ def test_coupling_error_at_the_documented_steps() -> None:
     assert all(r["stable"] for r in rows)
 
 
+def test_study_errors_redraws_its_plot_from_a_csv(tmp_path: Path) -> None:
+    csv_path = tmp_path / "e.csv"
+    csv_path.write_text("study,runner,step,angle_rms_pct,pressure_rms_pct,stable,wall_s,error\n"
+                        "mmc_load_steps,ssp,0.0001,0.48,0.25,True,1.0,\n"
+                        "mmc_load_steps,ssp,0.002,28,16,False,1.0,\n"
+                        "c24_over_centre,cosim,0.0001,1.4,nan,True,1.0,\n")
+    assert study_errors.main(["--from-csv", str(csv_path)]) == 0
+    assert (tmp_path / "e.png").read_bytes()[:4] == b"\x89PNG"
+    (tmp_path / "bad.csv").write_text("a,b\n1,2\n")
+    assert study_errors.main(["--from-csv", str(tmp_path / "bad.csv")]) == 1
+
+
 def test_run_ssp_cli_writes_csv_and_png(tmp_path: Path) -> None:
     assert run_ssp.main(["c24_over_centre", "--stop", "0.1", "--out", str(tmp_path)]) == 0
     assert (tmp_path / "c24_over_centre_ssp.png").read_bytes()[:4] == b"\x89PNG"
