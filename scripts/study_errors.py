@@ -59,16 +59,22 @@ MONOLITHIC = {"mmc_load_steps", "c24_over_centre", "regeneration"}
 
 def monolithic(name: str, dt: float = 1e-4, rtol: float = 1e-8) -> dict[str, np.ndarray]:
     """The study's monolithic reference (built by cargo if needed)."""
+    import shutil
     import subprocess
     import tempfile
     exe = ROOT / "target" / "release" / "examples" / "monolithic"
     with tempfile.TemporaryDirectory() as d:
         out = Path(d) / "ref.csv"
         args = [name, str(out), repr(dt), repr(rtol)]
-        if exe.exists():
+        # cargo rebuilds the example when the sources changed (a stale binary
+        # would give an old reference); the binary alone serves without cargo
+        cargo = shutil.which("cargo")
+        if cargo:
+            cmd = [cargo, "run", "--release", "--quiet", "-p", "fmu-core", "--example", "monolithic", "--", *args]
+        elif exe.exists():
             cmd = [str(exe), *args]
         else:
-            cmd = ["cargo", "run", "--release", "--quiet", "-p", "fmu-core", "--example", "monolithic", "--", *args]
+            raise RuntimeError(f"monolithic reference of {name}: neither cargo nor {exe} found")
         r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
         if r.returncode != 0:
             raise RuntimeError(f"monolithic reference of {name} failed: {r.stderr.strip()}")

@@ -1015,7 +1015,8 @@ mod tests {
         // the same step responses (with stick phases and stop contacts) once
         // as the FMU steps them and once through the coupled solver: one
         // machine alone, and two machines whose events fall at different
-        // times in one solver (the second machine's events dispatched to it)
+        // times in one solver (the second machine's events dispatched to it),
+        // and two whose events fall at the same instant
         let machines = root().join("machines");
         let (d, _) = description_of(&machines, "PVplus_360").unwrap();
         let res = machines.join("resources");
@@ -1043,7 +1044,7 @@ mod tests {
             .slot;
         let sa = mk().registry().by_name("swivel_angle").unwrap().slot;
         let st = mk().registry().by_name("swivel_state").unwrap().slot;
-        for n in [1usize, 2] {
+        for (n, shift) in [(1usize, 0.037), (2, 0.037), (2, 0.0)] {
             let mut alone: Vec<MachineModel> = (0..n).map(|_| mk()).collect();
             let mut coupled: Vec<MachineModel> = (0..n).map(|_| mk()).collect();
             let mut x = [200e5];
@@ -1052,7 +1053,7 @@ mod tests {
             for k in 0..4000 {
                 let t = k as f64 * 1e-4;
                 for i in 0..n {
-                    let p = profile(t, 0.037 * i as f64);
+                    let p = profile(t, shift * i as f64);
                     alone[i].values_mut().reals[pm] = p;
                     coupled[i].values_mut().reals[pm] = p;
                     alone[i].do_step(t, 1e-4, &mut NullLogger).unwrap();
@@ -1068,7 +1069,7 @@ mod tests {
             }
             assert!(
                 max_diff < 1e-7,
-                "{n} machines: swivel angles differ by {max_diff} rad"
+                "{n} machines, shift {shift} s: swivel angles differ by {max_diff} rad"
             );
             for i in 0..n {
                 assert_eq!(

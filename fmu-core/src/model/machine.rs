@@ -1265,7 +1265,8 @@ impl OdeSystem for Piece<'_> {
 }
 
 /// State dimension of a monolithic reference: the machines' states followed
-/// by the circuit's (two machines of 4 and 5 states and a 15-state circuit).
+/// by the circuit's (study 3: machines of 4 and 5 states and a 14-state
+/// circuit, 23 in all).
 pub const NREF: usize = 24;
 /// Most machines one monolithic system couples (three event functions each,
 /// within `NEVENT`).
@@ -1324,15 +1325,6 @@ pub struct CoupledFlows {
     pub q_tank: f64,
     /// Chamber pressures [Pa].
     pub p_chamber: [f64; 2],
-}
-
-/// Number of event functions a machine's piece uses in `mode`.
-fn events_in(mode: SwivelMode) -> usize {
-    match mode {
-        SwivelMode::Free { .. } => 3,
-        SwivelMode::Stuck => 2,
-        SwivelMode::AtMax | SwivelMode::AtMin => 1,
-    }
 }
 
 /// One machine of a coupled system: its model, the inputs the circuit does
@@ -1400,6 +1392,24 @@ impl<'a> CoupledSystem<'a> {
                     .machine_inputs(k, &cm.base, self.circuit_states(y), &views[..n]);
         }
         out
+    }
+
+    /// Event functions of machine `k` at `y`, and how many are in use.
+    fn machine_events(&self, k: usize, y: &State<NREF>) -> ([f64; NEVENT], usize) {
+        let (yl, inp) = self.at(y)[k];
+        let mut g = [0.0; NEVENT];
+        let ne = self.piece(&self.machines[k], &inp).events(&yl, &mut g);
+        (g, ne)
+    }
+
+    /// How many event functions each machine contributes (in order) to
+    /// [`OdeSystem::events`].
+    fn event_counts(&self, y: &State<NREF>) -> [usize; MAX_COUPLED] {
+        let mut c = [0; MAX_COUPLED];
+        for (k, n) in c.iter_mut().enumerate().take(self.machines.len()) {
+            *n = self.machine_events(k, y).1;
+        }
+        c
     }
 
     fn piece<'b>(&self, cm: &'b CoupledMachine<'_>, inp: &'b Inputs) -> Piece<'b> {
@@ -1575,26 +1585,56 @@ impl CoupledSolver {
                 .advance_budget(&sys, &mut y, tt, t_end, self.rtol, STEP_BUDGET)
                 .map_err(|e| ModelError(e.0))?;
             tt = t_reached;
-            let at = sys.at(&y);
+            // which machine the located event belongs to, by the counts the
+            // piece's event functions had
+            let counts = sys.event_counts(&y);
             // each machine's mode logic works on its own states
             for (k, mm) in machines.iter_mut().enumerate() {
                 mm.dynamic.y[..dims[k]].copy_from_slice(&y[offsets[k]..offsets[k] + dims[k]]);
             }
+            // the inputs at the state with the modes as they are now
+            let inputs_now = |machines: &[&mut MachineModel], y: &State<NREF>| {
+                CoupledSystem::new(&parts_of(&modes_of(machines)), circuit, x0, rtol).at(y)
+            };
+            let sync = |machines: &[&mut MachineModel], y: &mut State<NREF>| {
+                for (k, mm) in machines.iter().enumerate() {
+                    y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
+                }
+            };
             match adv {
                 Advance::Done => {
-                    for (k, mm) in machines.iter_mut().enumerate() {
-                        mm.stick_band(&models[k], &at[k].1, tt, log);
+                    for k in 0..machines.len() {
+                        let inp = inputs_now(machines, &y)[k].1;
+                        machines[k].stick_band(&models[k], &inp, tt, log);
+                        sync(machines, &mut y);
                     }
                 }
                 Advance::Event(e) => {
                     let mut first_event = 0;
-                    for (k, mm) in machines.iter_mut().enumerate() {
-                        let ne = events_in(modes[k]);
+                    let mut handled = machines.len();
+                    for (k, ne) in counts.iter().enumerate().take(machines.len()) {
                         if e < first_event + ne {
-                            mm.handle_event(&models[k], &at[k].1, e - first_event, tt, log);
+                            let inp = inputs_now(machines, &y)[k].1;
+                            machines[k].handle_event(&models[k], &inp, e - first_event, tt, log);
+                            sync(machines, &mut y);
+                            handled = k;
                             break;
                         }
                         first_event += ne;
+                    }
+                    // An event of another machine at the same instant (within
+                    // the location tolerance) is past its threshold here and
+                    // would not be seen as a crossing by the next piece.
+                    for k in (0..machines.len()).filter(|&k| k != handled) {
+                        let modes = modes_of(machines);
+                        let parts = parts_of(&modes);
+                        let sys = CoupledSystem::new(&parts, circuit, x0, rtol);
+                        let (g, ne) = sys.machine_events(k, &y);
+                        if let Some(q) = (0..ne).find(|&q| g[q] > 0.0) {
+                            let inp = sys.at(&y)[k].1;
+                            machines[k].handle_event(&models[k], &inp, q, tt, log);
+                            sync(machines, &mut y);
+                        }
                     }
                     events += 1;
                     if events > 10_000 {
@@ -1606,9 +1646,6 @@ impl CoupledSolver {
                 Advance::Budget => {
                     return Err(ModelError(format!("step budget exhausted at t = {tt} s")));
                 }
-            }
-            for (k, mm) in machines.iter().enumerate() {
-                y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
             }
         }
         x.copy_from_slice(&y[x0..x0 + nc]);
