@@ -5,13 +5,8 @@
 # with fmpy) on a fresh machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT=$(pwd)
-python3 -c "import venv, ensurepip" >/dev/null 2>&1 || { export DEBIAN_FRONTEND=noninteractive; apt-get update -qq; apt-get install -y -qq python3-venv >/dev/null; }
-VENV="$ROOT/.venv"
-if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import fmpy, numpy, matplotlib" >/dev/null 2>&1; then
-  python3 -m venv "$VENV"
-  "$VENV/bin/pip" install -q --upgrade pip
-  "$VENV/bin/pip" install -q -r scripts/requirements.txt
-fi
+# shellcheck source=scripts/venv.sh
+source scripts/venv.sh
+ensure_venv "fmpy, numpy, matplotlib"
 cargo xtask build-fmus
 "$VENV/bin/python" scripts/demo.py --fmu build/fmus/PVplus_360.fmu --out build/demo

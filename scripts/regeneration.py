@@ -22,8 +22,10 @@ the run, trapezoidal integrals of the recorded powers):
   residual: in - stored - lost, as a percent of the energy in
 
 Also: energy recovered into the accumulator during braking against the
-kinetic energy the flywheel gave up. Writes build/studies/regeneration.png
-and .csv. --help explains every option.
+kinetic energy the flywheel gave up. `--runner ssp` runs the study through
+fmpy's SSP runner instead; `--monolithic` prints the same balance of the
+monolithic reference (every state in one solver) beside it. Writes
+build/studies/regeneration.png and .csv. --help explains every option.
 """
 from __future__ import annotations
 
@@ -134,18 +136,32 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--step", type=float, default=2e-4, help="communication step in s (default: %(default)s)")
     ap.add_argument("--stop", type=float, default=5.0, help="stop time in s (default: %(default)s)")
     ap.add_argument("--out", type=Path, default=OUT_DIR, help="folder for the PNG and CSV (default: %(default)s)")
+    ap.add_argument("--runner", choices=("cosim", "ssp"), default="cosim",
+                    help="co-simulation master: scripts/cosim.py (exchange iterated at each communication point) "
+                         "or fmpy's SSP runner on build/ssp/regeneration.ssp (default: %(default)s)")
+    ap.add_argument("--monolithic", action="store_true",
+                    help="also print the balance of the monolithic reference (fmu-core's reference module "
+                         "through cargo, rtol 1e-8, the full 5 s)")
     a = ap.parse_args(argv)
     if a.stop <= T_BRAKE + 0.1:
         ap.error(f"--stop must be after the braking starts at {T_BRAKE} s")
     try:
-        r = run_ssp.run_cosim("regeneration", a.step, a.stop)
+        if a.runner == "ssp":
+            r = run_ssp.run("regeneration", a.step, a.stop)
+        else:
+            r = run_ssp.run_cosim("regeneration", a.step, a.stop)
+        ref = None
+        if a.monolithic:
+            import study_errors
+            ref = balance(study_errors.monolithic("regeneration"))
     except (RuntimeError, FileNotFoundError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
     b = balance(r)
-    print(f"{'energy':34s} {'kJ':>9s}")
-    for n, v in b.rows():
-        print(f"{n:34s} {v / 1e3:9.2f}")
+    head = f"{'energy':34s} {a.runner + ' [kJ]':>12s}"
+    print(head + (f" {'monolithic [kJ]':>16s}" if ref else ""))
+    for (n, v), w in zip(b.rows(), ref.rows() if ref else [(None, None)] * len(b.rows())):
+        print(f"{n:34s} {v / 1e3:12.2f}" + (f" {w[1] / 1e3:16.2f}" if ref else ""))
     print(f"residual {100 * b.residual / b.e_in:+.3f} % of the energy in")
     print(f"flywheel peak {b.speed_peak * 60 / (2 * math.pi):.0f} rpm; braking: flywheel gave up {b.kinetic_given / 1e3:.1f} kJ, "
           f"accumulator gained {b.recovered / 1e3:.1f} kJ ({100 * b.recovered / b.kinetic_given:.1f} %)")

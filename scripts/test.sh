@@ -17,13 +17,9 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   apt-get install -y -qq "${need_apt[@]}" >/dev/null
 fi
 
-VENV="$ROOT/.venv"
-if [ ! -x "$VENV/bin/python" ] || ! "$VENV/bin/python" -c "import fmpy, numpy, matplotlib, pytest, scipy, pymoo, distributed" >/dev/null 2>&1; then
-  echo "== creating Python venv in .venv"
-  python3 -m venv "$VENV"
-  "$VENV/bin/pip" install -q --upgrade pip
-  "$VENV/bin/pip" install -q -r scripts/requirements.txt
-fi
+# shellcheck source=scripts/venv.sh
+source scripts/venv.sh
+ensure_venv "fmpy, numpy, matplotlib, pytest, scipy, pymoo, distributed"
 
 echo "== building FMUs (cargo xtask build-fmus)"
 cargo xtask build-fmus

@@ -114,3 +114,5 @@ def test_script_prints_the_balance(tmp_path: Path, capsys: pytest.CaptureFixture
     out = capsys.readouterr().out
     assert "residual" in out and "accumulator gained" in out
     assert (tmp_path / "regeneration.png").read_bytes()[:4] == b"\x89PNG"
+    assert rg.main(["--runner", "ssp", "--stop", "2.8", "--out", str(tmp_path / "s")]) == 0
+    assert "ssp [kJ]" in capsys.readouterr().out

@@ -102,6 +102,15 @@ def test_coupling_error_at_the_documented_steps() -> None:
     assert all(r["stable"] for r in rows)
 
 
+def test_study_script_names_the_studies_when_given_a_wrong_one() -> None:
+    import subprocess
+    r = subprocess.run(["bash", str(ROOT / "scripts" / "study.sh"), "no_such_study"], capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "no_such_study" in r.stderr and all(n in r.stderr for n in ("mmc_load_steps", "c24_over_centre", "regeneration"))
+    r = subprocess.run(["bash", str(ROOT / "scripts" / "study.sh"), "--help"], capture_output=True, text=True)
+    assert r.returncode == 2 and "STUDY" in r.stdout
+
+
 def test_study_errors_redraws_its_plot_from_a_csv(tmp_path: Path) -> None:
     csv_path = tmp_path / "e.csv"
     csv_path.write_text("study,runner,step,angle_rms_pct,pressure_rms_pct,stable,wall_s,error\n"
