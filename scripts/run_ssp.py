@@ -70,7 +70,8 @@ def run(name: str, step: float | None = None, stop: float | None = None, overrid
     study = load_study(name, study_dir)
     ssp = ssp_dir / f"{name}.ssp"
     if not ssp.is_file():
-        raise FileNotFoundError(f"{ssp} does not exist; run 'cargo xtask build-fmus'")
+        raise FileNotFoundError(f"{ssp} does not exist; run 'cargo xtask build-fmus' (the studies in studies/) "
+                                f"or 'fmu-export build-ssp <study.json> --out {ssp_dir}' (a study of your own)")
     ssd = read_ssd(str(ssp), validate=True)
     exp = study["default_experiment"]
     step = step or exp["step_size"]
@@ -133,6 +134,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--set", action="append", default=[], metavar="INSTANCE.VARIABLE=VALUE",
                     help="override a parameter or input start value (SI units); repeat")
     ap.add_argument("--ssp-dir", type=Path, default=SSP_DIR, help="folder of the SSP files (default: %(default)s)")
+    ap.add_argument("--study-dir", type=Path, default=STUDY_DIR,
+                    help="folder of the study description files, for a study of your own (default: %(default)s)")
     ap.add_argument("--out", type=Path, default=OUT_DIR, help="folder for the CSV and PNG (default: %(default)s)")
     a = ap.parse_args(argv)
     overrides = {}
@@ -143,9 +146,9 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError:
             ap.error(f"--set '{s}': expected INSTANCE.VARIABLE=NUMBER")
     try:
-        study = load_study(a.study)
+        study = load_study(a.study, a.study_dir)
         t0 = time.perf_counter()
-        r = run(a.study, a.step, a.stop, overrides, a.ssp_dir)
+        r = run(a.study, a.step, a.stop, overrides, a.ssp_dir, a.study_dir)
         wall = time.perf_counter() - t0
     except (FileNotFoundError, ValueError, RuntimeError) as e:
         print(f"error: {e}", file=sys.stderr)

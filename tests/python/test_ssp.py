@@ -5,6 +5,7 @@ the co-simulation error at the documented step against a fine-step
 reference (scripts/study_errors.py)."""
 from __future__ import annotations
 
+import csv
 import functools
 import json
 import math
@@ -100,6 +101,36 @@ def test_coupling_error_at_the_documented_steps() -> None:
     ssp = next(r for r in rows if r["runner"] == "ssp")
     assert ssp["angle_rms_pct"] < 1.0 and ssp["pressure_rms_pct"] < 2.0
     assert all(r["stable"] for r in rows)
+
+
+def test_a_study_of_your_own_as_docs_studies_md_describes(tmp_path: Path) -> None:
+    """docs/studies.md, step by step: a copy of the C24 study with another set
+    point, built by fmu-export build-ssp and run by run_ssp.py from folders of
+    its own; the C24 settles at the new set point, pumping into A."""
+    import subprocess
+    exe = ROOT / "target" / "release" / "fmu-export"
+    if not exe.exists():
+        pytest.skip("fmu-export binary not built")
+    study = json.loads((ROOT / "studies" / "c24_over_centre.json").read_text())
+    study["name"] = "c24_to_minus5"
+    for p in study["inputs"]["angle_set"]["signal"][2:]:
+        p[1] = -5 * DEG
+    d = tmp_path / "my_studies"
+    d.mkdir()
+    (d / "c24_to_minus5.json").write_text(json.dumps(study, indent=2))
+    out = subprocess.run([str(exe), "build-ssp", str(d / "c24_to_minus5.json"), "--fmu-dir", str(FMU_DIR),
+                          "--out", str(d / "ssp")], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert run_ssp.main(["c24_to_minus5", "--study-dir", str(d), "--ssp-dir", str(d / "ssp"),
+                         "--stop", "0.6", "--out", str(d / "out")]) == 0
+    with (d / "out" / "c24_to_minus5_ssp.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    t = np.array([float(r["time"]) for r in rows])
+    a = np.array([float(r["c24.swivel_angle"]) for r in rows])
+    q = np.array([float(r["c24.Q_A"]) for r in rows])
+    end = t > 0.5
+    assert np.all(np.abs(a[end] + 5 * DEG) < 0.2 * DEG), a[end].min() / DEG
+    assert np.all(q[end] < 0), "pumping into A below zero angle"
 
 
 def test_study_script_names_the_studies_when_given_a_wrong_one() -> None:
