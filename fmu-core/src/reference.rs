@@ -655,6 +655,8 @@ pub const REGEN_RECORD: &[&str] = &[
     "motor.power.loss",
     "motor.valve.Q_supply",
     "motor.valve.Q_tank",
+    "motor.chamber_A.pressure",
+    "motor.chamber_B.pressure",
     "pump.Q_A",
     "pump.Q_B",
     "pump.Q_case",
@@ -917,6 +919,8 @@ pub fn regeneration(
             "power.loss",
             "valve.Q_supply",
             "valve.Q_tank",
+            "chamber_A.pressure",
+            "chamber_B.pressure",
         ] {
             row.push(get(motor, n));
         }
@@ -1208,6 +1212,26 @@ mod tests {
         assert!(
             e.contains("2 circuit states given, the circuit has 1"),
             "{e}"
+        );
+    }
+
+    #[test]
+    fn monolithic_c24_reference_stays_on_its_branch_at_a_loose_tolerance() {
+        // the over-centre swing passes through a moment with chamber A at
+        // 0 bar absolute; with the RMS error norm the swing took another
+        // branch at rtol 1e-6 (a bounce back to 36 deg, 40 deg off), with the
+        // max norm the loose and the tight solution stay together
+        let a = c24_over_centre(&root(), 1e-4, None, 1e-6).unwrap();
+        let b = c24_over_centre(&root(), 1e-4, None, 1e-9).unwrap();
+        let d: Vec<f64> = a.iter().zip(&b).map(|(x, y)| (x[1] - y[1]).abs()).collect();
+        let max = d.iter().cloned().fold(0.0, f64::max);
+        let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
+        let deg = std::f64::consts::PI / 180.0;
+        assert!(
+            max < 2.0 * deg && rms < 0.3 * deg,
+            "max {} deg, RMS {} deg",
+            max / deg,
+            rms / deg
         );
     }
 

@@ -1427,6 +1427,13 @@ impl OdeSystem<NREF> for CoupledSystem<'_> {
         self.x0 + self.circuit.dim()
     }
 
+    /// The reference's ~20 states: with the RMS norm a setting chamber's
+    /// error was diluted so much that at rtol 1e-6 the over-centre swing of
+    /// the C24 took another branch (studies 2 and 3).
+    fn max_error_norm(&self) -> bool {
+        true
+    }
+
     fn rhs(&self, y: &State<NREF>, dy: &mut State<NREF>) {
         let at = self.at(y);
         let mut flows = [CoupledFlows::default(); MAX_COUPLED];

@@ -22,6 +22,14 @@ pub trait OdeSystem<const N: usize = NMAX> {
     fn events(&self, y: &State<N>, g: &mut [f64; NEVENT]) -> usize;
     /// Absolute tolerance per state.
     fn atol(&self) -> State<N>;
+    /// Step control on the largest scaled error of any state (max norm)
+    /// instead of the root mean square over the states. The RMS norm suits a
+    /// machine's few states; in a large coupled system it dilutes the error
+    /// of the few stiff states that decide the solution among the many that
+    /// barely move.
+    fn max_error_norm(&self) -> bool {
+        false
+    }
 }
 
 /// Integrator statistics and step memory.
@@ -214,13 +222,22 @@ impl<const N: usize> Integrator<N> {
         }
         let k3 = lu.solve(&b);
         let atol = sys.atol();
-        let mut err = 0.0;
+        let max_norm = sys.max_error_norm();
+        let mut err: f64 = 0.0;
         for i in 0..n {
             let e = h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
             let sc = atol[i] + rtol * y[i].abs().max(ynew[i].abs());
-            err += (e / sc).powi(2);
+            if max_norm {
+                err = err.max((e / sc).abs());
+            } else {
+                err += (e / sc).powi(2);
+            }
         }
-        let err = (err / n as f64).sqrt();
+        let err = if max_norm {
+            err
+        } else {
+            (err / n as f64).sqrt()
+        };
         if !err.is_finite() || ynew.iter().take(n).any(|v| !v.is_finite()) {
             return None;
         }
