@@ -1573,11 +1573,21 @@ impl CoupledSolver {
             machines.iter().map(|m| m.dynamic.mode).collect::<Vec<_>>()
         };
         let rtol = self.rtol;
+        // the machines' local states and inputs at `y` with the modes as
+        // they are now
+        let inputs_now = |machines: &[&mut MachineModel], y: &State<NREF>| {
+            CoupledSystem::new(&parts_of(&modes_of(machines)), circuit, x0, rtol).at(y)
+        };
+        // the machines' states (changed by their mode logic) back into `y`
+        let sync = |machines: &[&mut MachineModel], y: &mut State<NREF>| {
+            for (k, mm) in machines.iter().enumerate() {
+                y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
+            }
+        };
         // a held swivel may be released by the inputs at the start
-        let parts = parts_of(&modes_of(machines));
-        let at = CoupledSystem::new(&parts, circuit, x0, rtol).at(&y);
-        for (k, mm) in machines.iter_mut().enumerate() {
-            mm.settle_mode(&models[k], &at[k].1, log, t);
+        for k in 0..machines.len() {
+            let inp = inputs_now(machines, &y)[k].1;
+            machines[k].settle_mode(&models[k], &inp, log, t);
         }
         let t_end = t + h;
         let mut tt = t;
@@ -1599,15 +1609,6 @@ impl CoupledSolver {
             for (k, mm) in machines.iter_mut().enumerate() {
                 mm.dynamic.y[..dims[k]].copy_from_slice(&y[offsets[k]..offsets[k] + dims[k]]);
             }
-            // the inputs at the state with the modes as they are now
-            let inputs_now = |machines: &[&mut MachineModel], y: &State<NREF>| {
-                CoupledSystem::new(&parts_of(&modes_of(machines)), circuit, x0, rtol).at(y)
-            };
-            let sync = |machines: &[&mut MachineModel], y: &mut State<NREF>| {
-                for (k, mm) in machines.iter().enumerate() {
-                    y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
-                }
-            };
             match adv {
                 Advance::Done => {
                     for k in 0..machines.len() {
@@ -1633,12 +1634,11 @@ impl CoupledSolver {
                     // the location tolerance) is past its threshold here and
                     // would not be seen as a crossing by the next piece.
                     for k in (0..machines.len()).filter(|&k| k != handled) {
-                        let modes = modes_of(machines);
-                        let parts = parts_of(&modes);
-                        let sys = CoupledSystem::new(&parts, circuit, x0, rtol);
-                        let (g, ne) = sys.machine_events(k, &y);
+                        let parts = parts_of(&modes_of(machines));
+                        let (g, ne) =
+                            CoupledSystem::new(&parts, circuit, x0, rtol).machine_events(k, &y);
                         if let Some(q) = (0..ne).find(|&q| g[q] > 0.0) {
-                            let inp = sys.at(&y)[k].1;
+                            let inp = inputs_now(machines, &y)[k].1;
                             machines[k].handle_event(&models[k], &inp, q, tt, log);
                             sync(machines, &mut y);
                         }
@@ -1656,8 +1656,7 @@ impl CoupledSolver {
             }
         }
         x.copy_from_slice(&y[x0..x0 + nc]);
-        let parts = parts_of(&modes_of(machines));
-        let at = CoupledSystem::new(&parts, circuit, x0, rtol).at(&y);
+        let at = inputs_now(machines, &y);
         for (k, mm) in machines.iter_mut().enumerate() {
             let m = &models[k];
             let b = mm.dynamic.y[IB];
