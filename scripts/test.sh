@@ -19,18 +19,37 @@ fi
 
 # shellcheck source=scripts/venv.sh
 source scripts/venv.sh
-ensure_venv "fmpy, numpy, matplotlib, pytest, scipy, pymoo, distributed"
+TIMES=()
+timed() { # timed NAME CMD...: run CMD and record its wall time
+  local name=$1 t0=$SECONDS
+  shift
+  local rc=0
+  "$@" || rc=$?
+  TIMES+=("$(printf '%-24s %5d s' "$name" $((SECONDS - t0)))")
+  return $rc
+}
+show_times() {
+  echo "== test.sh stage times"
+  printf '  %s\n' "${TIMES[@]}"
+}
+trap show_times EXIT
+
+timed "Python venv" ensure_venv "fmpy, numpy, matplotlib, pytest, scipy, pymoo, distributed"
 
 echo "== building FMUs (cargo xtask build-fmus)"
-cargo xtask build-fmus
+timed "build FMUs" cargo xtask build-fmus
 
 echo "== Rust tests"
-cargo test --workspace --release 2>&1 | tee "$ROOT/build/cargo-test.log"
+mkdir -p "$ROOT/build"
+rust_tests() { cargo test --workspace --release 2>&1 | tee "$ROOT/build/cargo-test.log"; }
+timed "Rust tests" rust_tests
 
-bash scripts/robustness.sh # C importer (dlopen) checks, valgrind, cargo-fuzz; FUZZ_SECONDS (120)
+# C importer (dlopen) checks, valgrind, cargo-fuzz; FUZZ_SECONDS (120)
+timed "robustness.sh" bash scripts/robustness.sh
 echo "== Python tests"
 set +e
-"$VENV/bin/python" -m pytest -q tests/python
+python_tests() { "$VENV/bin/python" -m pytest -q tests/python; }
+timed "Python tests" python_tests
 rc=$?
 set -e
 if [ $rc -ne 0 ]; then
