@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use axial_piston_fmu::description::Description;
-use axial_piston_fmu::model::machine::MachineModel;
+use axial_piston_fmu::fmu::machine::MachineModel;
 use axial_piston_fmu::slave::{NullLogger, SimModel};
 
 fn main() {

@@ -10,7 +10,7 @@ use crate::slave::SimModel;
 /// the shared library, so both see the same variables).
 pub fn registry_for(desc: &Description, resource_dir: Option<&Path>) -> Result<Registry, String> {
     match desc.kind.as_str() {
-        "machine" => crate::model::machine::registry(desc, resource_dir),
+        "machine" => crate::fmu::machine::registry(desc, resource_dir),
         "test_lag" => crate::test_lag::registry(desc),
         k if crate::components::KINDS.contains(&k) => crate::components::registry(desc, resource_dir),
         other => Err(format!(
@@ -25,7 +25,7 @@ pub fn instantiate(
     resource_dir: Option<&Path>,
 ) -> Result<Box<dyn SimModel>, String> {
     match desc.kind.as_str() {
-        "machine" => Ok(Box::new(crate::model::machine::MachineModel::new(
+        "machine" => Ok(Box::new(crate::fmu::machine::MachineModel::new(
             desc,
             resource_dir,
         )?)),
@@ -45,7 +45,7 @@ pub fn documentation_html(
     resource_dir: Option<&Path>,
 ) -> Result<String, String> {
     match desc.kind.as_str() {
-        "machine" => crate::model::machine::documentation_html(desc, resource_dir),
+        "machine" => crate::fmu::machine::documentation_html(desc, resource_dir),
         "test_lag" => {
             Ok("<h2>Equations</h2><p>tau dy/dt = u - y, solved exactly over each step.</p>".into())
         }

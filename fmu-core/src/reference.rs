@@ -22,10 +22,10 @@ use crate::components::rotary_load::RotaryLoad;
 use crate::components::volume::{Volume, PORTS};
 use crate::components::Component;
 use crate::description::Description;
-use crate::model::machine::{
-    Circuit, CoupledFlows, CoupledSolver, Inputs, MachineModel, MachineView,
-};
+use crate::fmu::machine::MachineModel;
+use crate::model::machine::Inputs;
 use crate::registry::Store;
+use crate::sim::coupled::{Circuit, CoupledFlows, CoupledSolver, MachineView};
 use crate::slave::{NullLogger, SimModel};
 
 /// One recorded sample: time and the values of [`MMC_RECORD`].

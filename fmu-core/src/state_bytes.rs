@@ -4,8 +4,8 @@
 //! in little endian. The reader checks every length, so corrupt or foreign
 //! bytes give an error, never a panic.
 
+use crate::error::ModelError;
 use crate::registry::Values;
-use crate::slave::ModelError;
 
 const MAGIC: &[u8; 4] = b"APFS";
 const VERSION: u32 = 1;

@@ -2,11 +2,19 @@
 //! assembled machine against limits and conservation laws.
 
 use super::*;
+use crate::description::Description;
+use crate::fmu::machine::declarations::DEG;
+use crate::fmu::machine::{registry, MachineModel};
+use crate::model::mechanism;
 use crate::model::mechanism::chain_link::ChainLink;
 use crate::model::mechanism::geometry;
 use crate::model::mechanism::spring_pin::SpringPin;
+use crate::model::modules::SLOTS;
+use crate::model::pulsation::PulsationMode;
 use crate::model::pumping_group::inline::InlineGroup;
+use crate::registry::Store;
 use crate::slave::VecLogger;
+use crate::slave::{SimModel, StepOutcome};
 use nalgebra::{Rotation2, Vector2};
 use std::path::PathBuf;
 

@@ -1,0 +1,761 @@
+//! The machine behind a machine FMU: [`MachineModel`] implements
+//! [`SimModel`] over a [`Machine`]: value store and I/O slots, the
+//! communication step with events and the Karnopp stick band, warnings for
+//! inputs outside the rated range, state snapshots and serialization.
+
+use std::any::Any;
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::description::Description;
+use crate::fmu::machine::build::{build, read_table, ValueLookup};
+use crate::fmu::machine::declarations::{output_specs, parameter_specs, Choice};
+use crate::model::machine::{Inputs, Machine, Tables};
+use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
+use crate::registry::{Registry, Values};
+use crate::sim::machine_piece::{pstate, Piece, IB, IP, IPHI, IV};
+use crate::sim::{Advance, Integrator, State, DEFAULT_RTOL, NMAX, STEP_BUDGET};
+use crate::slave::{Category, Logger, ModelError, Severity, SimModel, StepOutcome};
+
+/// Port pressure (absolute) below which a warning is logged [Pa].
+pub const LOW_PRESSURE_WARNING: f64 = 0.8e5;
+
+/// Dynamic state of a machine instance.
+#[derive(Debug, Clone)]
+pub(crate) struct Dynamic {
+    pub(crate) time: f64,
+    pub(crate) y: State,
+    pub(crate) mode: SwivelMode,
+    pub(crate) integrator: Integrator,
+    pub(crate) warned_pressure: bool,
+    pub(crate) warned_speed: bool,
+    pub(crate) warned_low_pressure: bool,
+    pub(crate) last_op_mode: i32,
+}
+
+/// Slots the hot path uses.
+#[derive(Debug, Clone)]
+struct IoSlots {
+    w: usize,
+    pa: usize,
+    pb: usize,
+    pcase: usize,
+    p_meas: [Option<usize>; 2],
+    a_p: [Option<usize>; 2],
+    a_t: [Option<usize>; 2],
+    p_sup: usize,
+    p_tank: usize,
+    outputs: Vec<usize>,
+    swivel_state: usize,
+    operating_mode: usize,
+    displacement_max: usize,
+    stroke: usize,
+    beta_start: usize,
+    velocity_start: usize,
+    p_start: [Option<usize>; 2],
+}
+
+impl IoSlots {
+    fn new(r: &Registry, choice: &Choice) -> Result<IoSlots, String> {
+        let s = |n: &str| {
+            r.slot(n)
+                .ok_or_else(|| format!("internal: no variable {n}"))
+        };
+        let o = |n: String| r.slot(&n);
+        Ok(IoSlots {
+            w: s("shaft_speed")?,
+            pa: s("p_A")?,
+            pb: s("p_B")?,
+            pcase: s("p_case")?,
+            p_meas: [
+                o("chamber_A.p_measured".into()),
+                o("chamber_B.p_measured".into()),
+            ],
+            a_p: [o("valve.area_PA".into()), o("valve.area_PB".into())],
+            a_t: [o("valve.area_AT".into()), o("valve.area_BT".into())],
+            p_sup: s("valve.p_supply")?,
+            p_tank: s("valve.p_tank")?,
+            outputs: output_specs(choice)
+                .iter()
+                .map(|o| s(&o.0))
+                .collect::<Result<_, _>>()?,
+            swivel_state: s("swivel_state")?,
+            operating_mode: s("operating_mode")?,
+            displacement_max: s("machine.displacement_max")?,
+            stroke: s("setting_piston_A.stroke")?,
+            beta_start: s("swivel.beta_start")?,
+            velocity_start: s("swivel.velocity_start")?,
+            p_start: [o("chamber_A.p_start".into()), o("chamber_B.p_start".into())],
+        })
+    }
+}
+
+/// The machine behind a machine FMU.
+#[derive(Clone)]
+pub struct MachineModel {
+    registry: Arc<Registry>,
+    choice: Choice,
+    slots: Arc<IoSlots>,
+    tables: Tables,
+    /// Names of the loaded pulsation tables (pump, motor), and where to load
+    /// others from when the importer names other files (Generic FMU).
+    table_names: (String, String),
+    resource_dir: Option<std::path::PathBuf>,
+    start: Values,
+    values: Values,
+    /// Shared so that the per-step code can hold it without copying.
+    pub(crate) machine: Option<Arc<Machine>>,
+    rtol: f64,
+    start_time: f64,
+    pub(crate) dynamic: Dynamic,
+}
+
+impl MachineModel {
+    pub fn new(desc: &Description, resource_dir: Option<&Path>) -> Result<MachineModel, String> {
+        let b = build(desc, resource_dir)?;
+        let slots = IoSlots::new(&b.registry, &b.choice)?;
+        let values = b.registry.start_values();
+        let mut m = MachineModel {
+            registry: Arc::new(b.registry),
+            choice: b.choice,
+            slots: Arc::new(slots),
+            tables: b.tables,
+            table_names: (String::new(), String::new()),
+            resource_dir: resource_dir.map(|p| p.to_path_buf()),
+            start: values.clone(),
+            values,
+            machine: None,
+            rtol: DEFAULT_RTOL,
+            start_time: 0.0,
+            dynamic: Dynamic {
+                time: 0.0,
+                y: [0.0; NMAX],
+                mode: SwivelMode::Stuck,
+                integrator: Integrator::new(1e-3),
+                warned_pressure: false,
+                warned_speed: false,
+                warned_low_pressure: false,
+                last_op_mode: 0,
+            },
+        };
+        m.init_state().map_err(|e| e.0)?;
+        Ok(m)
+    }
+
+    /// Load the pulsation tables the string parameters name, if they are not
+    /// the ones loaded (the Generic FMU carries the tables of every machine).
+    fn load_named_tables(&mut self) -> Result<(), ModelError> {
+        let name = |n: &str| {
+            self.registry
+                .by_name(n)
+                .map(|v| self.values.strings[v.slot].clone())
+                .unwrap_or_default()
+        };
+        let wanted = (name("pulsation.table"), name("pulsation.table_motor"));
+        if self.table_names.0.is_empty() && self.table_names.1.is_empty() {
+            // first call: what build() loaded is what the start values name
+            self.table_names = wanted.clone();
+        }
+        if wanted == self.table_names {
+            return Ok(());
+        }
+        let dir = self
+            .resource_dir
+            .clone()
+            .ok_or_else(|| ModelError("no resource folder to load pulsation tables from".into()))?;
+        let mut errors = Vec::new();
+        let pump = if wanted.0.is_empty() {
+            None
+        } else {
+            read_table(&dir, &wanted.0, &mut errors)
+        };
+        let motor = if wanted.1.is_empty() {
+            pump.clone()
+        } else {
+            read_table(&dir, &wanted.1, &mut errors)
+        };
+        if !errors.is_empty() {
+            return Err(ModelError(format!(
+                "pulsation.table / pulsation.table_motor: {}",
+                errors.join("; ")
+            )));
+        }
+        self.tables = Tables { pump, motor };
+        self.table_names = wanted;
+        Ok(())
+    }
+
+    /// The assembled machine (after initialization).
+    pub fn machine(&self) -> Option<&Machine> {
+        self.machine.as_deref()
+    }
+
+    pub(crate) fn inputs(&self) -> Inputs {
+        let r = &self.values.reals;
+        let s = &self.slots;
+        let opt = |k: Option<usize>| k.map(|k| r[k]).unwrap_or(0.0);
+        Inputs {
+            w: r[s.w],
+            pa: r[s.pa],
+            pb: r[s.pb],
+            pcase: r[s.pcase],
+            p_meas: [opt(s.p_meas[0]), opt(s.p_meas[1])],
+            a_p: [opt(s.a_p[0]), opt(s.a_p[1])],
+            a_t: [opt(s.a_t[0]), opt(s.a_t[1])],
+            p_sup: r[s.p_sup],
+            p_tank: r[s.p_tank],
+        }
+    }
+
+    fn init_state(&mut self) -> Result<(), ModelError> {
+        // The module choice may have been changed by the importer (fixed
+        // Enumeration parameters): resolve the variables it uses.
+        let choice = ValueLookup {
+            reg: &self.registry,
+            values: &self.values,
+        }
+        .module_choice()
+        .map_err(ModelError)?;
+        let missing: Vec<String> = parameter_specs(&choice)
+            .into_iter()
+            .map(|p| p.name)
+            .filter(|n| self.registry.by_name(n).is_none())
+            .collect();
+        if !missing.is_empty() {
+            return Err(ModelError(format!(
+                "the module choice needs parameters this FMU does not have ({}); use an FMU built for that choice, or the Generic FMU",
+                missing.join(", ")
+            )));
+        }
+        if choice != self.choice {
+            self.slots = Arc::new(IoSlots::new(&self.registry, &choice).map_err(ModelError)?);
+            self.choice = choice;
+        }
+        self.load_named_tables()?;
+        let m =
+            Machine::from_values(&self.registry, &self.values, &self.tables).map_err(ModelError)?;
+        let r = &self.values.reals;
+        let s = &self.slots;
+        let mut y = [0.0; NMAX];
+        y[IB] = r[s.beta_start];
+        y[IV] = r[s.velocity_start];
+        let inp = self.inputs();
+        for c in 0..m.chambers.len() {
+            y[IP + c] = if m.valve_mode {
+                s.p_start[c].map(|k| r[k]).unwrap_or(1e5)
+            } else {
+                inp.p_meas[c]
+            };
+        }
+        let f = m.forces(&inp, y[IB], y[IV], 0.0, pstate(&y));
+        let mode = if y[IV] != 0.0 {
+            SwivelMode::Free {
+                dir: y[IV].signum(),
+            }
+        } else {
+            at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &m.friction)
+        };
+        self.dynamic.time = self.start_time;
+        self.dynamic.y = y;
+        self.dynamic.mode = mode;
+        self.dynamic.integrator = Integrator::new(1e-3);
+        self.machine = Some(Arc::new(m));
+        self.write_outputs();
+        Ok(())
+    }
+
+    /// Output values in the order of `output_specs`.
+    fn output_values(&self, m: &Machine) -> Vec<f64> {
+        let inp = self.inputs();
+        let y = self.dynamic.y;
+        let mode = self.dynamic.mode;
+        let dbeta = if matches!(mode, SwivelMode::Free { .. }) {
+            y[IV]
+        } else {
+            0.0
+        };
+        let f = m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(&y));
+        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &m.friction);
+        let pr = m.ports(&inp, y[IB]);
+        let disp = m.group.displacement(y[IB]);
+        let mut v = vec![
+            y[IB],
+            dbeta,
+            disp / m.v_max,
+            disp,
+            pr.q_a,
+            pr.q_b,
+            pr.q_case,
+            pr.torque,
+        ];
+        for ps in f.pistons.iter().take(m.pistons.len()) {
+            v.extend([ps.x, ps.dx * dbeta, ps.force, ps.torque]);
+        }
+        for c in 0..m.chambers.len() {
+            v.extend([f.p_ch[c], f.q_leak[c]]);
+        }
+        v.extend([
+            f.q_sup,
+            f.q_tank,
+            f.t_setting,
+            f.t_spring,
+            f.t_group,
+            f.t_pulsation,
+            f.active(),
+            t_fric,
+            t_stop,
+            f.active() + t_fric + t_stop,
+            f.mx,
+            f.mz,
+            f.j_eff,
+            y[IPHI].rem_euclid(std::f64::consts::TAU),
+            pr.loss_total(),
+            pr.loss_friction,
+            pr.loss_leak_internal + pr.loss_leak_external,
+            pr.torque * inp.w,
+        ]);
+        v
+    }
+
+    pub(crate) fn write_outputs(&mut self) {
+        let Some(m) = self.machine.clone() else {
+            return;
+        };
+        let vals = self.output_values(&m);
+        let s = self.slots.clone();
+        for (slot, x) in s.outputs.iter().zip(vals) {
+            self.values.reals[*slot] = x;
+        }
+        self.values.reals[s.displacement_max] = m.v_max;
+        self.values.reals[s.stroke] = m.stroke();
+        self.values.integers[s.swivel_state] = self.dynamic.mode.code();
+        let inp = self.inputs();
+        let hyd = m.ports(&inp, self.dynamic.y[IB]).q_geo * (inp.pb - inp.pa);
+        self.values.integers[s.operating_mode] = if hyd > 0.0 {
+            1
+        } else if hyd < 0.0 {
+            -1
+        } else {
+            0
+        };
+    }
+
+    fn check_inputs(&mut self, m: &Machine, log: &mut dyn Logger) -> bool {
+        let inp = self.inputs();
+        let mut warned = false;
+        let mut warn = |flag: &mut bool, cond: bool, msg: &dyn Fn() -> String| {
+            if cond {
+                if !*flag {
+                    log.log(Severity::Warning, Category::Warning, &msg());
+                    *flag = true;
+                    warned = true;
+                }
+            } else {
+                *flag = false;
+            }
+        };
+        let rpm = 60.0 / std::f64::consts::TAU;
+        let pmax = inp.pa.max(inp.pb);
+        warn(&mut self.dynamic.warned_pressure, pmax > m.p_rated, &|| {
+            format!(
+                "port pressure {:.1} bar is above the rated pressure {:.1} bar (machine.pressure_rated); simulating anyway",
+                pmax / 1e5,
+                m.p_rated / 1e5
+            )
+        });
+        let fast = inp.w.abs() > m.w_rated;
+        let slow = inp.w < m.w_min;
+        warn(&mut self.dynamic.warned_speed, fast || slow, &|| {
+            if fast {
+                format!(
+                    "shaft speed {:.0} rpm is above the rated speed {:.0} rpm (machine.speed_rated); simulating anyway",
+                    inp.w * rpm,
+                    m.w_rated * rpm
+                )
+            } else {
+                format!(
+                    "shaft speed {:.0} rpm is below the rated minimum {:.0} rpm (machine.speed_min: reverse rotation is not rated for this machine); simulating anyway",
+                    inp.w * rpm,
+                    m.w_min * rpm
+                )
+            }
+        });
+        let pmin = inp.pa.min(inp.pb);
+        warn(
+            &mut self.dynamic.warned_low_pressure,
+            pmin < LOW_PRESSURE_WARNING,
+            &|| {
+                format!(
+                "port pressure {:.2} bar (absolute) is below {:.1} bar: the inlet may cavitate, which this model does not represent; simulating anyway",
+                pmin / 1e5,
+                LOW_PRESSURE_WARNING / 1e5
+            )
+            },
+        );
+        warned
+    }
+
+    /// Make the mode consistent with the current inputs (a held swivel may be
+    /// released by a changed input at a communication point).
+    pub(crate) fn settle_mode(&mut self, m: &Machine, inp: &Inputs, log: &mut dyn Logger, t: f64) {
+        let y = self.dynamic.y;
+        let mode = self.dynamic.mode;
+        if matches!(mode, SwivelMode::Free { .. }) {
+            return;
+        }
+        let ta = m.forces(inp, y[IB], 0.0, y[IPHI], pstate(&y)).active();
+        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
+        if new != mode {
+            log.log(
+                Severity::Info,
+                Category::Events,
+                &format!(
+                    "t = {t:.6} s: swivel released: {} -> {}",
+                    mode.name(),
+                    new.name()
+                ),
+            );
+            self.dynamic.mode = new;
+        }
+    }
+
+    /// Change mode after event `k`.
+    pub(crate) fn handle_event(
+        &mut self,
+        m: &Machine,
+        inp: &Inputs,
+        k: usize,
+        t: f64,
+        log: &mut dyn Logger,
+    ) {
+        let mut y = self.dynamic.y;
+        let old = self.dynamic.mode;
+        if let SwivelMode::Free { .. } = old {
+            match k {
+                0 => y[IB] = m.beta_max,
+                1 => y[IB] = m.beta_min,
+                _ => {}
+            }
+        }
+        y[IV] = 0.0;
+        let ta = m.forces(inp, y[IB], 0.0, y[IPHI], pstate(&y)).active();
+        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
+        if !matches!(old, SwivelMode::Free { .. }) && new == old {
+            // Released exactly at the threshold: move in the torque's direction.
+            new = SwivelMode::Free {
+                dir: if ta == 0.0 { 1.0 } else { ta.signum() },
+            };
+        }
+        self.dynamic.y = y;
+        self.dynamic.mode = new;
+        let what = match (old, k) {
+            (SwivelMode::Free { .. }, 0) => "hits the max stop",
+            (SwivelMode::Free { .. }, 1) => "hits the min stop",
+            (SwivelMode::Free { .. }, _) => "velocity reaches zero",
+            _ => "released",
+        };
+        log.log(
+            Severity::Info,
+            Category::Events,
+            &format!(
+                "t = {t:.6} s: swivel {what}: {} -> {} at {:.4} deg",
+                old.name(),
+                new.name(),
+                y[IB].to_degrees()
+            ),
+        );
+        if new == SwivelMode::AtMin && m.beta_min >= 0.0 && old != SwivelMode::AtMin {
+            log.log(
+                Severity::Info,
+                Category::Events,
+                &format!("t = {t:.6} s: held at the min stop ({:.2} deg): this machine cannot go over centre", m.beta_min.to_degrees()),
+            );
+        }
+    }
+
+    /// Karnopp stick band: a decelerating swivel slower than the band sticks.
+    pub(crate) fn stick_band(&mut self, m: &Machine, inp: &Inputs, t: f64, log: &mut dyn Logger) {
+        if let SwivelMode::Free { dir } = self.dynamic.mode {
+            let y = self.dynamic.y;
+            if y[IV].abs() < m.friction.stick_band {
+                let f = m.forces(inp, y[IB], y[IV], y[IPHI], pstate(&y));
+                let (tf, _) = reactions(self.dynamic.mode, f.active(), y[IV], &m.friction);
+                let decel = (f.active() + tf) * dir < 0.0;
+                let ta0 = m.forces(inp, y[IB], 0.0, y[IPHI], pstate(&y)).active();
+                if decel && ta0.abs() <= m.friction.stiction {
+                    self.dynamic.y[IV] = 0.0;
+                    self.dynamic.mode = SwivelMode::Stuck;
+                    log.log(
+                        Severity::Info,
+                        Category::Events,
+                        &format!(
+                            "t = {t:.6} s: swivel sticks in the stick band at {:.4} deg",
+                            y[IB].to_degrees()
+                        ),
+                    );
+                }
+            }
+        }
+    }
+
+    fn discard(&mut self, t: f64) -> StepOutcome {
+        self.dynamic.time = t;
+        self.write_outputs();
+        StepOutcome::Discard {
+            last_successful_time: t,
+        }
+    }
+}
+
+impl MachineModel {
+    /// Number of the machine's own states.
+    pub fn machine_dim(&self) -> usize {
+        self.machine.as_ref().map_or(0, |m| 3 + m.chambers.len())
+    }
+
+    /// Write the inputs a coupled circuit set, so outputs and a later
+    /// stand-alone step see them.
+    pub(crate) fn set_inputs(&mut self, inp: &Inputs) {
+        let s = self.slots.clone();
+        let r = &mut self.values.reals;
+        r[s.w] = inp.w;
+        r[s.pa] = inp.pa;
+        r[s.pb] = inp.pb;
+        r[s.pcase] = inp.pcase;
+        for c in 0..2 {
+            for (slot, v) in [
+                (s.p_meas[c], inp.p_meas[c]),
+                (s.a_p[c], inp.a_p[c]),
+                (s.a_t[c], inp.a_t[c]),
+            ] {
+                if let Some(k) = slot {
+                    r[k] = v;
+                }
+            }
+        }
+        r[s.p_sup] = inp.p_sup;
+        r[s.p_tank] = inp.p_tank;
+    }
+}
+
+impl SimModel for MachineModel {
+    fn registry(&self) -> &Registry {
+        &self.registry
+    }
+    fn values(&self) -> &Values {
+        &self.values
+    }
+    fn values_mut(&mut self) -> &mut Values {
+        &mut self.values
+    }
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
+        self.rtol = tolerance.unwrap_or(DEFAULT_RTOL).clamp(1e-12, 1e-2);
+        self.start_time = start_time;
+        self.dynamic.time = start_time;
+    }
+    fn update_initial(&mut self, _log: &mut dyn Logger) -> Result<(), ModelError> {
+        self.init_state()
+    }
+    fn exit_initialization(&mut self, _log: &mut dyn Logger) -> Result<(), ModelError> {
+        self.init_state()
+    }
+    fn parameters_changed(&mut self, _log: &mut dyn Logger) -> Result<(), ModelError> {
+        let m =
+            Machine::from_values(&self.registry, &self.values, &self.tables).map_err(ModelError)?;
+        self.machine = Some(Arc::new(m));
+        self.write_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, _log: &mut dyn Logger) -> Result<(), ModelError> {
+        self.write_outputs();
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Logger) -> Result<StepOutcome, ModelError> {
+        let Some(m) = self.machine.clone() else {
+            return Err(ModelError("machine is not initialized".into()));
+        };
+        let warned = self.check_inputs(&m, log);
+        let inp = self.inputs();
+        let t_end = t + h;
+        let mut tt = t;
+        self.dynamic.y[IPHI] = self.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
+        self.settle_mode(&m, &inp, log, tt);
+        let mut events = 0u32;
+        let steps_at_start = self.dynamic.integrator.steps;
+        while tt < t_end {
+            let piece = Piece {
+                m: &m,
+                inp: &inp,
+                mode: self.dynamic.mode,
+                rtol: self.rtol,
+            };
+            let mut y = self.dynamic.y;
+            let mut integ = std::mem::take(&mut self.dynamic.integrator);
+            integ.h_max = h.max(1e-9);
+            let budget = STEP_BUDGET.saturating_sub(integ.steps - steps_at_start);
+            let r = integ.advance_budget(&piece, &mut y, tt, t_end, self.rtol, budget);
+            self.dynamic.integrator = integ;
+            match r {
+                Ok((t_reached, Advance::Done)) => {
+                    self.dynamic.y = y;
+                    tt = t_reached;
+                    self.stick_band(&m, &inp, tt, log);
+                }
+                Ok((t_reached, Advance::Event(k))) => {
+                    self.dynamic.y = y;
+                    tt = t_reached;
+                    self.handle_event(&m, &inp, k, tt, log);
+                    events += 1;
+                    if events > 10_000 {
+                        log.log(
+                            Severity::Warning,
+                            Category::Events,
+                            &format!("more than 10000 swivel events in one communication step at t = {tt:.6} s (end-stop chatter); step discarded"),
+                        );
+                        return Ok(self.discard(tt));
+                    }
+                }
+                Ok((t_reached, Advance::Budget)) => {
+                    self.dynamic.y = y;
+                    log.log(
+                        Severity::Warning,
+                        Category::Warning,
+                        &format!(
+                            "the communication step of {h} s needs more than {STEP_BUDGET} internal steps; stopped at t = {t_reached:.6} s. \
+                             Use shorter communication steps, or module.pulsation = mean for long steps"
+                        ),
+                    );
+                    return Ok(self.discard(t_reached));
+                }
+                Err(e) => {
+                    log.log(Severity::Error, Category::Error, &e.0);
+                    return Ok(self.discard(tt));
+                }
+            }
+        }
+        // Snap a stop contact that drifted by rounding.
+        let b = self.dynamic.y[IB];
+        if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
+            self.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
+        }
+        self.dynamic.time = t_end;
+        self.write_outputs();
+        let op = self.values.integers[self.slots.operating_mode];
+        if op != self.dynamic.last_op_mode && op != 0 {
+            log.log(
+                Severity::Info,
+                Category::Events,
+                &format!(
+                    "t = {t_end:.6} s: operating as {}",
+                    if op > 0 { "pump" } else { "motor" }
+                ),
+            );
+            self.dynamic.last_op_mode = op;
+        }
+        Ok(if warned {
+            StepOutcome::Warning
+        } else {
+            StepOutcome::Ok
+        })
+    }
+
+    fn reset(&mut self) {
+        self.values = self.start.clone();
+        self.rtol = DEFAULT_RTOL;
+        self.start_time = 0.0;
+        self.dynamic.warned_pressure = false;
+        self.dynamic.warned_speed = false;
+        self.dynamic.warned_low_pressure = false;
+        self.dynamic.last_op_mode = 0;
+        let _ = self.init_state();
+    }
+
+    fn snapshot(&self) -> Box<dyn SimModel> {
+        Box::new(self.clone())
+    }
+
+    fn restore(&mut self, from: &dyn SimModel) -> Result<(), ModelError> {
+        match from.as_any().downcast_ref::<MachineModel>() {
+            Some(m)
+                if Arc::ptr_eq(&m.registry, &self.registry)
+                    || m.registry.variables.len() == self.registry.variables.len() =>
+            {
+                *self = m.clone();
+                Ok(())
+            }
+            _ => Err(ModelError("FMU state belongs to another model".into())),
+        }
+    }
+
+    fn serialize_state(&self) -> Vec<u8> {
+        let mut w = crate::state_bytes::Writer::new("machine");
+        w.values(&self.values);
+        w.f64(self.rtol);
+        w.f64(self.start_time);
+        w.f64(self.dynamic.time);
+        w.f64s(&self.dynamic.y);
+        let (code, dir) = match self.dynamic.mode {
+            SwivelMode::Free { dir } => (0, dir),
+            m => (m.code(), 0.0),
+        };
+        w.i32(code);
+        w.f64(dir);
+        w.f64(self.dynamic.integrator.h);
+        w.i32(self.dynamic.last_op_mode);
+        w.finish()
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = crate::state_bytes::Reader::new(bytes, "machine")?;
+        let values = r.values(&self.values)?;
+        self.registry
+            .validate_values(&values)
+            .map_err(|e| ModelError(format!("serialized FMU state rejected: {e}")))?;
+        let rtol = r.f64()?;
+        let start_time = r.f64()?;
+        let time = r.f64()?;
+        let yv = r.f64s(NMAX)?;
+        let code = r.i32()?;
+        let dir = r.f64()?;
+        let h = r.f64()?;
+        let op = r.i32()?;
+        r.end()?;
+        let mode = match code {
+            0 => SwivelMode::Free {
+                dir: if dir < 0.0 { -1.0 } else { 1.0 },
+            },
+            1 => SwivelMode::Stuck,
+            2 => SwivelMode::AtMin,
+            3 => SwivelMode::AtMax,
+            _ => {
+                return Err(ModelError(
+                    "serialized FMU state has an unknown swivel mode".into(),
+                ))
+            }
+        };
+        if !(rtol.is_finite() && time.is_finite() && yv.iter().all(|v| v.is_finite())) {
+            return Err(ModelError(
+                "serialized FMU state holds non-finite numbers".into(),
+            ));
+        }
+        let machine =
+            Machine::from_values(&self.registry, &values, &self.tables).map_err(ModelError)?;
+        self.values = values;
+        self.rtol = rtol;
+        self.start_time = start_time;
+        self.dynamic.time = time;
+        self.dynamic.y.copy_from_slice(&yv);
+        self.dynamic.mode = mode;
+        self.dynamic.integrator = Integrator::new(1e-3);
+        self.dynamic.integrator.h = h;
+        self.dynamic.last_op_mode = op;
+        self.machine = Some(Arc::new(machine));
+        Ok(())
+    }
+
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}

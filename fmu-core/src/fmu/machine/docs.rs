@@ -1,0 +1,60 @@
+//! The model-specific part of a machine FMU's documentation.
+
+use std::path::Path;
+
+use crate::description::Description;
+use crate::fmu::machine::MachineModel;
+use crate::model::mechanism;
+
+/// Documentation fragment: sign convention, equations, mechanism drawings.
+pub fn documentation_html(
+    desc: &Description,
+    resource_dir: Option<&Path>,
+) -> Result<String, String> {
+    let model = MachineModel::new(desc, resource_dir)?;
+    let m = model.machine().ok_or("machine not built")?;
+    let mut s = String::new();
+    s += "<h2>Sign convention</h2><p>Pressures are absolute. Flows are positive <em>into</em> the machine at ports A, B and the case drain. \
+          The shaft torque is the torque the shaft applies to the machine, positive in the direction of positive shaft speed. \
+          With positive speed and positive swivel angle the pistons carry oil from A to B: as a pump, A is the inlet and B the outlet. \
+          A positive swivel torque strokes the machine up (towards the max angle).</p>";
+    s += "<h2>Swivel dynamics</h2><p><code>J_eff(&beta;) &beta;&#776; = T_setting + T_spring + T_pumping + T_pulsation + T_friction + T_stop</code>, \
+          <code>J_eff = J + &Sigma; m_sp (dx/d&beta;)&sup2; + &Sigma; m_p s_&beta;&sup2;</code>. \
+          Karnopp friction: moving, <code>T_friction = -c_v &beta;&#775; - T_c sign(&beta;&#775;)</code>; stuck (velocity zero, or inside the stick band while decelerating, \
+          and <code>|T_active| &le; T_stiction</code>), <code>T_friction = -T_active</code>. At an end stop (inelastic contact) <code>T_stop = -T_active</code> \
+          while the active torque pushes into the stop; the angle never passes a stop by more than 1e-9 rad. Events are located in time to 1e-11 s.</p>";
+    s += "<h2>Setting pistons and chambers</h2><p>Force along a piston's travel <code>x</code>: <code>F = s_sp [(p - p_case) A_control - (p_B - p_case) A_bias]</code>, \
+          <code>p</code> the piston's chamber pressure (or system pressure). In <code>control_mode = measured_pressure</code> a chamber pressure is the input \
+          <code>chamber_X.p_measured</code>. In <code>valve</code> mode the machine owns it: \
+          <code>dp/dt = K_eff(p)/(V0 + A_control x) (Q_PX - Q_XT - Q_leak - A_control dx/dt)</code>, <code>Q = Cd A sqrt(2/&rho;) dp / (dp&sup2; + dp_t&sup2;)^(1/4)</code> per metering edge, \
+          <code>K_eff = K (1 - exp(-p/p_knee))</code>, <code>Q_leak = G (p - p_case) + Q_orifice(&pi; d_lub&sup2;/4, p - p_case)</code> (clearance leakage and lubrication orifice).</p>";
+    for sp in &m.pistons {
+        s += &format!("<h3>Setting piston {}</h3>", sp.name);
+        s += &sp.mechanism.equations_html();
+        s += &mechanism::svg(
+            sp.mechanism.as_ref(),
+            m.beta_min,
+            m.beta_max,
+            &format!("setting piston {} mechanism", sp.name),
+        );
+    }
+    if let Some(sp) = &m.spring {
+        s += &sp.mechanism.equations_html();
+        s += &mechanism::svg(
+            sp.mechanism.as_ref(),
+            m.beta_min,
+            m.beta_max,
+            "servo spring mechanism",
+        );
+    }
+    s += &m.group.equations_html();
+    s += "<h3>Pressure pulsation</h3><p>Torque <code>T = s_pp (|p_B - p_A|/dp_ref) F(&phi;') (sec&sup2;&beta; (y(&phi;') - e) + a sec &beta; tan &beta;)</code> (inline moment arm) from the table in \
+          <code>resources/</code> (<code>&phi;' = &phi;</code> with port B pressurised, <code>&phi; + &pi;</code> with port A pressurised); the pump table in pump operation, \
+          the motor table in motor operation. The force is linear in the port pressure difference; the point of application does not move with pressure or angle. \
+          <code>module.pulsation</code>: off, mean (period mean only, for long duty cycles) or table.</p>";
+    s += "<h3>Ports and losses</h3><p><code>Q_A = V&omega;/2&pi; - Q_x + Q_eA</code>, <code>Q_B = -V&omega;/2&pi; + Q_x + Q_eB</code>, <code>Q_case = -(Q_eA + Q_eB)</code>, \
+          <code>Q_x = k_int (p_B - p_A) + V_c (p_B - p_A)/K |&omega;|/2&pi;</code>, <code>Q_e = k_ext (p - p_case)</code>; \
+          <code>T = V (p_B - p_A)/2&pi; + c_v &omega; + (T_c0 + C_f V_max |p_B - p_A|/2&pi;) &omega;/sqrt(&omega;&sup2; + &omega;_s&sup2;)</code>. \
+          Power balance <code>T&omega; + p_A Q_A + p_B Q_B + p_case Q_case = power.loss &ge; 0</code> in all four quadrants.</p>";
+    Ok(s)
+}
