@@ -18,6 +18,46 @@ pub enum StepOutcome {
     Discard { last_successful_time: f64 },
 }
 
+/// The methods of [`SimModel`] every model implements the same way, for a
+/// `Clone` model with the fields `registry` (an `Arc<Registry>`) and
+/// `values` ([`Values`]); invoked inside the impl: value access, snapshots
+/// as clones, restore from a snapshot of the same type with the same
+/// variables, and the `as_any` hook.
+macro_rules! sim_model_basics {
+    () => {
+        fn registry(&self) -> &$crate::registry::Registry {
+            &self.registry
+        }
+        fn values(&self) -> &$crate::registry::Values {
+            &self.values
+        }
+        fn values_mut(&mut self) -> &mut $crate::registry::Values {
+            &mut self.values
+        }
+        fn snapshot(&self) -> Box<dyn $crate::slave::SimModel> {
+            Box::new(self.clone())
+        }
+        fn restore(
+            &mut self,
+            from: &dyn $crate::slave::SimModel,
+        ) -> Result<(), $crate::error::ModelError> {
+            match from.as_any().downcast_ref::<Self>() {
+                Some(m) if m.registry.variables.len() == self.registry.variables.len() => {
+                    *self = m.clone();
+                    Ok(())
+                }
+                _ => Err($crate::error::ModelError(
+                    "FMU state belongs to another model".into(),
+                )),
+            }
+        }
+        fn as_any(&self) -> &dyn std::any::Any {
+            self
+        }
+    };
+}
+pub(crate) use sim_model_basics;
+
 /// One simulation model behind an FMU instance.
 pub trait SimModel: Send {
     /// The FMU's variables.

@@ -5,7 +5,7 @@
 //! bytes give an error, never a panic.
 
 use crate::error::ModelError;
-use crate::registry::Values;
+use crate::registry::{Registry, Values};
 
 const MAGIC: &[u8; 4] = b"APFS";
 const VERSION: u32 = 1;
@@ -160,6 +160,14 @@ impl<'a> Reader<'a> {
             booleans,
             strings,
         })
+    }
+    /// Values of the shape of `like`, checked against the registry they
+    /// belong to (types, ranges).
+    pub fn checked_values(&mut self, reg: &Registry, like: &Values) -> Result<Values, ModelError> {
+        let values = self.values(like)?;
+        reg.validate_values(&values)
+            .map_err(|e| ModelError(format!("serialized FMU state rejected: {e}")))?;
+        Ok(values)
     }
     pub fn end(&self) -> Result<(), ModelError> {
         if self.pos == self.b.len() {

@@ -3,8 +3,6 @@
 //! Not a product FMU: it exists so the FMI layer (call sequences, value
 //! dispatch, state snapshots, fuzzing) can be tested apart from the physics.
 
-use std::any::Any;
-
 use crate::description::Description;
 use crate::params::{ParamReader, ParamSpec};
 use crate::registry::{Registry, Values, VarSpec};
@@ -64,15 +62,7 @@ impl TestLag {
 }
 
 impl SimModel for TestLag {
-    fn registry(&self) -> &Registry {
-        &self.registry
-    }
-    fn values(&self) -> &Values {
-        &self.values
-    }
-    fn values_mut(&mut self) -> &mut Values {
-        &mut self.values
-    }
+    crate::slave::sim_model_basics!();
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
         self.time = start_time;
     }
@@ -104,18 +94,6 @@ impl SimModel for TestLag {
         self.time = 0.0;
         self.y = 0.0;
     }
-    fn snapshot(&self) -> Box<dyn SimModel> {
-        Box::new(self.clone())
-    }
-    fn restore(&mut self, from: &dyn SimModel) -> Result<(), ModelError> {
-        match from.as_any().downcast_ref::<TestLag>() {
-            Some(m) => {
-                *self = m.clone();
-                Ok(())
-            }
-            None => Err(ModelError("FMU state belongs to another model".into())),
-        }
-    }
     fn serialize_state(&self) -> Vec<u8> {
         let mut w = crate::state_bytes::Writer::new("test_lag");
         w.values(&self.values);
@@ -125,10 +103,7 @@ impl SimModel for TestLag {
     }
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = crate::state_bytes::Reader::new(bytes, "test_lag")?;
-        let values = r.values(&self.values)?;
-        self.registry
-            .validate_values(&values)
-            .map_err(|e| ModelError(format!("serialized FMU state rejected: {e}")))?;
+        let values = r.checked_values(&self.registry, &self.values)?;
         let time = r.f64()?;
         let y = r.f64()?;
         r.end()?;
@@ -136,8 +111,5 @@ impl SimModel for TestLag {
         self.time = time;
         self.y = y;
         Ok(())
-    }
-    fn as_any(&self) -> &dyn Any {
-        self
     }
 }

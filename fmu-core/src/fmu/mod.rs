@@ -2,4 +2,5 @@
 //! description file builds it, and the [`SimModel`](crate::slave::SimModel)
 //! adapter the FMI layer drives.
 
+pub mod component;
 pub mod machine;

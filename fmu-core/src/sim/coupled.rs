@@ -2,13 +2,14 @@
 //! system, the reference against which the co-simulation studies measure
 //! their coupling error (`reference/`), not used by the FMI layer.
 
-use crate::fmu::machine::MachineModel;
+use std::sync::Arc;
+
+use crate::error::{Logger, ModelError};
 use crate::model::losses::PortResult;
 use crate::model::machine::{Inputs, Machine};
-use crate::model::swivel::{SwivelMode, STOP_TOLERANCE};
-use crate::sim::machine_piece::{pstate, Piece, IB, IPHI, IV};
-use crate::sim::{Advance, Integrator, OdeSystem, State, NEVENT, NMAX, STEP_BUDGET};
-use crate::slave::{Logger, ModelError};
+use crate::model::swivel::SwivelMode;
+use crate::sim::machine_piece::{pstate, snap_to_stops, Piece, IB, IPHI, IV};
+use crate::sim::{Advance, Integrator, OdeSystem, State, EVENT_BUDGET, NEVENT, NMAX, STEP_BUDGET};
 
 /// State dimension of a monolithic reference: the machines' states followed
 /// by the circuit's (study 3: machines of 4 and 5 states and a 14-state
@@ -235,6 +236,24 @@ impl OdeSystem<NREF> for CoupledSystem<'_> {
     }
 }
 
+/// A machine instance the coupled solver advances (the machine FMU's model
+/// implements it): the solver integrates its states and runs its mode logic,
+/// the instance keeps them between steps.
+pub trait CoupledMachineModel {
+    /// The assembled machine; None before initialization.
+    fn assembled(&self) -> Option<Arc<Machine>>;
+    /// The inputs held over the step (the circuit overrides those it sets).
+    fn held_inputs(&self) -> Inputs;
+    /// The machine's states (layout of `sim::machine_piece`) and swivel mode.
+    fn motion(&self) -> (&State, SwivelMode);
+    /// Mutable access to the states and the swivel mode.
+    fn motion_mut(&mut self) -> (&mut State, &mut SwivelMode);
+    /// At the end of a coupled step: keep the inputs the circuit set (so the
+    /// outputs and a later stand-alone step see them), the time reached
+    /// [s], and update the outputs.
+    fn end_coupled_step(&mut self, inputs: &Inputs, t_end: f64);
+}
+
 /// Integrates machines and a circuit together (monolithic), keeping the
 /// solver's step-size memory between calls.
 #[derive(Debug, Clone)]
@@ -242,6 +261,207 @@ pub struct CoupledSolver {
     integrator: Integrator<NREF>,
     /// Relative tolerance of every state.
     pub rtol: f64,
+}
+
+/// The machines' swivel modes as they are now.
+fn modes_of<M: CoupledMachineModel>(machines: &[&mut M]) -> Vec<SwivelMode> {
+    machines.iter().map(|m| m.motion().1).collect()
+}
+
+/// The assembled machines, or an error if one is not initialized.
+fn assembled<M: CoupledMachineModel>(machines: &[&mut M]) -> Result<Vec<Arc<Machine>>, ModelError> {
+    let mut models = Vec::with_capacity(machines.len());
+    for mm in machines.iter() {
+        match mm.assembled() {
+            Some(m) => models.push(m),
+            None => return Err(ModelError("machine is not initialized".into())),
+        }
+    }
+    Ok(models)
+}
+
+/// One coupled step's fixed data: the machines, the inputs the circuit does
+/// not set, where each machine's states sit in the coupled state vector.
+struct Coupling<'a> {
+    models: &'a [Arc<Machine>],
+    bases: Vec<Inputs>,
+    dims: Vec<usize>,
+    offsets: Vec<usize>,
+    /// Index of the first circuit state.
+    x0: usize,
+    circuit: &'a dyn Circuit,
+    rtol: f64,
+}
+
+impl<'a> Coupling<'a> {
+    /// The layout of `models` and `circuit` with `nx` circuit states given,
+    /// or the reason they cannot be coupled.
+    fn new<M: CoupledMachineModel>(
+        machines: &[&mut M],
+        models: &'a [Arc<Machine>],
+        circuit: &'a dyn Circuit,
+        nx: usize,
+        rtol: f64,
+    ) -> Result<Coupling<'a>, ModelError> {
+        let dims: Vec<usize> = models.iter().map(|m| 3 + m.chambers.len()).collect();
+        let x0: usize = dims.iter().sum();
+        let nc = circuit.dim();
+        let n = machines.len();
+        let problem = if n == 0 || n > MAX_COUPLED {
+            format!("{n} machines given, 1 to {MAX_COUPLED} allowed")
+        } else if x0 + nc > NREF {
+            format!("{x0} machine states + {nc} circuit states, at most {NREF} together")
+        } else if nx != nc {
+            format!("{nx} circuit states given, the circuit has {nc}")
+        } else {
+            String::new()
+        };
+        if !problem.is_empty() {
+            return Err(ModelError(format!("coupled system: {problem}")));
+        }
+        let offsets: Vec<usize> = dims
+            .iter()
+            .scan(0, |o, d| {
+                let at = *o;
+                *o += d;
+                Some(at)
+            })
+            .collect();
+        let bases: Vec<Inputs> = machines.iter().map(|m| m.held_inputs()).collect();
+        Ok(Coupling {
+            models,
+            bases,
+            dims,
+            offsets,
+            x0,
+            circuit,
+            rtol,
+        })
+    }
+
+    fn parts_of(&self, modes: &[SwivelMode]) -> Vec<CoupledMachine<'_>> {
+        (0..modes.len())
+            .map(|k| CoupledMachine {
+                m: &self.models[k],
+                base: self.bases[k],
+                mode: modes[k],
+                offset: self.offsets[k],
+            })
+            .collect()
+    }
+
+    /// The coupled system with the machines' modes as they are now.
+    fn with_modes<M: CoupledMachineModel, R>(
+        &self,
+        machines: &[&mut M],
+        f: impl FnOnce(&CoupledSystem) -> R,
+    ) -> R {
+        let parts = self.parts_of(&modes_of(machines));
+        f(&CoupledSystem::new(
+            &parts,
+            self.circuit,
+            self.x0,
+            self.rtol,
+        ))
+    }
+
+    /// The machines' local states and inputs at `y` with the modes as they
+    /// are now.
+    fn inputs_now<M: CoupledMachineModel>(
+        &self,
+        machines: &[&mut M],
+        y: &State<NREF>,
+    ) -> [(State, Inputs); MAX_COUPLED] {
+        self.with_modes(machines, |sys| sys.at(y))
+    }
+
+    /// The machines' states (changed by their mode logic) back into `y`.
+    fn sync<M: CoupledMachineModel>(&self, machines: &[&mut M], y: &mut State<NREF>) {
+        for (k, mm) in machines.iter().enumerate() {
+            let (o, d) = (self.offsets[k], self.dims[k]);
+            y[o..o + d].copy_from_slice(&mm.motion().0[..d]);
+        }
+    }
+
+    /// Each machine's own states from `y`, for its mode logic.
+    fn load<M: CoupledMachineModel>(&self, machines: &mut [&mut M], y: &State<NREF>) {
+        for (k, mm) in machines.iter_mut().enumerate() {
+            let (o, d) = (self.offsets[k], self.dims[k]);
+            mm.motion_mut().0[..d].copy_from_slice(&y[o..o + d]);
+        }
+    }
+
+    /// Run `f` on machine `k`'s piece at the current inputs and on its
+    /// states, keeping the mode it leaves.
+    fn with_piece<M: CoupledMachineModel>(
+        &self,
+        machines: &mut [&mut M],
+        k: usize,
+        y: &State<NREF>,
+        f: impl FnOnce(&mut Piece, &mut State),
+    ) {
+        let inp = self.inputs_now(machines, y)[k].1;
+        let (ym, mode) = machines[k].motion_mut();
+        let mut piece = Piece {
+            m: &self.models[k],
+            inp: &inp,
+            mode: *mode,
+            rtol: self.rtol,
+        };
+        f(&mut piece, ym);
+        *mode = piece.mode;
+    }
+
+    /// A piece reached the end of the step: the stick band of each machine.
+    fn piece_done<M: CoupledMachineModel>(
+        &self,
+        machines: &mut [&mut M],
+        y: &mut State<NREF>,
+        t: f64,
+        log: &mut dyn Logger,
+    ) {
+        for k in 0..machines.len() {
+            self.with_piece(machines, k, y, |p, ym| p.stick_band(ym, t, log));
+            self.sync(machines, y);
+        }
+    }
+
+    /// Event `e` of the coupled system located at `t`: handled by the machine
+    /// it belongs to (by the event counts the pieces had), then any other
+    /// machine's event at the same instant.
+    fn handle_events<M: CoupledMachineModel>(
+        &self,
+        machines: &mut [&mut M],
+        y: &mut State<NREF>,
+        e: usize,
+        counts: &[usize; MAX_COUPLED],
+        t: f64,
+        log: &mut dyn Logger,
+    ) {
+        let mut first_event = 0;
+        let mut handled = machines.len();
+        for (k, ne) in counts.iter().enumerate().take(machines.len()) {
+            if e < first_event + ne {
+                self.with_piece(machines, k, y, |p, ym| {
+                    p.handle_event(ym, e - first_event, t, log)
+                });
+                self.sync(machines, y);
+                handled = k;
+                break;
+            }
+            first_event += ne;
+        }
+        // An event of another machine at the same instant (within the
+        // location tolerance) is past its threshold here and would not be
+        // seen as a crossing by the next piece.
+        for k in (0..machines.len()).filter(|&k| k != handled) {
+            let (g, ne) = self.with_modes(machines, |sys| sys.machine_events(k, y));
+            if let Some(q) = (0..ne).find(|&q| g[q] > 0.0) {
+                self.with_piece(machines, k, y, |p, ym| p.handle_event(ym, q, t, log));
+                self.sync(machines, y);
+            }
+        }
+    }
 }
 
 impl CoupledSolver {
@@ -258,90 +478,35 @@ impl CoupledSolver {
     /// stick and slip) located as in a stand-alone step. The inputs the
     /// circuit does not set are held. Used as the reference of the
     /// co-simulation studies, not by the FMI layer.
-    pub fn step(
+    pub fn step<M: CoupledMachineModel>(
         &mut self,
-        machines: &mut [&mut MachineModel],
+        machines: &mut [&mut M],
         t: f64,
         h: f64,
         circuit: &dyn Circuit,
         x: &mut [f64],
         log: &mut dyn Logger,
     ) -> Result<(), ModelError> {
-        let mut models = Vec::with_capacity(machines.len());
-        for mm in machines.iter() {
-            match mm.machine.clone() {
-                Some(m) => models.push(m),
-                None => return Err(ModelError("machine is not initialized".into())),
-            }
-        }
-        let dims: Vec<usize> = models.iter().map(|m| 3 + m.chambers.len()).collect();
-        let x0: usize = dims.iter().sum();
-        let nc = circuit.dim();
-        let n = machines.len();
-        let problem = if n == 0 || n > MAX_COUPLED {
-            format!("{n} machines given, 1 to {MAX_COUPLED} allowed")
-        } else if x0 + nc > NREF {
-            format!("{x0} machine states + {nc} circuit states, at most {NREF} together")
-        } else if x.len() != nc {
-            format!("{} circuit states given, the circuit has {nc}", x.len())
-        } else {
-            String::new()
-        };
-        if !problem.is_empty() {
-            return Err(ModelError(format!("coupled system: {problem}")));
-        }
-        let offsets: Vec<usize> = dims
-            .iter()
-            .scan(0, |o, d| {
-                let at = *o;
-                *o += d;
-                Some(at)
-            })
-            .collect();
-        let bases: Vec<Inputs> = machines.iter().map(|m| m.inputs()).collect();
+        let models = assembled(machines)?;
+        let c = Coupling::new(machines, &models, circuit, x.len(), self.rtol)?;
+        let (x0, nc) = (c.x0, circuit.dim());
         let mut y = [0.0; NREF];
         for (k, mm) in machines.iter_mut().enumerate() {
-            mm.dynamic.y[IPHI] = mm.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
-            y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
+            let (ym, _) = mm.motion_mut();
+            ym[IPHI] = ym[IPHI].rem_euclid(std::f64::consts::TAU);
+            y[c.offsets[k]..c.offsets[k] + c.dims[k]].copy_from_slice(&ym[..c.dims[k]]);
         }
         y[x0..x0 + nc].copy_from_slice(x);
-        let parts_of = |modes: &[SwivelMode]| -> Vec<CoupledMachine<'_>> {
-            (0..modes.len())
-                .map(|k| CoupledMachine {
-                    m: &models[k],
-                    base: bases[k],
-                    mode: modes[k],
-                    offset: offsets[k],
-                })
-                .collect()
-        };
-        let modes_of = |machines: &[&mut MachineModel]| {
-            machines.iter().map(|m| m.dynamic.mode).collect::<Vec<_>>()
-        };
-        let rtol = self.rtol;
-        // the machines' local states and inputs at `y` with the modes as
-        // they are now
-        let inputs_now = |machines: &[&mut MachineModel], y: &State<NREF>| {
-            CoupledSystem::new(&parts_of(&modes_of(machines)), circuit, x0, rtol).at(y)
-        };
-        // the machines' states (changed by their mode logic) back into `y`
-        let sync = |machines: &[&mut MachineModel], y: &mut State<NREF>| {
-            for (k, mm) in machines.iter().enumerate() {
-                y[offsets[k]..offsets[k] + dims[k]].copy_from_slice(&mm.dynamic.y[..dims[k]]);
-            }
-        };
         // a held swivel may be released by the inputs at the start
         for k in 0..machines.len() {
-            let inp = inputs_now(machines, &y)[k].1;
-            machines[k].settle_mode(&models[k], &inp, log, t);
+            c.with_piece(machines, k, &y, |p, ym| p.settle_mode(ym, t, log));
         }
         let t_end = t + h;
         let mut tt = t;
         let mut events = 0u32;
         while tt < t_end {
-            let modes = modes_of(machines);
-            let parts = parts_of(&modes);
-            let sys = CoupledSystem::new(&parts, circuit, x0, rtol);
+            let parts = c.parts_of(&modes_of(machines));
+            let sys = CoupledSystem::new(&parts, circuit, x0, self.rtol);
             self.integrator.h_max = h.max(1e-9);
             let (t_reached, adv) = self
                 .integrator
@@ -351,48 +516,15 @@ impl CoupledSolver {
             // which machine the located event belongs to, by the counts the
             // piece's event functions had
             let counts = sys.event_counts(&y);
-            // each machine's mode logic works on its own states
-            for (k, mm) in machines.iter_mut().enumerate() {
-                mm.dynamic.y[..dims[k]].copy_from_slice(&y[offsets[k]..offsets[k] + dims[k]]);
-            }
+            c.load(machines, &y);
             match adv {
-                Advance::Done => {
-                    for k in 0..machines.len() {
-                        let inp = inputs_now(machines, &y)[k].1;
-                        machines[k].stick_band(&models[k], &inp, tt, log);
-                        sync(machines, &mut y);
-                    }
-                }
+                Advance::Done => c.piece_done(machines, &mut y, tt, log),
                 Advance::Event(e) => {
-                    let mut first_event = 0;
-                    let mut handled = machines.len();
-                    for (k, ne) in counts.iter().enumerate().take(machines.len()) {
-                        if e < first_event + ne {
-                            let inp = inputs_now(machines, &y)[k].1;
-                            machines[k].handle_event(&models[k], &inp, e - first_event, tt, log);
-                            sync(machines, &mut y);
-                            handled = k;
-                            break;
-                        }
-                        first_event += ne;
-                    }
-                    // An event of another machine at the same instant (within
-                    // the location tolerance) is past its threshold here and
-                    // would not be seen as a crossing by the next piece.
-                    for k in (0..machines.len()).filter(|&k| k != handled) {
-                        let parts = parts_of(&modes_of(machines));
-                        let (g, ne) =
-                            CoupledSystem::new(&parts, circuit, x0, rtol).machine_events(k, &y);
-                        if let Some(q) = (0..ne).find(|&q| g[q] > 0.0) {
-                            let inp = inputs_now(machines, &y)[k].1;
-                            machines[k].handle_event(&models[k], &inp, q, tt, log);
-                            sync(machines, &mut y);
-                        }
-                    }
+                    c.handle_events(machines, &mut y, e, &counts, tt, log);
                     events += 1;
-                    if events > 10_000 {
+                    if events > EVENT_BUDGET {
                         return Err(ModelError(format!(
-                            "more than 10000 swivel events in one step at t = {tt} s"
+                            "more than {EVENT_BUDGET} swivel events in one step at t = {tt} s"
                         )));
                     }
                 }
@@ -402,16 +534,10 @@ impl CoupledSolver {
             }
         }
         x.copy_from_slice(&y[x0..x0 + nc]);
-        let at = inputs_now(machines, &y);
+        let at = c.inputs_now(machines, &y);
         for (k, mm) in machines.iter_mut().enumerate() {
-            let m = &models[k];
-            let b = mm.dynamic.y[IB];
-            if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
-                mm.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
-            }
-            mm.set_inputs(&at[k].1);
-            mm.dynamic.time = t_end;
-            mm.write_outputs();
+            snap_to_stops(&models[k], mm.motion_mut().0);
+            mm.end_coupled_step(&at[k].1, t_end);
         }
         Ok(())
     }

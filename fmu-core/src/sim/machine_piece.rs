@@ -4,9 +4,11 @@
 //! slip) happen between pieces, at the events this piece's event functions
 //! locate.
 
+use crate::error::{Category, Logger, Severity};
 use crate::model::chamber::effective_bulk_modulus;
 use crate::model::machine::{Inputs, Machine};
-use crate::model::swivel::{reactions, SwivelMode};
+use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
+use crate::sim::driver::Piecewise;
 use crate::sim::{OdeSystem, State, NEVENT, NMAX};
 
 /// State layout: [beta, dbeta, phi, p_chamber_A, p_chamber_B].
@@ -20,6 +22,8 @@ pub(crate) fn pstate(y: &State) -> [f64; 2] {
     [y[IP], y[IP + 1]]
 }
 
+/// A machine over one smooth piece: its inputs held, its swivel mode
+/// (changed by the hooks between pieces).
 pub(crate) struct Piece<'a> {
     pub(crate) m: &'a Machine,
     pub(crate) inp: &'a Inputs,
@@ -109,5 +113,129 @@ impl OdeSystem for Piece<'_> {
         a[IP] = r * 1e5;
         a[IP + 1] = r * 1e5;
         a
+    }
+}
+
+impl Piece<'_> {
+    /// Make the mode consistent with the current inputs (a held swivel may be
+    /// released by a changed input at a communication point).
+    pub(crate) fn settle_mode(&mut self, y: &State, t: f64, log: &mut dyn Logger) {
+        let m = self.m;
+        let mode = self.mode;
+        if matches!(mode, SwivelMode::Free { .. }) {
+            return;
+        }
+        let ta = m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y)).active();
+        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
+        if new != mode {
+            log.log(
+                Severity::Info,
+                Category::Events,
+                &format!(
+                    "t = {t:.6} s: swivel released: {} -> {}",
+                    mode.name(),
+                    new.name()
+                ),
+            );
+            self.mode = new;
+        }
+    }
+
+    /// Change mode after event `k`.
+    pub(crate) fn handle_event(&mut self, y: &mut State, k: usize, t: f64, log: &mut dyn Logger) {
+        let m = self.m;
+        let old = self.mode;
+        if let SwivelMode::Free { .. } = old {
+            match k {
+                0 => y[IB] = m.beta_max,
+                1 => y[IB] = m.beta_min,
+                _ => {}
+            }
+        }
+        y[IV] = 0.0;
+        let ta = m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y)).active();
+        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
+        if !matches!(old, SwivelMode::Free { .. }) && new == old {
+            // Released exactly at the threshold: move in the torque's direction.
+            new = SwivelMode::Free {
+                dir: if ta == 0.0 { 1.0 } else { ta.signum() },
+            };
+        }
+        self.mode = new;
+        let what = match (old, k) {
+            (SwivelMode::Free { .. }, 0) => "hits the max stop",
+            (SwivelMode::Free { .. }, 1) => "hits the min stop",
+            (SwivelMode::Free { .. }, _) => "velocity reaches zero",
+            _ => "released",
+        };
+        log.log(
+            Severity::Info,
+            Category::Events,
+            &format!(
+                "t = {t:.6} s: swivel {what}: {} -> {} at {:.4} deg",
+                old.name(),
+                new.name(),
+                y[IB].to_degrees()
+            ),
+        );
+        if new == SwivelMode::AtMin && m.beta_min >= 0.0 && old != SwivelMode::AtMin {
+            log.log(
+                Severity::Info,
+                Category::Events,
+                &format!("t = {t:.6} s: held at the min stop ({:.2} deg): this machine cannot go over centre", m.beta_min.to_degrees()),
+            );
+        }
+    }
+
+    /// Karnopp stick band: a decelerating swivel slower than the band sticks.
+    pub(crate) fn stick_band(&mut self, y: &mut State, t: f64, log: &mut dyn Logger) {
+        let m = self.m;
+        if let SwivelMode::Free { dir } = self.mode {
+            if y[IV].abs() < m.friction.stick_band {
+                let f = m.forces(self.inp, y[IB], y[IV], y[IPHI], pstate(y));
+                let (tf, _) = reactions(self.mode, f.active(), y[IV], &m.friction);
+                let decel = (f.active() + tf) * dir < 0.0;
+                let ta0 = m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y)).active();
+                if decel && ta0.abs() <= m.friction.stiction {
+                    y[IV] = 0.0;
+                    self.mode = SwivelMode::Stuck;
+                    log.log(
+                        Severity::Info,
+                        Category::Events,
+                        &format!(
+                            "t = {t:.6} s: swivel sticks in the stick band at {:.4} deg",
+                            y[IB].to_degrees()
+                        ),
+                    );
+                }
+            }
+        }
+    }
+}
+
+impl Piecewise for Piece<'_> {
+    const EVENTS: &'static str = "swivel events";
+    const EVENT_BUDGET_NOTE: &'static str = " (end-stop chatter)";
+    const STEP_BUDGET_HINT: &'static str =
+        ". Use shorter communication steps, or module.pulsation = mean for long steps";
+
+    fn settle(&mut self, y: &mut State, t: f64, log: &mut dyn Logger) {
+        self.settle_mode(y, t, log);
+    }
+
+    fn piece_done(&mut self, y: &mut State, t: f64, log: &mut dyn Logger) {
+        self.stick_band(y, t, log);
+    }
+
+    fn event(&mut self, y: &mut State, k: usize, t: f64, log: &mut dyn Logger) {
+        self.handle_event(y, k, t, log);
+    }
+}
+
+/// Snap a stop contact that drifted by rounding back onto the stop.
+pub(crate) fn snap_to_stops(m: &Machine, y: &mut State) {
+    let b = y[IB];
+    if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
+        y[IB] = b.clamp(m.beta_min, m.beta_max);
     }
 }

@@ -10,17 +10,15 @@
 //! [`EVENT_TIME_TOL`], then the system changes mode.
 
 pub mod coupled;
+pub mod driver;
 pub mod machine_piece;
 pub mod rosenbrock;
 
+pub use driver::{
+    communication_step, relative_tolerance, Piecewise, StepEnd, DEFAULT_RTOL, EVENT_BUDGET,
+    STEP_BUDGET,
+};
 pub use rosenbrock::{Advance, Integrator, OdeSystem, SimError, State, NEVENT, NMAX};
 
 /// Events are located to within this time [s].
 pub const EVENT_TIME_TOL: f64 = 1e-11;
-
-/// Internal steps allowed in one communication step; beyond it the step is
-/// discarded at the time reached, so a huge step never hangs the importer.
-pub const STEP_BUDGET: u64 = 200_000;
-
-/// Default relative tolerance when the importer gives none.
-pub const DEFAULT_RTOL: f64 = 1e-6;

@@ -58,6 +58,18 @@ impl<const N: usize> Default for Integrator<N> {
 
 type M<const N: usize> = [[f64; N]; N];
 
+/// The event function among the first `ne` that crosses from <= 0 (`g0`) to
+/// > 0 (`g1`) first, by linear interpolation over the step.
+fn first_crossing(g0: &[f64; NEVENT], g1: &[f64; NEVENT], ne: usize) -> Option<usize> {
+    (0..ne)
+        .filter(|&k| g0[k] <= 0.0 && g1[k] > 0.0)
+        .min_by(|&a, &b| {
+            let ta = g0[a] / (g0[a] - g1[a]);
+            let tb = g0[b] / (g0[b] - g1[b]);
+            ta.partial_cmp(&tb).unwrap_or(std::cmp::Ordering::Equal)
+        })
+}
+
 /// LU factorisation with partial pivoting of the leading `n` x `n` block of
 /// a matrix (the states in use); the rest is never touched, so the cost
 /// follows the system's dimension, not `N`.
@@ -343,63 +355,8 @@ impl<const N: usize> Integrator<N> {
             // Event check on the accepted step.
             let mut g1 = [0.0; NEVENT];
             sys.events(&ynew, &mut g1);
-            let hit = (0..ne)
-                .filter(|&k| g0[k] <= 0.0 && g1[k] > 0.0)
-                .min_by(|&a, &b| {
-                    let ta = g0[a] / (g0[a] - g1[a]);
-                    let tb = g0[b] / (g0[b] - g1[b]);
-                    ta.partial_cmp(&tb).unwrap_or(std::cmp::Ordering::Equal)
-                });
-            if let Some(k) = hit {
-                // Locate: bracket [lo, hi] in step size, g_k(lo) <= 0 < g_k(hi).
-                let (mut lo, mut hi) = (0.0, h);
-                let (mut glo, mut ghi) = (g0[k], g1[k]);
-                let mut yhi = ynew;
-                let mut side = 0i32;
-                for _ in 0..200 {
-                    if hi - lo <= super::EVENT_TIME_TOL {
-                        break;
-                    }
-                    // Illinois regula falsi, kept inside the bracket.
-                    let mut hm = lo + (hi - lo) * (glo / (glo - ghi));
-                    if !(hm > lo && hm < hi) {
-                        hm = 0.5 * (lo + hi);
-                    }
-                    let (ym, _, _) = match self.attempt(sys, y, &f0, &j, hm, rtol, n) {
-                        Some(r) => r,
-                        None => {
-                            return Err(SimError(format!(
-                                "integrator failed locating an event at t = {t} s"
-                            )))
-                        }
-                    };
-                    let mut gm = [0.0; NEVENT];
-                    sys.events(&ym, &mut gm);
-                    // An earlier event of another function takes precedence.
-                    if let Some(k2) = (0..ne).find(|&q| q != k && g0[q] <= 0.0 && gm[q] > 0.0) {
-                        return self.relocate(sys, y, &f0, &j, t, hm, k2, rtol, n, &g0);
-                    }
-                    if gm[k] > 0.0 {
-                        hi = hm;
-                        ghi = gm[k];
-                        yhi = ym;
-                        if side == 1 {
-                            glo *= 0.5;
-                        }
-                        side = 1;
-                    } else {
-                        lo = hm;
-                        glo = gm[k];
-                        if side == -1 {
-                            ghi *= 0.5;
-                        }
-                        side = -1;
-                    }
-                }
-                *y = yhi;
-                self.steps += 1;
-                self.h = h.max(1e-9);
-                return Ok((t + hi, Advance::Event(k)));
+            if let Some(k) = first_crossing(&g0, &g1, ne) {
+                return self.locate(sys, y, &f0, &j, t, h, k, rtol, n, &g0, &g1, ne, &ynew);
             }
             *y = ynew;
             f0 = fnew;
@@ -417,6 +374,77 @@ impl<const N: usize> Integrator<N> {
             }
         }
         Ok((t_end, Advance::Done))
+    }
+
+    /// Locate the crossing of event function `k` within the accepted step
+    /// of size `h` from `(t, y)` to `ynew` (event values `g0`, `g1`), and
+    /// advance `y` to just after it.
+    #[allow(clippy::too_many_arguments)]
+    fn locate<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        y: &mut State<N>,
+        f0: &State<N>,
+        j: &M<N>,
+        t: f64,
+        h: f64,
+        k: usize,
+        rtol: f64,
+        n: usize,
+        g0: &[f64; NEVENT],
+        g1: &[f64; NEVENT],
+        ne: usize,
+        ynew: &State<N>,
+    ) -> Result<(f64, Advance), SimError> {
+        // Locate: bracket [lo, hi] in step size, g_k(lo) <= 0 < g_k(hi).
+        let (mut lo, mut hi) = (0.0, h);
+        let (mut glo, mut ghi) = (g0[k], g1[k]);
+        let mut yhi = *ynew;
+        let mut side = 0i32;
+        for _ in 0..200 {
+            if hi - lo <= super::EVENT_TIME_TOL {
+                break;
+            }
+            // Illinois regula falsi, kept inside the bracket.
+            let mut hm = lo + (hi - lo) * (glo / (glo - ghi));
+            if !(hm > lo && hm < hi) {
+                hm = 0.5 * (lo + hi);
+            }
+            let (ym, _, _) = match self.attempt(sys, y, f0, j, hm, rtol, n) {
+                Some(r) => r,
+                None => {
+                    return Err(SimError(format!(
+                        "integrator failed locating an event at t = {t} s"
+                    )))
+                }
+            };
+            let mut gm = [0.0; NEVENT];
+            sys.events(&ym, &mut gm);
+            // An earlier event of another function takes precedence.
+            if let Some(k2) = (0..ne).find(|&q| q != k && g0[q] <= 0.0 && gm[q] > 0.0) {
+                return self.relocate(sys, y, f0, j, t, hm, k2, rtol, n, g0);
+            }
+            if gm[k] > 0.0 {
+                hi = hm;
+                ghi = gm[k];
+                yhi = ym;
+                if side == 1 {
+                    glo *= 0.5;
+                }
+                side = 1;
+            } else {
+                lo = hm;
+                glo = gm[k];
+                if side == -1 {
+                    ghi *= 0.5;
+                }
+                side = -1;
+            }
+        }
+        *y = yhi;
+        self.steps += 1;
+        self.h = h.max(1e-9);
+        Ok((t + hi, Advance::Event(k)))
     }
 
     /// Locate event `k` within a step of at most `h_hi` whose start values are `g0`.

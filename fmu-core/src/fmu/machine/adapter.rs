@@ -3,7 +3,6 @@
 //! communication step with events and the Karnopp stick band, warnings for
 //! inputs outside the rated range, state snapshots and serialization.
 
-use std::any::Any;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -11,10 +10,13 @@ use crate::description::Description;
 use crate::fmu::machine::build::{build, read_table, ValueLookup};
 use crate::fmu::machine::declarations::{output_specs, parameter_specs, Choice};
 use crate::model::machine::{Inputs, Machine, Tables};
-use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
+use crate::model::swivel::{at_rest_mode, reactions, SwivelMode};
 use crate::registry::{Registry, Values};
-use crate::sim::machine_piece::{pstate, Piece, IB, IP, IPHI, IV};
-use crate::sim::{Advance, Integrator, State, DEFAULT_RTOL, NMAX, STEP_BUDGET};
+use crate::sim::coupled::CoupledMachineModel;
+use crate::sim::machine_piece::{pstate, snap_to_stops, Piece, IB, IP, IPHI, IV};
+use crate::sim::{
+    communication_step, relative_tolerance, Integrator, State, StepEnd, DEFAULT_RTOL, NMAX,
+};
 use crate::slave::{Category, Logger, ModelError, Severity, SimModel, StepOutcome};
 
 /// Port pressure (absolute) below which a warning is logged [Pa].
@@ -22,15 +24,15 @@ pub const LOW_PRESSURE_WARNING: f64 = 0.8e5;
 
 /// Dynamic state of a machine instance.
 #[derive(Debug, Clone)]
-pub(crate) struct Dynamic {
-    pub(crate) time: f64,
-    pub(crate) y: State,
-    pub(crate) mode: SwivelMode,
-    pub(crate) integrator: Integrator,
-    pub(crate) warned_pressure: bool,
-    pub(crate) warned_speed: bool,
-    pub(crate) warned_low_pressure: bool,
-    pub(crate) last_op_mode: i32,
+struct Dynamic {
+    time: f64,
+    y: State,
+    mode: SwivelMode,
+    integrator: Integrator,
+    warned_pressure: bool,
+    warned_speed: bool,
+    warned_low_pressure: bool,
+    last_op_mode: i32,
 }
 
 /// Slots the hot path uses.
@@ -104,10 +106,10 @@ pub struct MachineModel {
     start: Values,
     values: Values,
     /// Shared so that the per-step code can hold it without copying.
-    pub(crate) machine: Option<Arc<Machine>>,
+    machine: Option<Arc<Machine>>,
     rtol: f64,
     start_time: f64,
-    pub(crate) dynamic: Dynamic,
+    dynamic: Dynamic,
 }
 
 impl MachineModel {
@@ -190,7 +192,7 @@ impl MachineModel {
         self.machine.as_deref()
     }
 
-    pub(crate) fn inputs(&self) -> Inputs {
+    fn inputs(&self) -> Inputs {
         let r = &self.values.reals;
         let s = &self.slots;
         let opt = |k: Option<usize>| k.map(|k| r[k]).unwrap_or(0.0);
@@ -317,7 +319,7 @@ impl MachineModel {
         v
     }
 
-    pub(crate) fn write_outputs(&mut self) {
+    fn write_outputs(&mut self) {
         let Some(m) = self.machine.clone() else {
             return;
         };
@@ -395,109 +397,6 @@ impl MachineModel {
         warned
     }
 
-    /// Make the mode consistent with the current inputs (a held swivel may be
-    /// released by a changed input at a communication point).
-    pub(crate) fn settle_mode(&mut self, m: &Machine, inp: &Inputs, log: &mut dyn Logger, t: f64) {
-        let y = self.dynamic.y;
-        let mode = self.dynamic.mode;
-        if matches!(mode, SwivelMode::Free { .. }) {
-            return;
-        }
-        let ta = m.forces(inp, y[IB], 0.0, y[IPHI], pstate(&y)).active();
-        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
-        if new != mode {
-            log.log(
-                Severity::Info,
-                Category::Events,
-                &format!(
-                    "t = {t:.6} s: swivel released: {} -> {}",
-                    mode.name(),
-                    new.name()
-                ),
-            );
-            self.dynamic.mode = new;
-        }
-    }
-
-    /// Change mode after event `k`.
-    pub(crate) fn handle_event(
-        &mut self,
-        m: &Machine,
-        inp: &Inputs,
-        k: usize,
-        t: f64,
-        log: &mut dyn Logger,
-    ) {
-        let mut y = self.dynamic.y;
-        let old = self.dynamic.mode;
-        if let SwivelMode::Free { .. } = old {
-            match k {
-                0 => y[IB] = m.beta_max,
-                1 => y[IB] = m.beta_min,
-                _ => {}
-            }
-        }
-        y[IV] = 0.0;
-        let ta = m.forces(inp, y[IB], 0.0, y[IPHI], pstate(&y)).active();
-        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
-        if !matches!(old, SwivelMode::Free { .. }) && new == old {
-            // Released exactly at the threshold: move in the torque's direction.
-            new = SwivelMode::Free {
-                dir: if ta == 0.0 { 1.0 } else { ta.signum() },
-            };
-        }
-        self.dynamic.y = y;
-        self.dynamic.mode = new;
-        let what = match (old, k) {
-            (SwivelMode::Free { .. }, 0) => "hits the max stop",
-            (SwivelMode::Free { .. }, 1) => "hits the min stop",
-            (SwivelMode::Free { .. }, _) => "velocity reaches zero",
-            _ => "released",
-        };
-        log.log(
-            Severity::Info,
-            Category::Events,
-            &format!(
-                "t = {t:.6} s: swivel {what}: {} -> {} at {:.4} deg",
-                old.name(),
-                new.name(),
-                y[IB].to_degrees()
-            ),
-        );
-        if new == SwivelMode::AtMin && m.beta_min >= 0.0 && old != SwivelMode::AtMin {
-            log.log(
-                Severity::Info,
-                Category::Events,
-                &format!("t = {t:.6} s: held at the min stop ({:.2} deg): this machine cannot go over centre", m.beta_min.to_degrees()),
-            );
-        }
-    }
-
-    /// Karnopp stick band: a decelerating swivel slower than the band sticks.
-    pub(crate) fn stick_band(&mut self, m: &Machine, inp: &Inputs, t: f64, log: &mut dyn Logger) {
-        if let SwivelMode::Free { dir } = self.dynamic.mode {
-            let y = self.dynamic.y;
-            if y[IV].abs() < m.friction.stick_band {
-                let f = m.forces(inp, y[IB], y[IV], y[IPHI], pstate(&y));
-                let (tf, _) = reactions(self.dynamic.mode, f.active(), y[IV], &m.friction);
-                let decel = (f.active() + tf) * dir < 0.0;
-                let ta0 = m.forces(inp, y[IB], 0.0, y[IPHI], pstate(&y)).active();
-                if decel && ta0.abs() <= m.friction.stiction {
-                    self.dynamic.y[IV] = 0.0;
-                    self.dynamic.mode = SwivelMode::Stuck;
-                    log.log(
-                        Severity::Info,
-                        Category::Events,
-                        &format!(
-                            "t = {t:.6} s: swivel sticks in the stick band at {:.4} deg",
-                            y[IB].to_degrees()
-                        ),
-                    );
-                }
-            }
-        }
-    }
-
     fn discard(&mut self, t: f64) -> StepOutcome {
         self.dynamic.time = t;
         self.write_outputs();
@@ -515,7 +414,7 @@ impl MachineModel {
 
     /// Write the inputs a coupled circuit set, so outputs and a later
     /// stand-alone step see them.
-    pub(crate) fn set_inputs(&mut self, inp: &Inputs) {
+    fn set_inputs(&mut self, inp: &Inputs) {
         let s = self.slots.clone();
         let r = &mut self.values.reals;
         r[s.w] = inp.w;
@@ -538,18 +437,30 @@ impl MachineModel {
     }
 }
 
+impl CoupledMachineModel for MachineModel {
+    fn assembled(&self) -> Option<Arc<Machine>> {
+        self.machine.clone()
+    }
+    fn held_inputs(&self) -> Inputs {
+        self.inputs()
+    }
+    fn motion(&self) -> (&State, SwivelMode) {
+        (&self.dynamic.y, self.dynamic.mode)
+    }
+    fn motion_mut(&mut self) -> (&mut State, &mut SwivelMode) {
+        (&mut self.dynamic.y, &mut self.dynamic.mode)
+    }
+    fn end_coupled_step(&mut self, inputs: &Inputs, t_end: f64) {
+        self.set_inputs(inputs);
+        self.dynamic.time = t_end;
+        self.write_outputs();
+    }
+}
+
 impl SimModel for MachineModel {
-    fn registry(&self) -> &Registry {
-        &self.registry
-    }
-    fn values(&self) -> &Values {
-        &self.values
-    }
-    fn values_mut(&mut self) -> &mut Values {
-        &mut self.values
-    }
+    crate::slave::sim_model_basics!();
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
-        self.rtol = tolerance.unwrap_or(DEFAULT_RTOL).clamp(1e-12, 1e-2);
+        self.rtol = relative_tolerance(tolerance);
         self.start_time = start_time;
         self.dynamic.time = start_time;
     }
@@ -579,67 +490,28 @@ impl SimModel for MachineModel {
         let warned = self.check_inputs(&m, log);
         let inp = self.inputs();
         let t_end = t + h;
-        let mut tt = t;
         self.dynamic.y[IPHI] = self.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
-        self.settle_mode(&m, &inp, log, tt);
-        let mut events = 0u32;
-        let steps_at_start = self.dynamic.integrator.steps;
-        while tt < t_end {
-            let piece = Piece {
-                m: &m,
-                inp: &inp,
-                mode: self.dynamic.mode,
-                rtol: self.rtol,
-            };
-            let mut y = self.dynamic.y;
-            let mut integ = std::mem::take(&mut self.dynamic.integrator);
-            integ.h_max = h.max(1e-9);
-            let budget = STEP_BUDGET.saturating_sub(integ.steps - steps_at_start);
-            let r = integ.advance_budget(&piece, &mut y, tt, t_end, self.rtol, budget);
-            self.dynamic.integrator = integ;
-            match r {
-                Ok((t_reached, Advance::Done)) => {
-                    self.dynamic.y = y;
-                    tt = t_reached;
-                    self.stick_band(&m, &inp, tt, log);
-                }
-                Ok((t_reached, Advance::Event(k))) => {
-                    self.dynamic.y = y;
-                    tt = t_reached;
-                    self.handle_event(&m, &inp, k, tt, log);
-                    events += 1;
-                    if events > 10_000 {
-                        log.log(
-                            Severity::Warning,
-                            Category::Events,
-                            &format!("more than 10000 swivel events in one communication step at t = {tt:.6} s (end-stop chatter); step discarded"),
-                        );
-                        return Ok(self.discard(tt));
-                    }
-                }
-                Ok((t_reached, Advance::Budget)) => {
-                    self.dynamic.y = y;
-                    log.log(
-                        Severity::Warning,
-                        Category::Warning,
-                        &format!(
-                            "the communication step of {h} s needs more than {STEP_BUDGET} internal steps; stopped at t = {t_reached:.6} s. \
-                             Use shorter communication steps, or module.pulsation = mean for long steps"
-                        ),
-                    );
-                    return Ok(self.discard(t_reached));
-                }
-                Err(e) => {
-                    log.log(Severity::Error, Category::Error, &e.0);
-                    return Ok(self.discard(tt));
-                }
-            }
+        let mut piece = Piece {
+            m: &m,
+            inp: &inp,
+            mode: self.dynamic.mode,
+            rtol: self.rtol,
+        };
+        let d = &mut self.dynamic;
+        let end = communication_step(
+            &mut piece,
+            &mut d.y,
+            &mut d.integrator,
+            t,
+            h,
+            self.rtol,
+            log,
+        );
+        d.mode = piece.mode;
+        if let StepEnd::Discarded(t_stop) = end {
+            return Ok(self.discard(t_stop));
         }
-        // Snap a stop contact that drifted by rounding.
-        let b = self.dynamic.y[IB];
-        if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
-            self.dynamic.y[IB] = b.clamp(m.beta_min, m.beta_max);
-        }
+        snap_to_stops(&m, &mut self.dynamic.y);
         self.dynamic.time = t_end;
         self.write_outputs();
         let op = self.values.integers[self.slots.operating_mode];
@@ -672,23 +544,6 @@ impl SimModel for MachineModel {
         let _ = self.init_state();
     }
 
-    fn snapshot(&self) -> Box<dyn SimModel> {
-        Box::new(self.clone())
-    }
-
-    fn restore(&mut self, from: &dyn SimModel) -> Result<(), ModelError> {
-        match from.as_any().downcast_ref::<MachineModel>() {
-            Some(m)
-                if Arc::ptr_eq(&m.registry, &self.registry)
-                    || m.registry.variables.len() == self.registry.variables.len() =>
-            {
-                *self = m.clone();
-                Ok(())
-            }
-            _ => Err(ModelError("FMU state belongs to another model".into())),
-        }
-    }
-
     fn serialize_state(&self) -> Vec<u8> {
         let mut w = crate::state_bytes::Writer::new("machine");
         w.values(&self.values);
@@ -709,10 +564,7 @@ impl SimModel for MachineModel {
 
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = crate::state_bytes::Reader::new(bytes, "machine")?;
-        let values = r.values(&self.values)?;
-        self.registry
-            .validate_values(&values)
-            .map_err(|e| ModelError(format!("serialized FMU state rejected: {e}")))?;
+        let values = r.checked_values(&self.registry, &self.values)?;
         let rtol = r.f64()?;
         let start_time = r.f64()?;
         let time = r.f64()?;
@@ -753,9 +605,5 @@ impl SimModel for MachineModel {
         self.dynamic.last_op_mode = op;
         self.machine = Some(Arc::new(machine));
         Ok(())
-    }
-
-    fn as_any(&self) -> &dyn Any {
-        self
     }
 }

@@ -13,7 +13,7 @@ use crate::fmu::machine::declarations::{
 use crate::model::losses::LossModel;
 use crate::model::machine::{ChamberData, Machine, PistonPressure, SettingPiston, Tables};
 use crate::model::mechanism;
-use crate::model::modules::{self, Lookup, SLOTS};
+use crate::model::modules::{self, Lookup, Spring, SLOTS};
 use crate::model::pulsation::{PulsationMode, PulsationTable};
 use crate::model::swivel::Friction;
 use crate::params::ParamReader;
@@ -233,6 +233,8 @@ impl ValueLookup<'_> {
 }
 
 impl Machine {
+    /// The machine the values in `reg`'s store describe; errors name the
+    /// parameter and the rule it breaks.
     pub(crate) fn from_values(
         reg: &Registry,
         values: &Values,
@@ -240,98 +242,9 @@ impl Machine {
     ) -> Result<Machine, String> {
         let lk = ValueLookup { reg, values };
         let g = |n: &str| lk.get(n);
-        let (beta_min, beta_max) = (g("swivel.beta_min"), g("swivel.beta_max"));
-        if beta_min >= beta_max {
-            return Err(format!(
-                "swivel.beta_min ({:.3} deg) must be below swivel.beta_max ({:.3} deg)",
-                beta_min.to_degrees(),
-                beta_max.to_degrees()
-            ));
-        }
-        let b0 = g("swivel.beta_start");
-        if b0 < beta_min || b0 > beta_max {
-            return Err(format!(
-                "swivel.beta_start ({:.3} deg) must lie between the end stops ({:.3} .. {:.3} deg)",
-                b0.to_degrees(),
-                beta_min.to_degrees(),
-                beta_max.to_degrees()
-            ));
-        }
-        let mut pistons = Vec::new();
-        let mut chambers = Vec::new();
-        let b_kind = lk.choice("setting_piston_B")?;
-        let b_own_chamber = lk.choice("setting_piston_B_pressure")? == "chamber_B";
-        let mut list = vec![("A", lk.choice("setting_piston_A")?)];
-        if b_kind != "none" {
-            list.push(("B", b_kind));
-        }
-        for (i, (name, kind)) in list.iter().enumerate() {
-            let prefix = format!("setting_piston_{name}.");
-            let mech = modules::build_setting_mechanism(
-                kind,
-                &prefix,
-                &lk,
-                beta_min,
-                beta_max,
-                *name == "B",
-            )?;
-            mechanism::check_range(
-                mech.as_ref(),
-                beta_min,
-                beta_max,
-                &format!("setting piston {name} mechanism"),
-            )?;
-            let dc = g(&format!("{prefix}d_control"));
-            let db = g(&format!("{prefix}d_bias"));
-            if db >= dc {
-                return Err(format!(
-                    "{prefix}d_bias ({:.2} mm) must be smaller than {prefix}d_control ({:.2} mm)",
-                    db * 1e3,
-                    dc * 1e3
-                ));
-            }
-            let pressure = if *name == "A" || b_own_chamber {
-                chambers.push(ChamberData {
-                    dead_volume: g(&format!("chamber_{name}.dead_volume")),
-                    leak: g(&format!("chamber_{name}.leak_conductance")),
-                    lubrication_area: {
-                        let d = g(&format!("chamber_{name}.lubrication_d"));
-                        std::f64::consts::PI * d * d / 4.0
-                    },
-                    piston: i,
-                });
-                PistonPressure::Chamber(chambers.len() - 1)
-            } else {
-                PistonPressure::PortB
-            };
-            pistons.push(SettingPiston {
-                name,
-                mechanism: mech,
-                mass: g(&format!("{prefix}mass")),
-                a_control: std::f64::consts::PI * dc * dc / 4.0,
-                a_bias: std::f64::consts::PI * db * db / 4.0,
-                pressure,
-            });
-        }
-        let spring = modules::build_spring(lk.choice("servo_spring")?, &lk)?;
-        if let Some(sp) = &spring {
-            mechanism::check_range(
-                sp.mechanism.as_ref(),
-                beta_min,
-                beta_max,
-                "servo spring mechanism",
-            )?;
-            for b in [beta_min, beta_max] {
-                let l = sp.length(sp.mechanism.kinematics(b).x);
-                if l <= 0.0 {
-                    return Err(format!(
-                        "servo spring length is {:.2} mm at {:.2} deg: it must stay positive",
-                        l * 1e3,
-                        b.to_degrees()
-                    ));
-                }
-            }
-        }
+        let (beta_min, beta_max) = swivel_limits(&lk)?;
+        let (pistons, chambers) = setting_pistons(&lk, beta_min, beta_max)?;
+        let spring = servo_spring(&lk, beta_min, beta_max)?;
         let group = modules::build_group(
             lk.choice("pumping_group")?,
             &lk,
@@ -392,4 +305,111 @@ impl Machine {
             w_min: g("machine.speed_min"),
         })
     }
+}
+
+/// The end stops [rad], checked against each other and the start angle.
+fn swivel_limits(lk: &ValueLookup) -> Result<(f64, f64), String> {
+    let g = |n: &str| lk.get(n);
+    let (beta_min, beta_max) = (g("swivel.beta_min"), g("swivel.beta_max"));
+    if beta_min >= beta_max {
+        return Err(format!(
+            "swivel.beta_min ({:.3} deg) must be below swivel.beta_max ({:.3} deg)",
+            beta_min.to_degrees(),
+            beta_max.to_degrees()
+        ));
+    }
+    let b0 = g("swivel.beta_start");
+    if b0 < beta_min || b0 > beta_max {
+        return Err(format!(
+            "swivel.beta_start ({:.3} deg) must lie between the end stops ({:.3} .. {:.3} deg)",
+            b0.to_degrees(),
+            beta_min.to_degrees(),
+            beta_max.to_degrees()
+        ));
+    }
+    Ok((beta_min, beta_max))
+}
+
+/// The setting pistons and the chambers that feed them.
+fn setting_pistons(
+    lk: &ValueLookup,
+    beta_min: f64,
+    beta_max: f64,
+) -> Result<(Vec<SettingPiston>, Vec<ChamberData>), String> {
+    let g = |n: &str| lk.get(n);
+    let mut pistons = Vec::new();
+    let mut chambers = Vec::new();
+    let b_kind = lk.choice("setting_piston_B")?;
+    let b_own_chamber = lk.choice("setting_piston_B_pressure")? == "chamber_B";
+    let mut list = vec![("A", lk.choice("setting_piston_A")?)];
+    if b_kind != "none" {
+        list.push(("B", b_kind));
+    }
+    for (i, (name, kind)) in list.iter().enumerate() {
+        let prefix = format!("setting_piston_{name}.");
+        let mech =
+            modules::build_setting_mechanism(kind, &prefix, lk, beta_min, beta_max, *name == "B")?;
+        mechanism::check_range(
+            mech.as_ref(),
+            beta_min,
+            beta_max,
+            &format!("setting piston {name} mechanism"),
+        )?;
+        let dc = g(&format!("{prefix}d_control"));
+        let db = g(&format!("{prefix}d_bias"));
+        if db >= dc {
+            return Err(format!(
+                "{prefix}d_bias ({:.2} mm) must be smaller than {prefix}d_control ({:.2} mm)",
+                db * 1e3,
+                dc * 1e3
+            ));
+        }
+        let pressure = if *name == "A" || b_own_chamber {
+            chambers.push(ChamberData {
+                dead_volume: g(&format!("chamber_{name}.dead_volume")),
+                leak: g(&format!("chamber_{name}.leak_conductance")),
+                lubrication_area: {
+                    let d = g(&format!("chamber_{name}.lubrication_d"));
+                    std::f64::consts::PI * d * d / 4.0
+                },
+                piston: i,
+            });
+            PistonPressure::Chamber(chambers.len() - 1)
+        } else {
+            PistonPressure::PortB
+        };
+        pistons.push(SettingPiston {
+            name,
+            mechanism: mech,
+            mass: g(&format!("{prefix}mass")),
+            a_control: std::f64::consts::PI * dc * dc / 4.0,
+            a_bias: std::f64::consts::PI * db * db / 4.0,
+            pressure,
+        });
+    }
+    Ok((pistons, chambers))
+}
+
+/// The servo spring (if any), checked to stay in range and positive.
+fn servo_spring(lk: &ValueLookup, beta_min: f64, beta_max: f64) -> Result<Option<Spring>, String> {
+    let spring = modules::build_spring(lk.choice("servo_spring")?, lk)?;
+    if let Some(sp) = &spring {
+        mechanism::check_range(
+            sp.mechanism.as_ref(),
+            beta_min,
+            beta_max,
+            "servo spring mechanism",
+        )?;
+        for b in [beta_min, beta_max] {
+            let l = sp.length(sp.mechanism.kinematics(b).x);
+            if l <= 0.0 {
+                return Err(format!(
+                    "servo spring length is {:.2} mm at {:.2} deg: it must stay positive",
+                    l * 1e3,
+                    b.to_degrees()
+                ));
+            }
+        }
+    }
+    Ok(spring)
 }
