@@ -18,6 +18,17 @@ pub enum StepOutcome {
     Discard { last_successful_time: f64 },
 }
 
+impl StepOutcome {
+    /// `t + h` reached: [`StepOutcome::Warning`] if warnings were logged.
+    pub fn reached(warned: bool) -> StepOutcome {
+        if warned {
+            StepOutcome::Warning
+        } else {
+            StepOutcome::Ok
+        }
+    }
+}
+
 /// The methods of [`SimModel`] every model implements the same way, for a
 /// `Clone` model with the fields `registry` (an `Arc<Registry>`) and
 /// `values` ([`Values`]); invoked inside the impl: value access, snapshots

@@ -255,11 +255,7 @@ impl<C: Component> SimModel for ComponentModel<C> {
         }
         self.time = t_end;
         self.write_outputs();
-        Ok(if warned {
-            StepOutcome::Warning
-        } else {
-            StepOutcome::Ok
-        })
+        Ok(StepOutcome::reached(warned))
     }
 
     fn reset(&mut self) {

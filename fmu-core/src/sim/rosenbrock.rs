@@ -58,6 +58,23 @@ impl<const N: usize> Default for Integrator<N> {
 
 type M<const N: usize> = [[f64; N]; N];
 
+/// Where an accepted step starts: what every trial step from it (and the
+/// location of an event within it) needs.
+struct StepStart<'a, const N: usize> {
+    y: &'a State<N>,
+    /// `f(y)`.
+    f0: &'a State<N>,
+    /// The Jacobian in use.
+    j: &'a M<N>,
+    /// Event function values at `y`, the first `ne` in use.
+    g0: &'a [f64; NEVENT],
+    ne: usize,
+    t: f64,
+    rtol: f64,
+    /// States in use.
+    n: usize,
+}
+
 /// The event function among the first `ne` that crosses from <= 0 (`g0`) to
 /// > 0 (`g1`) first, by linear interpolation over the step.
 fn first_crossing(g0: &[f64; NEVENT], g1: &[f64; NEVENT], ne: usize) -> Option<usize> {
@@ -186,19 +203,16 @@ impl<const N: usize> Integrator<N> {
         j
     }
 
-    #[allow(clippy::too_many_arguments)]
-    /// One Rosenbrock step of size `h` from `y` (with `f0 = f(y)` and Jacobian
-    /// `j`); returns the new state and the scaled error norm.
+    /// One Rosenbrock step of size `h` from the step start `s` (its `y`,
+    /// `f0 = f(y)` and Jacobian `j`); returns the new state, the scaled error
+    /// norm and `f` at the new state.
     fn attempt<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &State<N>,
-        f0: &State<N>,
-        j: &M<N>,
+        s: &StepStart<N>,
         h: f64,
-        rtol: f64,
-        n: usize,
     ) -> Option<(State<N>, f64, State<N>)> {
+        let (y, f0, j, rtol, n) = (s.y, s.f0, s.j, s.rtol, s.n);
         let mut w: M<N> = [[0.0; N]; N];
         for r in 0..n {
             for c in 0..n {
@@ -319,7 +333,17 @@ impl<const N: usize> Integrator<N> {
             if last {
                 h = t_end - t;
             }
-            let (ynew, err, fnew) = match self.attempt(sys, y, &f0, &j, h, rtol, n) {
+            let start = StepStart {
+                y: &*y,
+                f0: &f0,
+                j: &j,
+                g0: &g0,
+                ne,
+                t,
+                rtol,
+                n,
+            };
+            let (ynew, err, fnew) = match self.attempt(sys, &start, h) {
                 Some(r) => r,
                 None => {
                     n_fail += 1;
@@ -356,7 +380,9 @@ impl<const N: usize> Integrator<N> {
             let mut g1 = [0.0; NEVENT];
             sys.events(&ynew, &mut g1);
             if let Some(k) = first_crossing(&g0, &g1, ne) {
-                return self.locate(sys, y, &f0, &j, t, h, k, rtol, n, &g0, &g1, ne, &ynew);
+                let (y_event, t_event, adv) = self.locate(sys, &start, h, k, &g1, &ynew)?;
+                *y = y_event;
+                return Ok((t_event, adv));
             }
             *y = ynew;
             f0 = fnew;
@@ -377,25 +403,18 @@ impl<const N: usize> Integrator<N> {
     }
 
     /// Locate the crossing of event function `k` within the accepted step
-    /// of size `h` from `(t, y)` to `ynew` (event values `g0`, `g1`), and
-    /// advance `y` to just after it.
-    #[allow(clippy::too_many_arguments)]
+    /// of size `h` from `s` to `ynew` (event values `g1` there): the state
+    /// just after it, the time, and which event.
     fn locate<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &mut State<N>,
-        f0: &State<N>,
-        j: &M<N>,
-        t: f64,
+        s: &StepStart<N>,
         h: f64,
         k: usize,
-        rtol: f64,
-        n: usize,
-        g0: &[f64; NEVENT],
         g1: &[f64; NEVENT],
-        ne: usize,
         ynew: &State<N>,
-    ) -> Result<(f64, Advance), SimError> {
+    ) -> Result<(State<N>, f64, Advance), SimError> {
+        let (g0, t) = (s.g0, s.t);
         // Locate: bracket [lo, hi] in step size, g_k(lo) <= 0 < g_k(hi).
         let (mut lo, mut hi) = (0.0, h);
         let (mut glo, mut ghi) = (g0[k], g1[k]);
@@ -410,19 +429,12 @@ impl<const N: usize> Integrator<N> {
             if !(hm > lo && hm < hi) {
                 hm = 0.5 * (lo + hi);
             }
-            let (ym, _, _) = match self.attempt(sys, y, f0, j, hm, rtol, n) {
-                Some(r) => r,
-                None => {
-                    return Err(SimError(format!(
-                        "integrator failed locating an event at t = {t} s"
-                    )))
-                }
-            };
+            let ym = self.attempt_locating(sys, s, hm)?;
             let mut gm = [0.0; NEVENT];
             sys.events(&ym, &mut gm);
             // An earlier event of another function takes precedence.
-            if let Some(k2) = (0..ne).find(|&q| q != k && g0[q] <= 0.0 && gm[q] > 0.0) {
-                return self.relocate(sys, y, f0, j, t, hm, k2, rtol, n, g0);
+            if let Some(k2) = (0..s.ne).find(|&q| q != k && g0[q] <= 0.0 && gm[q] > 0.0) {
+                return self.relocate(sys, s, hm, k2);
             }
             if gm[k] > 0.0 {
                 hi = hm;
@@ -441,27 +453,20 @@ impl<const N: usize> Integrator<N> {
                 side = -1;
             }
         }
-        *y = yhi;
         self.steps += 1;
         self.h = h.max(1e-9);
-        Ok((t + hi, Advance::Event(k)))
+        Ok((yhi, t + hi, Advance::Event(k)))
     }
 
-    /// Locate event `k` within a step of at most `h_hi` whose start values are `g0`.
-    #[allow(clippy::too_many_arguments)]
+    /// Locate event `k` within a step of at most `h_hi` from `s`, by
+    /// bisection.
     fn relocate<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        y: &mut State<N>,
-        f0: &State<N>,
-        j: &M<N>,
-        t: f64,
+        s: &StepStart<N>,
         h_hi: f64,
         k: usize,
-        rtol: f64,
-        n: usize,
-        g0: &[f64; NEVENT],
-    ) -> Result<(f64, Advance), SimError> {
+    ) -> Result<(State<N>, f64, Advance), SimError> {
         let (mut lo, mut hi) = (0.0, h_hi);
         let mut yhi = None;
         for _ in 0..200 {
@@ -469,12 +474,10 @@ impl<const N: usize> Integrator<N> {
                 break;
             }
             let hm = 0.5 * (lo + hi);
-            let (ym, _, _) = self.attempt(sys, y, f0, j, hm, rtol, n).ok_or_else(|| {
-                SimError(format!("integrator failed locating an event at t = {t} s"))
-            })?;
+            let ym = self.attempt_locating(sys, s, hm)?;
             let mut gm = [0.0; NEVENT];
             sys.events(&ym, &mut gm);
-            if gm[k] > 0.0 && g0[k] <= 0.0 {
+            if gm[k] > 0.0 && s.g0[k] <= 0.0 {
                 hi = hm;
                 yhi = Some(ym);
             } else {
@@ -483,17 +486,26 @@ impl<const N: usize> Integrator<N> {
         }
         let ym = match yhi {
             Some(v) => v,
-            None => {
-                self.attempt(sys, y, f0, j, hi, rtol, n)
-                    .ok_or_else(|| {
-                        SimError(format!("integrator failed locating an event at t = {t} s"))
-                    })?
-                    .0
-            }
+            None => self.attempt_locating(sys, s, hi)?,
         };
-        *y = ym;
         self.steps += 1;
-        Ok((t + hi, Advance::Event(k)))
+        Ok((ym, s.t + hi, Advance::Event(k)))
+    }
+
+    /// A trial step of size `h` from `s` while locating an event; its
+    /// failure ends the location.
+    fn attempt_locating<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        s: &StepStart<N>,
+        h: f64,
+    ) -> Result<State<N>, SimError> {
+        self.attempt(sys, s, h).map(|r| r.0).ok_or_else(|| {
+            SimError(format!(
+                "integrator failed locating an event at t = {} s",
+                s.t
+            ))
+        })
     }
 }
 
@@ -501,31 +513,57 @@ impl<const N: usize> Integrator<N> {
 mod tests {
     use super::*;
 
-    /// Stiff linear test y1' = -1000 (y1 - cos t)... autonomous form with
-    /// y = [u, v, tau]: u' = -k(u - cos tau), tau' = 1.
-    struct Stiff;
-    impl OdeSystem for Stiff {
+    /// A two-state test ODE from plain functions, with at most one event
+    /// function.
+    struct Ode {
+        rhs: fn(&State, &mut State),
+        event: Option<fn(&State) -> f64>,
+        atol: f64,
+    }
+    impl OdeSystem for Ode {
         fn dim(&self) -> usize {
             2
         }
         fn rhs(&self, y: &State, dy: &mut State) {
-            dy[0] = -1e4 * (y[0] - y[1].cos());
-            dy[1] = 1.0;
+            (self.rhs)(y, dy)
         }
-        fn events(&self, _y: &State, _g: &mut [f64; NEVENT]) -> usize {
-            0
+        fn events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize {
+            match self.event {
+                Some(e) => {
+                    g[0] = e(y);
+                    1
+                }
+                None => 0,
+            }
         }
         fn atol(&self) -> State {
-            [1e-10; NMAX]
+            [self.atol; NMAX]
         }
     }
 
-    #[test]
-    fn stiff_problem_accurate_with_few_steps() {
+    /// Integrate `ode` from y = [1, 0] at t = 0 towards t = 2 s.
+    fn run(ode: &Ode, rtol: f64) -> (Integrator, State, f64, Advance) {
         let mut it = Integrator::new(1.0);
         let mut y = [0.0; NMAX];
         y[0] = 1.0;
-        it.advance(&Stiff, &mut y, 0.0, 2.0, 1e-6).unwrap();
+        let (t, a) = it.advance(ode, &mut y, 0.0, 2.0, rtol).unwrap();
+        (it, y, t, a)
+    }
+
+    /// Stiff linear test y1' = -1000 (y1 - cos t)... autonomous form with
+    /// y = [u, v, tau]: u' = -k(u - cos tau), tau' = 1.
+    const STIFF: Ode = Ode {
+        rhs: |y, dy| {
+            dy[0] = -1e4 * (y[0] - y[1].cos());
+            dy[1] = 1.0;
+        },
+        event: None,
+        atol: 1e-10,
+    };
+
+    #[test]
+    fn stiff_problem_accurate_with_few_steps() {
+        let (it, y, _, _) = run(&STIFF, 1e-6);
         // slow manifold u = cos t + sin t / k + O(1/k^2)
         let exact = 2f64.cos() + 2f64.sin() / 1e4;
         assert!((y[0] - exact).abs() < 1e-5, "{} vs {exact}", y[0]);
@@ -533,30 +571,19 @@ mod tests {
         assert!(it.steps < 4000, "steps {}", it.steps);
     }
 
-    struct Fall;
-    impl OdeSystem for Fall {
-        fn dim(&self) -> usize {
-            2
-        }
-        fn rhs(&self, y: &State, dy: &mut State) {
+    /// A falling body hitting the ground (event at height 0).
+    const FALL: Ode = Ode {
+        rhs: |y, dy| {
             dy[0] = y[1];
             dy[1] = -9.81;
-        }
-        fn events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize {
-            g[0] = -y[0];
-            1
-        }
-        fn atol(&self) -> State {
-            [1e-9; NMAX]
-        }
-    }
+        },
+        event: Some(|y| -y[0]),
+        atol: 1e-9,
+    };
 
     #[test]
     fn event_located_in_time() {
-        let mut it = Integrator::new(1.0);
-        let mut y = [0.0; NMAX];
-        y[0] = 1.0;
-        let (t, a) = it.advance(&Fall, &mut y, 0.0, 2.0, 1e-8).unwrap();
+        let (_, y, t, a) = run(&FALL, 1e-8);
         assert_eq!(a, Advance::Event(0));
         let exact = (2.0 / 9.81f64).sqrt();
         assert!((t - exact).abs() < 1e-6, "{t} vs {exact}");

@@ -526,11 +526,7 @@ impl SimModel for MachineModel {
             );
             self.dynamic.last_op_mode = op;
         }
-        Ok(if warned {
-            StepOutcome::Warning
-        } else {
-            StepOutcome::Ok
-        })
+        Ok(StepOutcome::reached(warned))
     }
 
     fn reset(&mut self) {

@@ -327,20 +327,84 @@ fn displacement_at_max_angle_matches_catalogue() {
     }
 }
 
-fn model_with(f: &str, set: &[(&str, f64)]) -> MachineModel {
+/// Set variable `n` (Real, or Integer/Enumeration rounded down) to `x`.
+fn set(m: &mut MachineModel, n: &str, x: f64) {
+    let v = m.registry().by_name(n).unwrap_or_else(|| panic!("no {n}"));
+    let s = v.slot;
+    if v.var_type == crate::registry::VarType::Real {
+        m.values_mut().reals[s] = x;
+    } else {
+        m.values_mut().integers[s] = x as i32;
+    }
+}
+
+/// The machine of description file `f`, not initialized.
+fn model(f: &str) -> MachineModel {
     let (d, res) = load(f);
-    let mut m = MachineModel::new(&d, Some(&res)).unwrap();
-    for (n, x) in set {
-        let v = m.registry().by_name(n).unwrap_or_else(|| panic!("no {n}"));
-        let s = v.slot;
-        if v.var_type == crate::registry::VarType::Real {
-            m.values_mut().reals[s] = *x;
-        } else {
-            m.values_mut().integers[s] = *x as i32;
-        }
+    MachineModel::new(&d, Some(&res)).unwrap()
+}
+
+/// The machine of `f` with the values `set`, initialized.
+fn model_with(f: &str, set_values: &[(&str, f64)]) -> MachineModel {
+    let mut m = model(f);
+    for (n, x) in set_values {
+        set(&mut m, n, *x);
     }
     m.exit_initialization(&mut VecLogger::default()).unwrap();
     m
+}
+
+/// The initialization error of `f` with `n` set to `x`.
+fn exit_error(f: &str, n: &str, x: f64) -> String {
+    let mut m = model(f);
+    set(&mut m, n, x);
+    m.exit_initialization(&mut VecLogger::default())
+        .unwrap_err()
+        .0
+}
+
+/// Steps of 1 ms numbered `steps`; the range of variable `var` over them.
+fn steps_range(
+    m: &mut MachineModel,
+    log: &mut VecLogger,
+    steps: std::ops::Range<usize>,
+    var: &str,
+) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    for i in steps {
+        m.do_step(i as f64 * 1e-3, 1e-3, log).unwrap();
+        let x = get(m, var);
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    (lo, hi)
+}
+
+/// Inputs of the PVplus 360 at 157 rad/s, port A and case at 1 bar, port B
+/// at `pb`, control pressure `pm` [Pa].
+fn inputs_at(pb: f64, pm: f64) -> Inputs {
+    Inputs {
+        w: 157.0,
+        pa: 1e5,
+        pb,
+        pcase: 1e5,
+        p_meas: [pm, 0.0],
+        ..Default::default()
+    }
+}
+
+/// Bisection for the boundary where `above` turns false, in `n` halvings
+/// of `[lo, hi]`; the last point where it held.
+fn bisect(mut lo: f64, mut hi: f64, n: usize, above: impl Fn(f64) -> bool) -> f64 {
+    for _ in 0..n {
+        let mid = 0.5 * (lo + hi);
+        if above(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }
 
 fn get(m: &MachineModel, n: &str) -> f64 {
@@ -417,33 +481,15 @@ fn stick_holds_with_friction_within_stiction() {
     // it come to rest there: it must stick with |friction| <= stiction.
     let deg = DEG;
     let base = [("swivel.beta_start", 10.0 * deg), ("p_B", 100e5)];
-    let (d, res) = load("pvplus_360.json");
-    let probe = MachineModel::new(&d, Some(&res)).unwrap();
-    let mut mach = probe.machine().unwrap().clone();
+    let mut mach = model("pvplus_360.json").machine().unwrap().clone();
     // pulsation off: its ripple (hundreds of N.m at 100 bar) would break stiction
     mach.pulsation = PulsationMode::Off;
-    let inp = |pm: f64| Inputs {
-        w: 157.0,
-        pa: 1e5,
-        pb: 100e5,
-        pcase: 1e5,
-        p_meas: [pm, 0.0],
-        ..Default::default()
-    };
     // bisection on the active torque at 10 deg
-    let (mut lo, mut hi) = (1e5, 100e5);
-    for _ in 0..80 {
-        let mid = 0.5 * (lo + hi);
-        if mach
-            .forces(&inp(mid), 10.0 * deg, 0.0, 0.0, [0.0; 2])
+    let lo = bisect(1e5, 100e5, 80, |pm| {
+        mach.forces(&inputs_at(100e5, pm), 10.0 * deg, 0.0, 0.0, [0.0; 2])
             .active()
             > 0.0
-        {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    });
     let mut m = model_with(
         "pvplus_360.json",
         &[
@@ -502,8 +548,7 @@ fn power_balance_in_pump_and_motor_operation() {
 
 /// PV 360 step response: control pressure step at t = 0.05 s (on both grids).
 fn step_response(h: f64, rtol: f64) -> Vec<f64> {
-    let (d, res) = load("pvplus_360.json");
-    let mut m = MachineModel::new(&d, Some(&res)).unwrap();
+    let mut m = model("pvplus_360.json");
     m.setup_experiment(Some(rtol), 0.0);
     let s = |m: &MachineModel, n: &str| m.registry().by_name(n).unwrap().slot;
     let (sp, sb) = (s(&m, "chamber_A.p_measured"), s(&m, "p_B"));
@@ -593,9 +638,7 @@ fn bad_machine_files_are_rejected_with_field_names() {
 
 #[test]
 fn defaults_read_back_as_start_values() {
-    let (d, res) = load("pvplus_360.json");
-    let mut m = MachineModel::new(&d, Some(&res)).unwrap();
-    m.exit_initialization(&mut VecLogger::default()).unwrap();
+    let m = model_with("pvplus_360.json", &[]);
     for v in &m.registry().variables {
         if let (Some(crate::registry::Start::Real(x)), crate::registry::Causality::Parameter) =
             (&v.start, v.causality)
@@ -735,13 +778,7 @@ fn valve_mode_owns_the_chamber_pressure() {
         ],
     );
     let mut log = VecLogger::default();
-    let (mut pmin, mut pmax) = (f64::MAX, f64::MIN);
-    for i in 0..300 {
-        m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
-        let p = get(&m, "chamber_A.pressure");
-        pmin = pmin.min(p);
-        pmax = pmax.max(p);
-    }
+    let (pmin, pmax) = steps_range(&mut m, &mut log, 0..300, "chamber_A.pressure");
     assert_eq!(
         state(&m),
         2,
@@ -758,12 +795,8 @@ fn valve_mode_owns_the_chamber_pressure() {
     let s_at = m.registry().by_name("valve.area_AT").unwrap().slot;
     m.values_mut().reals[s_pa] = 0.0;
     m.values_mut().reals[s_at] = 2e-6;
-    for i in 300..800 {
-        m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
-        let p = get(&m, "chamber_A.pressure");
-        pmin = pmin.min(p);
-        pmax = pmax.max(p);
-    }
+    let (lo, hi) = steps_range(&mut m, &mut log, 300..800, "chamber_A.pressure");
+    let (pmin, pmax) = (pmin.min(lo), pmax.max(hi));
     assert_eq!(
         state(&m),
         3,
@@ -844,35 +877,23 @@ fn end_stop_chatter_stays_bounded() {
     // Pulsation ripple around a near-zero mean torque at the max stop: the
     // swivel leaves and hits the stop repeatedly; it must never pass it.
     let deg = DEG;
-    let (d, res) = load("pvplus_360.json");
-    let probe = MachineModel::new(&d, Some(&res)).unwrap();
-    let mach = probe.machine().unwrap().clone();
-    let inp = |pm: f64| Inputs {
-        w: 157.0,
-        pa: 1e5,
-        pb: 200e5,
-        pcase: 1e5,
-        p_meas: [pm, 0.0],
-        ..Default::default()
-    };
+    let mach = model("pvplus_360.json").machine().unwrap().clone();
     let mean_active = |pm: f64| {
         (0..360)
             .map(|k| {
-                mach.forces(&inp(pm), 20.0 * deg, 0.0, k as f64 * DEG, [0.0; 2])
-                    .active()
+                mach.forces(
+                    &inputs_at(200e5, pm),
+                    20.0 * deg,
+                    0.0,
+                    k as f64 * DEG,
+                    [0.0; 2],
+                )
+                .active()
             })
             .sum::<f64>()
             / 360.0
     };
-    let (mut lo, mut hi) = (1e5, 150e5);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if mean_active(mid) > 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
+    let lo = bisect(1e5, 150e5, 60, |pm| mean_active(pm) > 0.0);
     let mut m = model_with(
         "pvplus_360.json",
         &[
@@ -883,13 +904,7 @@ fn end_stop_chatter_stays_bounded() {
         ],
     );
     let mut log = VecLogger::default();
-    let (mut bmax, mut bmin) = (f64::MIN, f64::MAX);
-    for i in 0..200 {
-        m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
-        let b = get(&m, "swivel_angle");
-        bmax = bmax.max(b);
-        bmin = bmin.min(b);
-    }
+    let (bmin, bmax) = steps_range(&mut m, &mut log, 0..200, "swivel_angle");
     let contacts = log
         .0
         .iter()
@@ -909,21 +924,10 @@ fn end_stop_chatter_stays_bounded() {
 
 #[test]
 fn importer_parameters_that_break_the_mechanism_fail_initialization_clearly() {
-    let (d, res) = load("pvplus_360.json");
-    let mut m = MachineModel::new(&d, Some(&res)).unwrap();
-    let s = m
-        .registry()
-        .by_name("setting_piston_A.lchain")
-        .unwrap()
-        .slot;
-    m.values_mut().reals[s] = 0.005;
-    let e = m
-        .exit_initialization(&mut VecLogger::default())
-        .unwrap_err();
+    let e = exit_error("pvplus_360.json", "setting_piston_A.lchain", 0.005);
     assert!(
-        e.0.contains("setting piston A mechanism") && e.0.contains("cannot be assembled"),
-        "{}",
-        e.0
+        e.contains("setting piston A mechanism") && e.contains("cannot be assembled"),
+        "{e}"
     );
 }
 
@@ -978,10 +982,6 @@ fn two_piston_desc(pressure: &str, valve: bool) -> (Description, PathBuf) {
 fn second_setting_piston_under_system_pressure_adds_its_torque() {
     let (d, res) = two_piston_desc("port_B", false);
     let mut m = MachineModel::new(&d, Some(&res)).unwrap();
-    let set = |m: &mut MachineModel, n: &str, x: f64| {
-        let s = m.registry().by_name(n).unwrap().slot;
-        m.values_mut().reals[s] = x;
-    };
     set(&mut m, "p_B", 150e5);
     set(&mut m, "chamber_A.p_measured", 1e5);
     set(&mut m, "swivel.beta_start", 10.0 * DEG);
@@ -1009,10 +1009,6 @@ fn second_setting_piston_under_system_pressure_adds_its_torque() {
 fn two_setting_chambers_in_valve_mode_fill_and_drain_independently() {
     let (d, res) = two_piston_desc("chamber_B", true);
     let mut m = MachineModel::new(&d, Some(&res)).unwrap();
-    let set = |m: &mut MachineModel, n: &str, x: f64| {
-        let s = m.registry().by_name(n).unwrap().slot;
-        m.values_mut().reals[s] = x;
-    };
     set(&mut m, "p_B", 100e5);
     set(&mut m, "valve.p_supply", 100e5);
     set(&mut m, "swivel.beta_start", 10.0 * DEG);
@@ -1021,9 +1017,7 @@ fn two_setting_chambers_in_valve_mode_fill_and_drain_independently() {
     set(&mut m, "valve.area_PB", 2e-6);
     set(&mut m, "valve.area_AT", 2e-6);
     let mut log = VecLogger::default();
-    for i in 0..300 {
-        m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
-    }
+    steps_range(&mut m, &mut log, 0..300, "swivel_angle");
     assert_eq!(state(&m), 3, "B strokes up to the max stop");
     assert!(get(&m, "chamber_B.pressure") > 80e5 && get(&m, "chamber_A.pressure") < 10e5);
     // now the other way round
@@ -1031,9 +1025,7 @@ fn two_setting_chambers_in_valve_mode_fill_and_drain_independently() {
     set(&mut m, "valve.area_BT", 2e-6);
     set(&mut m, "valve.area_AT", 0.0);
     set(&mut m, "valve.area_PA", 2e-6);
-    for i in 300..700 {
-        m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
-    }
+    steps_range(&mut m, &mut log, 300..700, "swivel_angle");
     assert_eq!(
         state(&m),
         2,
@@ -1044,14 +1036,13 @@ fn two_setting_chambers_in_valve_mode_fill_and_drain_independently() {
     assert!(get(&m, "valve.Q_supply").is_finite());
 }
 
-fn run_outputs(m: &mut MachineModel, set: &[(&str, f64)], steps: usize) -> Vec<Vec<f64>> {
+fn run_outputs(m: &mut MachineModel, changes: &[(&str, f64)], steps: usize) -> Vec<Vec<f64>> {
     let mut out = Vec::new();
     let mut log = VecLogger::default();
     for i in 0..steps {
         if i == 20 {
-            for (n, x) in set {
-                let s = m.registry().by_name(n).unwrap().slot;
-                m.values_mut().reals[s] = *x;
+            for (n, x) in changes {
+                set(m, n, *x);
             }
         }
         m.do_step(i as f64 * 1e-3, 1e-3, &mut log).unwrap();
@@ -1129,30 +1120,17 @@ fn generic_machine_set_to_a_machine_reproduces_it() {
 
 #[test]
 fn module_choice_without_its_parameters_is_refused() {
-    let (d, res) = load("pvplus_360.json");
-    let mut m = MachineModel::new(&d, Some(&res)).unwrap();
-    let s = m
-        .registry()
-        .by_name("module.setting_piston_B")
-        .unwrap()
-        .slot;
-    m.values_mut().integers[s] = 2;
-    let e = m
-        .exit_initialization(&mut VecLogger::default())
-        .unwrap_err();
+    let e = exit_error("pvplus_360.json", "module.setting_piston_B", 2.0);
     assert!(
-        e.0.contains("setting_piston_B.lchain") && e.0.contains("Generic"),
-        "{}",
-        e.0
+        e.contains("setting_piston_B.lchain") && e.contains("Generic"),
+        "{e}"
     );
 }
 
 #[test]
 fn every_pump_in_the_library_strokes_up_unpressurised_and_down_under_control_pressure() {
     for f in machine_files() {
-        let (d, res) = load(&f);
-        let m0 = MachineModel::new(&d, Some(&res)).unwrap();
-        let mach = m0.machine().unwrap().clone();
+        let mach = model(&f).machine().unwrap().clone();
         if mach.beta_min < 0.0 || mach.spring.is_none() {
             continue; // motors and pump-motors have no servo spring
         }
