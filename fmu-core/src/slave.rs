@@ -4,81 +4,8 @@
 //! registry, the initialization hooks, `do_step`, reset and state snapshots.
 //! Every FMU kind (machine, controller, circuit component) implements it.
 
+pub use crate::error::{Category, Logger, ModelError, NullLogger, Severity, VecLogger};
 use crate::registry::{Registry, Values};
-
-/// Log categories declared in every modelDescription.xml.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Category {
-    /// Physical events: end stops, stick/slip, mode changes.
-    Events,
-    /// Values outside the rated range that still run.
-    Warning,
-    /// Errors: bad arguments, illegal calls, failed steps.
-    Error,
-    /// Every FMI call (verbose).
-    Calls,
-}
-
-impl Category {
-    pub const ALL: [Category; 4] = [
-        Category::Events,
-        Category::Warning,
-        Category::Error,
-        Category::Calls,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Category::Events => "logEvents",
-            Category::Warning => "logStatusWarning",
-            Category::Error => "logStatusError",
-            Category::Calls => "logCalls",
-        }
-    }
-
-    pub fn description(self) -> &'static str {
-        match self {
-            Category::Events => "Physical events: end-stop contact and release, stick and slip, pump/motor mode changes",
-            Category::Warning => "Values outside the rated range that are simulated anyway",
-            Category::Error => "Errors: illegal call sequence, bad arguments, failed steps",
-            Category::Calls => "Every FMI function call (verbose)",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Category> {
-        Category::ALL.iter().copied().find(|c| c.name() == name)
-    }
-}
-
-/// Severity of a log message (maps to fmi2Status).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Severity {
-    Info,
-    Warning,
-    Error,
-}
-
-/// Sink for model log messages; the FMI layer forwards to the importer's logger.
-pub trait Logger {
-    fn log(&mut self, severity: Severity, category: Category, message: &str);
-}
-
-/// A logger that drops everything (for tests and batch use).
-pub struct NullLogger;
-
-impl Logger for NullLogger {
-    fn log(&mut self, _: Severity, _: Category, _: &str) {}
-}
-
-/// A logger that records messages (for tests).
-#[derive(Default)]
-pub struct VecLogger(pub Vec<(Severity, Category, String)>);
-
-impl Logger for VecLogger {
-    fn log(&mut self, s: Severity, c: Category, m: &str) {
-        self.0.push((s, c, m.to_string()));
-    }
-}
 
 /// Outcome of a successful or partially successful step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,21 +18,56 @@ pub enum StepOutcome {
     Discard { last_successful_time: f64 },
 }
 
-/// A model error; the message names the variable or parameter at fault.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ModelError(pub String);
-
-impl std::fmt::Display for ModelError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+impl StepOutcome {
+    /// `t + h` reached: [`StepOutcome::Warning`] if warnings were logged.
+    pub fn reached(warned: bool) -> StepOutcome {
+        if warned {
+            StepOutcome::Warning
+        } else {
+            StepOutcome::Ok
+        }
     }
 }
 
-impl From<String> for ModelError {
-    fn from(s: String) -> Self {
-        ModelError(s)
-    }
+/// The methods of [`SimModel`] every model implements the same way, for a
+/// `Clone` model with the fields `registry` (an `Arc<Registry>`) and
+/// `values` ([`Values`]); invoked inside the impl: value access, snapshots
+/// as clones, restore from a snapshot of the same type with the same
+/// variables, and the `as_any` hook.
+macro_rules! sim_model_basics {
+    () => {
+        fn registry(&self) -> &$crate::registry::Registry {
+            &self.registry
+        }
+        fn values(&self) -> &$crate::registry::Values {
+            &self.values
+        }
+        fn values_mut(&mut self) -> &mut $crate::registry::Values {
+            &mut self.values
+        }
+        fn snapshot(&self) -> Box<dyn $crate::slave::SimModel> {
+            Box::new(self.clone())
+        }
+        fn restore(
+            &mut self,
+            from: &dyn $crate::slave::SimModel,
+        ) -> Result<(), $crate::error::ModelError> {
+            match from.as_any().downcast_ref::<Self>() {
+                Some(m) if m.registry.variables.len() == self.registry.variables.len() => {
+                    *self = m.clone();
+                    Ok(())
+                }
+                _ => Err($crate::error::ModelError(
+                    "FMU state belongs to another model".into(),
+                )),
+            }
+        }
+        fn as_any(&self) -> &dyn std::any::Any {
+            self
+        }
+    };
 }
+pub(crate) use sim_model_basics;
 
 /// One simulation model behind an FMU instance.
 pub trait SimModel: Send {

@@ -9,8 +9,15 @@
 //! shorter step until the crossing is located in time to within
 //! [`EVENT_TIME_TOL`], then the system changes mode.
 
+pub mod coupled;
+pub mod driver;
+pub mod machine_piece;
 pub mod rosenbrock;
 
+pub use driver::{
+    communication_step, relative_tolerance, Piecewise, StepEnd, DEFAULT_RTOL, EVENT_BUDGET,
+    STEP_BUDGET,
+};
 pub use rosenbrock::{Advance, Integrator, OdeSystem, SimError, State, NEVENT, NMAX};
 
 /// Events are located to within this time [s].
