@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use sha2::{Digest, Sha256};
 
-use crate::registry::Provenance;
+use crate::registry::{Provenance, RegistryError};
 
 /// A parameter value as written in a description file.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
@@ -94,6 +94,151 @@ impl Description {
     }
 }
 
+/// One problem of a description file. `Display` gives the message line the
+/// packer and the FMU log print; the fields let tools (`fmu-export
+/// transform`) act on a problem without parsing that text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum DescriptionError {
+    /// A required parameter is not in the file: its registry name, its
+    /// description and its SI unit.
+    MissingParameter {
+        name: String,
+        description: String,
+        unit: String,
+    },
+    /// The file has a parameter no module of its choice declares; `modules`
+    /// lists the file's module choice as "slot=choice, ...".
+    UnknownParameter { name: String, modules: String },
+    /// A parameter's value is unusable (not a number, wrong unit, out of
+    /// range): what is wrong with it.
+    BadParameter { name: String, problem: String },
+    /// A module slot without a default is not in the file; `message` is the
+    /// whole line (it lists the allowed choices).
+    MissingModule { slot: String, message: String },
+    /// Anything else, as its message line.
+    Other(String),
+}
+
+impl std::fmt::Display for DescriptionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DescriptionError::MissingParameter {
+                name,
+                description,
+                unit,
+            } => write!(
+                f,
+                "field 'parameters.{name}' is missing ({description}, unit {unit})"
+            ),
+            DescriptionError::UnknownParameter { name, modules } => write!(
+                f,
+                "field 'parameters.{name}' is not a parameter of this model (modules: {modules})"
+            ),
+            DescriptionError::BadParameter { name, problem } => {
+                write!(f, "field 'parameters.{name}': {problem}")
+            }
+            DescriptionError::MissingModule { message, .. } | DescriptionError::Other(message) => {
+                f.write_str(message)
+            }
+        }
+    }
+}
+
+impl std::error::Error for DescriptionError {}
+
+/// Every problem found in a description file (a user sees them all at
+/// once). `Display`: one message line per problem, joined by newlines.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct DescriptionErrors(pub Vec<DescriptionError>);
+
+impl DescriptionErrors {
+    /// A single problem given as its message.
+    pub fn other(message: impl Into<String>) -> DescriptionErrors {
+        DescriptionErrors(vec![DescriptionError::Other(message.into())])
+    }
+}
+
+impl std::fmt::Display for DescriptionErrors {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (i, e) in self.0.iter().enumerate() {
+            if i > 0 {
+                f.write_str("\n")?;
+            }
+            write!(f, "{e}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for DescriptionErrors {}
+
+impl From<DescriptionError> for DescriptionErrors {
+    fn from(e: DescriptionError) -> Self {
+        DescriptionErrors(vec![e])
+    }
+}
+
+/// Why a description does not give an FMU: problems of the file, or
+/// declarations that do not form a registry (a bug of the model's code).
+/// `Display` is the message the packer prints and the FMU logs.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum BuildError {
+    Description(DescriptionErrors),
+    Registry(RegistryError),
+}
+
+impl BuildError {
+    /// A single description problem given as its message.
+    pub fn other(message: impl Into<String>) -> BuildError {
+        BuildError::Description(DescriptionErrors::other(message))
+    }
+
+    /// The problems one by one; a registry error is one `Other` problem.
+    pub fn problems(&self) -> Vec<DescriptionError> {
+        match self {
+            BuildError::Description(d) => d.0.clone(),
+            BuildError::Registry(r) => vec![DescriptionError::Other(r.to_string())],
+        }
+    }
+}
+
+impl std::fmt::Display for BuildError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BuildError::Description(d) => d.fmt(f),
+            BuildError::Registry(r) => r.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for BuildError {}
+
+impl From<DescriptionErrors> for BuildError {
+    fn from(e: DescriptionErrors) -> Self {
+        BuildError::Description(e)
+    }
+}
+
+impl From<DescriptionError> for BuildError {
+    fn from(e: DescriptionError) -> Self {
+        BuildError::Description(e.into())
+    }
+}
+
+impl From<RegistryError> for BuildError {
+    fn from(e: RegistryError) -> Self {
+        BuildError::Registry(e)
+    }
+}
+
+/// The message text, for the places that report errors as strings (the
+/// FMI log, `Result<_, String>` callers).
+impl From<BuildError> for String {
+    fn from(e: BuildError) -> String {
+        e.to_string()
+    }
+}
+
 /// The FMU's GUID for a description file's exact bytes.
 pub fn guid_of(file_bytes: &[u8]) -> String {
     let mut h = Sha256::new();
@@ -124,6 +269,38 @@ mod tests {
         assert_ne!(a, b);
         assert_eq!(a.len(), 38);
         assert!(a.starts_with('{') && a.ends_with('}'));
+    }
+
+    #[test]
+    fn problems_print_as_the_message_lines() {
+        let e = DescriptionErrors(vec![
+            DescriptionError::MissingParameter {
+                name: "a.b".into(),
+                description: "Length".into(),
+                unit: "m".into(),
+            },
+            DescriptionError::UnknownParameter {
+                name: "x".into(),
+                modules: "s=c".into(),
+            },
+            DescriptionError::BadParameter {
+                name: "y".into(),
+                problem: "value is not finite".into(),
+            },
+            DescriptionError::MissingModule {
+                slot: "s".into(),
+                message: "field 'modules.s' is missing; allowed: c".into(),
+            },
+            DescriptionError::Other("other".into()),
+        ]);
+        assert_eq!(
+            e.to_string(),
+            "field 'parameters.a.b' is missing (Length, unit m)\n\
+             field 'parameters.x' is not a parameter of this model (modules: s=c)\n\
+             field 'parameters.y': value is not finite\n\
+             field 'modules.s' is missing; allowed: c\n\
+             other"
+        );
     }
 
     #[test]

@@ -2,20 +2,23 @@
 
 use std::path::Path;
 
-use crate::description::Description;
+use crate::description::{BuildError, Description};
 use crate::registry::Registry;
 use crate::slave::SimModel;
 
 /// The registry of the FMU a description builds (used by the packer and by
 /// the shared library, so both see the same variables).
-pub fn registry_for(desc: &Description, resource_dir: Option<&Path>) -> Result<Registry, String> {
+pub fn registry_for(
+    desc: &Description,
+    resource_dir: Option<&Path>,
+) -> Result<Registry, BuildError> {
     match desc.kind.as_str() {
-        "machine" => crate::model::machine::registry(desc, resource_dir),
+        "machine" => crate::model::machine::registry(desc, resource_dir).map_err(BuildError::other),
         "test_lag" => crate::test_lag::registry(desc),
         k if crate::components::KINDS.contains(&k) => crate::components::registry(desc, resource_dir),
-        other => Err(format!(
+        other => Err(BuildError::other(format!(
             "field 'kind': '{other}' is not a model kind; allowed: machine, test_lag, or a component kind"
-        )),
+        ))),
     }
 }
 

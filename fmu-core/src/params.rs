@@ -1,7 +1,7 @@
 //! Parameter specifications of the modules and their reading from a
 //! description file, with units converted to SI and ranges checked.
 
-use crate::description::{Description, ParamEntry};
+use crate::description::{Description, DescriptionError, DescriptionErrors, ParamEntry};
 use crate::registry::{Provenance, Start, VarSpec, VarType, Variability};
 use crate::units;
 
@@ -73,7 +73,7 @@ impl ParamSpec {
 /// user sees all problems of a file at once.
 pub struct ParamReader<'a> {
     desc: &'a Description,
-    pub errors: Vec<String>,
+    errors: Vec<DescriptionError>,
     used: Vec<String>,
 }
 
@@ -93,9 +93,11 @@ impl<'a> ParamReader<'a> {
         let (value, prov, note) = match self.desc.parameters.get(&spec.name) {
             Some(entry) => match self.convert(spec, entry) {
                 Ok(v) => (v, entry.provenance, entry.note.clone()),
-                Err(e) => {
-                    self.errors
-                        .push(format!("field 'parameters.{}': {e}", spec.name));
+                Err(problem) => {
+                    self.errors.push(DescriptionError::BadParameter {
+                        name: spec.name.clone(),
+                        problem,
+                    });
                     (
                         spec.default.map(|d| d.0).unwrap_or(0.0),
                         entry.provenance,
@@ -106,10 +108,11 @@ impl<'a> ParamReader<'a> {
             None => match spec.default {
                 Some((v, p, n)) => (v, p, Some(n.to_string())),
                 None => {
-                    self.errors.push(format!(
-                        "field 'parameters.{}' is missing ({}, unit {})",
-                        spec.name, spec.description, spec.unit
-                    ));
+                    self.errors.push(DescriptionError::MissingParameter {
+                        name: spec.name.clone(),
+                        description: spec.description.clone(),
+                        unit: spec.unit.to_string(),
+                    });
                     (0.0, Provenance::Assumed, None)
                 }
             },
@@ -119,15 +122,17 @@ impl<'a> ParamReader<'a> {
             let lo = spec.min.unwrap_or(f64::NEG_INFINITY);
             let hi = spec.max.unwrap_or(f64::INFINITY);
             if value < lo || value > hi {
-                self.errors.push(format!(
-                    "field 'parameters.{}': value {} {} is out of range; allowed {} .. {} {}",
-                    spec.name,
-                    show(value, spec),
-                    shown_unit(spec),
-                    show(lo, spec),
-                    show(hi, spec),
-                    shown_unit(spec)
-                ));
+                self.errors.push(DescriptionError::BadParameter {
+                    name: spec.name.clone(),
+                    problem: format!(
+                        "value {} {} is out of range; allowed {} .. {} {}",
+                        show(value, spec),
+                        shown_unit(spec),
+                        show(lo, spec),
+                        show(hi, spec),
+                        shown_unit(spec)
+                    ),
+                });
             }
         }
         let mut vs = if spec.integer {
@@ -178,25 +183,38 @@ impl<'a> ParamReader<'a> {
     pub fn check_unused(&mut self) {
         for k in self.desc.parameters.keys() {
             if !self.used.iter().any(|u| u == k) {
-                self.errors.push(format!(
-                    "field 'parameters.{k}' is not a parameter of this model (modules: {})",
-                    self.desc
+                self.errors.push(DescriptionError::UnknownParameter {
+                    name: k.clone(),
+                    modules: self
+                        .desc
                         .modules
                         .iter()
                         .map(|(a, b)| format!("{a}={b}"))
                         .collect::<Vec<_>>()
-                        .join(", ")
-                ));
+                        .join(", "),
+                });
             }
         }
     }
 
-    pub fn finish(self) -> Result<(), String> {
+    /// The problems found, in the order they were found.
+    pub fn into_errors(self) -> Vec<DescriptionError> {
+        self.errors
+    }
+
+    /// Ok if no problem was found.
+    pub fn check(self) -> Result<(), DescriptionErrors> {
         if self.errors.is_empty() {
             Ok(())
         } else {
-            Err(self.errors.join("\n"))
+            Err(DescriptionErrors(self.errors))
         }
+    }
+
+    /// [`ParamReader::check`] with the problems as one message text (the
+    /// machine build, until it collects typed problems).
+    pub fn finish(self) -> Result<(), String> {
+        self.check().map_err(|e| e.to_string())
     }
 }
 

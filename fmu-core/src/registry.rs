@@ -341,6 +341,43 @@ impl VarSpec {
     }
 }
 
+/// Why a list of variable declarations does not form a registry (a bug in a
+/// model's declarations, not in a description file). `Display` gives the
+/// message.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum RegistryError {
+    /// Two variables have this name.
+    DuplicateName { name: String },
+    /// A variable's unit is not in [`crate::units`].
+    UnknownUnit { variable: String, unit: String },
+    /// An output's `depends_on` names something that is not an input.
+    NotAnInput { output: String, dependency: String },
+}
+
+impl std::fmt::Display for RegistryError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RegistryError::DuplicateName { name } => write!(f, "duplicate variable name '{name}'"),
+            RegistryError::UnknownUnit { variable, unit } => {
+                write!(f, "variable '{variable}' has unknown unit '{unit}'")
+            }
+            RegistryError::NotAnInput { output, dependency } => write!(
+                f,
+                "output '{output}' depends on '{dependency}', which is not an input"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RegistryError {}
+
+/// The message text, for callers that report errors as strings.
+impl From<RegistryError> for String {
+    fn from(e: RegistryError) -> String {
+        e.to_string()
+    }
+}
+
 /// The registry of one FMU (one machine or controller description).
 #[derive(Debug, Clone, Serialize)]
 pub struct Registry {
@@ -359,13 +396,16 @@ pub struct Registry {
 
 impl Registry {
     /// Assign value references (in order, from 0) and slots.
-    pub fn build(specs: Vec<VarSpec>, enum_types: Vec<EnumType>) -> Result<Registry, String> {
+    pub fn build(
+        specs: Vec<VarSpec>,
+        enum_types: Vec<EnumType>,
+    ) -> Result<Registry, RegistryError> {
         let mut variables = Vec::with_capacity(specs.len());
         let mut by_name = HashMap::new();
         let (mut nr, mut ni, mut nb, mut ns) = (0usize, 0usize, 0usize, 0usize);
         for (i, s) in specs.into_iter().enumerate() {
             if by_name.insert(s.name.clone(), i).is_some() {
-                return Err(format!("duplicate variable name '{}'", s.name));
+                return Err(RegistryError::DuplicateName { name: s.name });
             }
             let slot = match s.var_type.store() {
                 Store::Real => {
@@ -387,7 +427,10 @@ impl Registry {
             };
             if let Some(u) = s.unit {
                 if units::lookup(u).is_none() {
-                    return Err(format!("variable '{}' has unknown unit '{u}'", s.name));
+                    return Err(RegistryError::UnknownUnit {
+                        variable: s.name,
+                        unit: u.to_string(),
+                    });
                 }
             }
             variables.push(Variable {
@@ -415,10 +458,10 @@ impl Registry {
                 match by_name.get(d) {
                     Some(&j) if variables[j].causality == Causality::Input => {}
                     _ => {
-                        return Err(format!(
-                            "output '{}' depends on '{d}', which is not an input",
-                            v.name
-                        ))
+                        return Err(RegistryError::NotAnInput {
+                            output: v.name.clone(),
+                            dependency: d.clone(),
+                        })
                     }
                 }
             }

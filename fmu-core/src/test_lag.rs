@@ -5,7 +5,7 @@
 
 use std::any::Any;
 
-use crate::description::Description;
+use crate::description::{BuildError, Description};
 use crate::params::{ParamReader, ParamSpec};
 use crate::registry::{Registry, Values, VarSpec};
 use crate::slave::{Category, Logger, ModelError, Severity, SimModel, StepOutcome};
@@ -24,12 +24,12 @@ pub struct TestLag {
     s_y: usize,
 }
 
-pub fn registry(desc: &Description) -> Result<Registry, String> {
+pub fn registry(desc: &Description) -> Result<Registry, BuildError> {
     let mut r = ParamReader::new(desc);
     let (_, tau) = r.read(&ParamSpec::new("tau", "s", "lag", "time constant").range(1e-6, 1e6));
     let (_, y0) = r.read(&ParamSpec::new("y0", "1", "lag", "initial output").range(-1e9, 1e9));
     r.check_unused();
-    r.finish()?;
+    r.check()?;
     let specs = vec![
         tau,
         y0,
@@ -38,7 +38,7 @@ pub fn registry(desc: &Description) -> Result<Registry, String> {
             .range(Some(-1e9), Some(1e9)),
         VarSpec::real_output("y", u("1")).describe("output"),
     ];
-    Registry::build(specs, vec![])
+    Ok(Registry::build(specs, vec![])?)
 }
 
 impl TestLag {

@@ -93,7 +93,7 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
     let desc = Description::parse(text).map_err(|e| in_file(desc_path, &e))?;
     let res_dir = resources_dir_of(desc_path);
     let registry = axial_piston_fmu::models::registry_for(&desc, Some(&res_dir))
-        .map_err(|e| in_file(desc_path, &e))?;
+        .map_err(|e| in_file(desc_path, &e.to_string()))?;
     let guid = guid_of(&bytes);
     let xml = model_description_xml(&desc, &registry, &guid).map_err(|e| in_file(desc_path, &e))?;
     let model_html = axial_piston_fmu::models::documentation_html(&desc, Some(&res_dir))

@@ -18,10 +18,15 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use axial_piston_fmu::description::{Description, ParamEntry};
-use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::{Causality, Provenance, Registry, Start, VarType, Variable};
 use axial_piston_fmu::units;
 use fmu_export::fmt::fmt_human;
+
+/// `models::registry_for` with its error as message text (what this file
+/// parses today; the typed `BuildError` problems replace that parsing).
+fn registry_for(desc: &Description, res_dir: Option<&Path>) -> Result<Registry, String> {
+    axial_piston_fmu::models::registry_for(desc, res_dir).map_err(|e| e.to_string())
+}
 
 /// Print a line to stdout; a closed pipe (`fmu-export show X | head`) ends
 /// the output quietly instead of panicking.

@@ -15,7 +15,7 @@ use std::marker::PhantomData;
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::description::Description;
+use crate::description::{BuildError, Description, DescriptionError, DescriptionErrors};
 use crate::params::{ParamReader, ParamSpec};
 use crate::registry::{
     Causality, Provenance, Registry, Start, Store, Values, VarSpec, Variability,
@@ -169,17 +169,20 @@ fn input_specs<C: Component>(reader: &mut ParamReader) -> Vec<VarSpec> {
 }
 
 /// The registry of a component description.
-pub fn registry<C: Component>(desc: &Description) -> Result<Registry, String> {
+pub fn registry<C: Component>(desc: &Description) -> Result<Registry, BuildError> {
     let mut errors = Vec::new();
     if !desc.modules.is_empty() {
-        errors.push(format!(
+        errors.push(DescriptionError::Other(format!(
             "field 'modules': a {} has no module slots (found {})",
             C::KIND,
             desc.modules.keys().cloned().collect::<Vec<_>>().join(", ")
-        ));
+        )));
     }
     if desc.generic {
-        errors.push(format!("field 'generic': a {} cannot be generic", C::KIND));
+        errors.push(DescriptionError::Other(format!(
+            "field 'generic': a {} cannot be generic",
+            C::KIND
+        )));
     }
     let mut reader = ParamReader::new(desc);
     let mut specs = Vec::new();
@@ -189,9 +192,7 @@ pub fn registry<C: Component>(desc: &Description) -> Result<Registry, String> {
     }
     let inputs = input_specs::<C>(&mut reader);
     reader.check_unused();
-    if let Err(e) = reader.finish() {
-        errors.push(e);
-    }
+    errors.extend(reader.into_errors());
     for mut c in C::calculated_params() {
         c.causality = Causality::CalculatedParameter;
         c.variability = Variability::Fixed;
@@ -200,29 +201,32 @@ pub fn registry<C: Component>(desc: &Description) -> Result<Registry, String> {
     specs.extend(inputs);
     specs.extend(C::outputs());
     if !errors.is_empty() {
-        return Err(errors.join("\n"));
+        return Err(DescriptionErrors(errors).into());
     }
     for v in &specs {
         if matches!(v.causality, Causality::Input | Causality::Output)
             && v.var_type.store() != Store::Real
         {
-            return Err(format!(
+            return Err(BuildError::other(format!(
                 "internal: component input/output '{}' must be Real",
                 v.name
-            ));
+            )));
         }
         if let Some(u) = v.unit {
             if units::lookup(u).is_none() {
-                return Err(format!("internal: '{}' has unknown unit '{u}'", v.name));
+                return Err(BuildError::other(format!(
+                    "internal: '{}' has unknown unit '{u}'",
+                    v.name
+                )));
             }
         }
     }
     if C::n_states() > NMAX {
-        return Err(format!(
+        return Err(BuildError::other(format!(
             "internal: {} has {} states, at most {NMAX}",
             C::KIND,
             C::n_states()
-        ));
+        )));
     }
     let reg = Registry::build(specs, Vec::new())?;
     // Consistency rules that need several values.
@@ -231,7 +235,7 @@ pub fn registry<C: Component>(desc: &Description) -> Result<Registry, String> {
         reg: &reg,
         values: &values,
     })
-    .map_err(|e| format!("inconsistent parameters: {e}"))?;
+    .map_err(|e| BuildError::other(format!("inconsistent parameters: {e}")))?;
     Ok(reg)
 }
 

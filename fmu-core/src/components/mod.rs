@@ -8,7 +8,7 @@
 
 use std::path::Path;
 
-use crate::description::Description;
+use crate::description::{BuildError, Description};
 use crate::registry::Registry;
 use crate::slave::SimModel;
 
@@ -36,11 +36,11 @@ macro_rules! kinds {
         pub const KINDS: &[&str] = &[$(<$t as Component>::KIND),*];
 
         /// The registry of a component description.
-        pub fn registry(desc: &Description, _resource_dir: Option<&Path>) -> Result<Registry, String> {
+        pub fn registry(desc: &Description, _resource_dir: Option<&Path>) -> Result<Registry, BuildError> {
             $(if desc.kind == <$t as Component>::KIND {
                 return framework::registry::<$t>(desc);
             })*
-            Err(unknown(desc))
+            Err(BuildError::other(unknown(desc)))
         }
 
         /// A fresh component instance.

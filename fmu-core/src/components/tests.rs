@@ -165,14 +165,14 @@ fn description_sets_input_start_values_and_names_unknown_entries() {
             "area":{"value":-1,"unit":"mm2","provenance":"assumed"}}}"#,
     )
     .unwrap();
-    let e = super::registry(&bad, None).unwrap_err();
+    let e = super::registry(&bad, None).unwrap_err().to_string();
     assert!(e.contains("orifice.cd_typo"), "{e}");
     assert!(
         e.contains("parameters.area") && e.contains("out of range"),
         "{e}"
     );
     let unknown = Description::parse(r#"{"kind":"valve_x","model_identifier":"X"}"#).unwrap();
-    let e = super::registry(&unknown, None).unwrap_err();
+    let e = super::registry(&unknown, None).unwrap_err().to_string();
     assert!(e.contains("valve_x") && e.contains("controller_mmc"), "{e}");
 }
 
@@ -455,14 +455,14 @@ fn mmc_spool_energy_balance_in_a_transient() {
 fn mmc_inconsistent_springs_are_named() {
     let mut d = desc("mmc.json");
     d.parameters.get_mut("spring1.preload").unwrap().value = serde_json::json!(500.0);
-    let e = super::registry(&d, None).unwrap_err();
+    let e = super::registry(&d, None).unwrap_err().to_string();
     assert!(
         e.contains("spring1.preload") && e.contains("control position"),
         "{e}"
     );
     let mut d = desc("mmc.json");
     d.parameters.get_mut("spool.stroke").unwrap().value = serde_json::json!(2.0);
-    let e = super::registry(&d, None).unwrap_err();
+    let e = super::registry(&d, None).unwrap_err().to_string();
     assert!(e.contains("spool.stroke"), "{e}");
 }
 
@@ -832,7 +832,7 @@ fn d1fb_spool_answers_a_step_as_its_second_order_closed_form() {
 fn d1fb_bad_table_and_hole_shape_are_named() {
     let mut d = desc("d1fb.json");
     d.parameters.get_mut("flow_limit.dp_3").unwrap().value = serde_json::json!(20.0);
-    let e = super::registry(&d, None).unwrap_err();
+    let e = super::registry(&d, None).unwrap_err().to_string();
     assert!(
         e.contains("flow_limit.dp_3") && e.contains("increase"),
         "{e}"
@@ -840,7 +840,7 @@ fn d1fb_bad_table_and_hole_shape_are_named() {
     let mut d = desc("d1fb.json");
     d.parameters.get_mut("metering.overlap").unwrap().value = serde_json::json!(-1.9);
     d.parameters.get_mut("flow.Q_nom").unwrap().value = serde_json::json!(1.0);
-    let e = super::registry(&d, None).unwrap_err();
+    let e = super::registry(&d, None).unwrap_err().to_string();
     assert!(e.contains("metering.overlap"), "{e}");
 }
 
