@@ -1,9 +1,62 @@
-//! Parameter specifications of the modules and their reading from a
-//! description file, with units converted to SI and ranges checked.
+//! Parameter declarations and their reading from a description file.
+//!
+//! The declaration types ([`ParamSpec`], [`Provenance`], [`Variability`],
+//! [`Lookup`] and the [`declare_params!`] macro) are what the physics in
+//! `model/` may use; [`ParamReader`] turns declarations and a description
+//! file into registry variables (units converted to SI, ranges checked).
+
+use serde::Serialize;
 
 use crate::description::{Description, DescriptionError, DescriptionErrors, ParamEntry};
-use crate::registry::{Provenance, Start, VarSpec, VarType, Variability};
+use crate::registry::{Start, VarSpec, VarType};
 use crate::units;
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// Where a parameter value comes from. Every physical parameter carries one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Provenance {
+    /// Taken from the thesis text.
+    Thesis,
+    /// Taken from a manufacturer catalogue.
+    Catalogue,
+    /// Computed from other values by a stated rule.
+    Derived,
+    /// A representative value chosen without data; replace with real data.
+    Assumed,
+}
+
+impl Provenance {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Provenance::Thesis => "thesis",
+            Provenance::Catalogue => "catalogue",
+            Provenance::Derived => "derived",
+            Provenance::Assumed => "assumed",
+        }
+    }
+}
 
 /// What a module declares about one of its real parameters.
 #[derive(Debug, Clone)]
@@ -68,6 +121,114 @@ impl ParamSpec {
         self
     }
 }
+
+/// Parameter values by name during construction (never on the per-step
+/// path: a lookup hashes the name).
+pub trait Lookup {
+    /// The SI value of a parameter (integer parameters as f64).
+    fn get(&self, name: &str) -> f64;
+}
+
+/// Declares a set of real parameters once: each entry gives the struct
+/// field, the parameter's name (after a prefix given at use), SI unit,
+/// parameter-sheet group, description and the [`ParamSpec`] builder calls
+/// (range, default with provenance, ...). It generates the struct (one `f64`
+/// field per parameter, documented with the description and unit) and
+///
+/// - `specs(prefix, args..) -> Vec<ParamSpec>`: the specifications, in
+///   declaration order, names prefixed with `prefix`;
+/// - `read(lookup, prefix) -> Self`: the values by the same names,
+///
+/// so the spec list and the reader cannot disagree on a name or miss one.
+/// An entry `field: Other(args);` nests another set (same prefix, its
+/// specs at that place in the order). The struct may take arguments used
+/// in the entries (a group name, a default).
+///
+/// ```ignore
+/// declare_params! {
+///     /// Fluid of the metering edges.
+///     pub struct Fluid(group: &'static str) {
+///         cd: "fluid.Cd", "1", group, "Discharge coefficient" .range(0.1, 1.0);
+///     }
+/// }
+/// ```
+macro_rules! declare_params {
+    (
+        $(#[$meta:meta])*
+        $vis:vis struct $name:ident $( ( $($arg:ident : $argty:ty),* $(,)? ) )? {
+            $($body:tt)*
+        }
+    ) => {
+        $crate::params::declare_params!(@munch
+            [$(#[$meta])*] $vis $name [$($($arg : $argty),*)?] [prefix lookup specs]
+            [] [] []
+            $($body)*
+        );
+    };
+    // One parameter.
+    (@munch $meta:tt $vis:vis $name:ident $args:tt [$prefix:ident $l:ident $v:ident]
+        [$($fields:tt)*] [$($specs:tt)*] [$($reads:tt)*]
+        $field:ident : $pname:literal, $unit:literal, $group:expr, $desc:literal
+            $(. $m:ident ( $($a:expr),* ))* ;
+        $($rest:tt)*
+    ) => {
+        $crate::params::declare_params!(@munch $meta $vis $name $args [$prefix $l $v]
+            [$($fields)*
+                #[doc = concat!("`", $pname, "`: ", $desc, " [", $unit, "].")]
+                pub $field: f64,
+            ]
+            [$($specs)*
+                $v.push(
+                    $crate::params::ParamSpec::new(
+                        &format!("{}{}", $prefix, $pname), $unit, $group, $desc,
+                    )
+                    $(.$m($($a),*))*
+                );
+            ]
+            [$($reads)* $field: $l.get(&format!("{}{}", $prefix, $pname)),]
+            $($rest)*
+        );
+    };
+    // A nested set.
+    (@munch $meta:tt $vis:vis $name:ident $args:tt [$prefix:ident $l:ident $v:ident]
+        [$($fields:tt)*] [$($specs:tt)*] [$($reads:tt)*]
+        $field:ident : $ty:ident ( $($a:expr),* ) ;
+        $($rest:tt)*
+    ) => {
+        $crate::params::declare_params!(@munch $meta $vis $name $args [$prefix $l $v]
+            [$($fields)* #[doc = concat!("The [`", stringify!($ty), "`] parameters.")] pub $field: $ty,]
+            [$($specs)* $v.extend($ty::specs($prefix $(, $a)*));]
+            [$($reads)* $field: $ty::read($l, $prefix),]
+            $($rest)*
+        );
+    };
+    (@munch [$(#[$meta:meta])*] $vis:vis $name:ident [$($arg:ident : $argty:ty),*]
+        [$prefix:ident $l:ident $v:ident] [$($fields:tt)*] [$($specs:tt)*] [$($reads:tt)*]
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        $vis struct $name {
+            $($fields)*
+        }
+
+        impl $name {
+            /// The parameter specifications in declaration order, names
+            /// prefixed with `prefix`.
+            #[allow(clippy::vec_init_then_push)]
+            pub fn specs($prefix: &str $(, $arg: $argty)*) -> Vec<$crate::params::ParamSpec> {
+                let mut $v = Vec::new();
+                $($specs)*
+                $v
+            }
+
+            /// The values by the declared names, prefixed with `prefix`.
+            pub fn read($l: &dyn $crate::params::Lookup, $prefix: &str) -> Self {
+                $name { $($reads)* }
+            }
+        }
+    };
+}
+pub(crate) use declare_params;
 
 /// Reads parameter values for a list of specs; collects every error so a
 /// user sees all problems of a file at once.

@@ -8,6 +8,7 @@ use std::collections::HashMap;
 
 use serde::Serialize;
 
+pub use crate::params::{Provenance, Variability};
 use crate::units::{self, Unit};
 
 /// FMI 2.0 causality.
@@ -28,28 +29,6 @@ impl Causality {
             Causality::Input => "input",
             Causality::Output => "output",
             Causality::Local => "local",
-        }
-    }
-}
-
-/// FMI 2.0 variability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-impl Variability {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
         }
     }
 }
@@ -102,31 +81,6 @@ pub enum Store {
     Integer,
     Boolean,
     String,
-}
-
-/// Where a parameter value comes from. Every physical parameter carries one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Provenance {
-    /// Taken from the thesis text.
-    Thesis,
-    /// Taken from a manufacturer catalogue.
-    Catalogue,
-    /// Computed from other values by a stated rule.
-    Derived,
-    /// A representative value chosen without data; replace with real data.
-    Assumed,
-}
-
-impl Provenance {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Provenance::Thesis => "thesis",
-            Provenance::Catalogue => "catalogue",
-            Provenance::Derived => "derived",
-            Provenance::Assumed => "assumed",
-        }
-    }
 }
 
 /// A start value.
