@@ -9,16 +9,19 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::components::volume::Volume;
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G: &str = "accumulator";
 
 #[derive(Debug, Clone)]
 pub struct Accumulator {
+    /// Gas volume at the precharge [m3].
     pub v0: f64,
+    /// Gas precharge pressure (absolute) [Pa].
     pub p0: f64,
+    /// Polytropic exponent [1].
     pub n: f64,
     /// The oil in the port, as a volume node.
     pub port: Volume,
@@ -62,67 +65,26 @@ impl Accumulator {
     }
 }
 
+declare_params! {
+    /// The accumulator's parameters as the description file gives them.
+    pub struct AccumulatorParams {
+        v0: "accumulator.V0", "m3", G, "Gas volume at the precharge (nominal size)".range(1e-7, 1.0);
+        p0: "accumulator.p0", "Pa", G, "Gas precharge pressure (absolute)".range(1e5, 1e9);
+        n: "accumulator.n", "1", G, "Polytropic exponent (1 isothermal, 1.4 adiabatic nitrogen)".range(1.0, 1.67);
+        v_port: "accumulator.V_port", "m3", G, "Oil volume of the port and connection".range(1e-9, 1.0);
+        k: "volume.bulk_modulus", "Pa", G, "Bulk modulus of the oil in the port".range(1e7, 1e10);
+        p_knee: "volume.p_knee", "Pa", G, "Pressure below which the effective bulk modulus falls"
+            .range(1e3, 1e6)
+            .default(1e5, Provenance::Assumed, "1 bar, as the machine's setting chambers");
+        p_start: "volume.p_start", "Pa", G, "Oil pressure at the start time (absolute)".range(0.0, 1e9);
+    }
+}
+
 impl Component for Accumulator {
     const KIND: &'static str = "accumulator";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        vec![
-            p(
-                "accumulator.V0",
-                "m3",
-                G,
-                "Gas volume at the precharge (nominal size)",
-            )
-            .range(1e-7, 1.0),
-            p(
-                "accumulator.p0",
-                "Pa",
-                G,
-                "Gas precharge pressure (absolute)",
-            )
-            .range(1e5, 1e9),
-            p(
-                "accumulator.n",
-                "1",
-                G,
-                "Polytropic exponent (1 isothermal, 1.4 adiabatic nitrogen)",
-            )
-            .range(1.0, 1.67),
-            p(
-                "accumulator.V_port",
-                "m3",
-                G,
-                "Oil volume of the port and connection",
-            )
-            .range(1e-9, 1.0),
-            p(
-                "volume.bulk_modulus",
-                "Pa",
-                G,
-                "Bulk modulus of the oil in the port",
-            )
-            .range(1e7, 1e10),
-            p(
-                "volume.p_knee",
-                "Pa",
-                G,
-                "Pressure below which the effective bulk modulus falls",
-            )
-            .range(1e3, 1e6)
-            .default(
-                1e5,
-                Provenance::Assumed,
-                "1 bar, as the machine's setting chambers",
-            ),
-            p(
-                "volume.p_start",
-                "Pa",
-                G,
-                "Oil pressure at the start time (absolute)",
-            )
-            .range(0.0, 1e9),
-        ]
+        AccumulatorParams::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -171,32 +133,18 @@ impl Component for Accumulator {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let a = Accumulator {
-            v0: p.get("accumulator.V0"),
-            p0: p.get("accumulator.p0"),
-            n: p.get("accumulator.n"),
+        let q = AccumulatorParams::read(p, "");
+        Ok(Accumulator {
+            v0: q.v0,
+            p0: q.p0,
+            n: q.n,
             port: Volume {
-                v: p.get("accumulator.V_port"),
-                k: p.get("volume.bulk_modulus"),
-                p_knee: p.get("volume.p_knee"),
-                p_start: p.get("volume.p_start"),
+                v: q.v_port,
+                k: q.k,
+                p_knee: q.p_knee,
+                p_start: q.p_start,
             },
-        };
-        if ![
-            a.v0,
-            a.p0,
-            a.n,
-            a.port.v,
-            a.port.k,
-            a.port.p_knee,
-            a.port.p_start,
-        ]
-        .iter()
-        .all(|x| x.is_finite())
-        {
-            return Err("internal: accumulator parameter missing".into());
-        }
-        Ok(a)
+        })
     }
 
     fn init(&self, _u: &[f64], x: &mut [f64]) {

@@ -8,24 +8,30 @@
 //! the valve's deadband then turns into a slow creep).
 
 use crate::components::framework::{Component, ParamValues};
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G: &str = "swivel-angle controller";
 
-#[derive(Debug, Clone)]
-pub struct AngleController {
-    /// Proportional gain [1/rad] (command per rad of error).
-    pub kp: f64,
-    pub ti: f64,
-    pub td: f64,
-    pub tf: f64,
-    pub u_max: f64,
-    /// +1: a positive command increases the swivel angle; -1: decreases it.
-    pub direction: f64,
-    /// Integral part at the start time.
-    pub i_start: f64,
+declare_params! {
+    /// A PID swivel-angle controller; its parameters as the description file
+    /// gives them.
+    pub struct AngleController {
+        kp: "control.kp", "1/rad", G, "Proportional gain: command (fraction of nominal) per rad of swivel-angle error"
+            .range(0.0, 1e4)
+            .tunable();
+        ti: "control.ti", "s", G, "Integral time (large: no integral action)".range(1e-4, 1e6).tunable();
+        td: "control.td", "s", G, "Derivative time (on the measured angle; 0: none)".range(0.0, 10.0).tunable();
+        tf: "control.tf", "s", G, "Time constant of the derivative's first-order filter".range(1e-5, 1.0);
+        u_max: "command.max", "1", G, "Largest command magnitude (fraction of nominal)".range(0.0, 1.0);
+        direction: "control.direction", "1", G, "+1: a positive command increases the swivel angle; -1: it decreases it (valve and piston plumbing)"
+            .range(-1.0, 1.0)
+            .integer();
+        i_start: "control.integral_start", "1", G, "Integral part of the command at the start time"
+            .range(-1.0, 1.0)
+            .default(0.0, Provenance::Assumed, "no stored integral action at the start");
+    }
 }
 
 impl AngleController {
@@ -42,22 +48,7 @@ impl Component for AngleController {
     const KIND: &'static str = "controller_angle";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        vec![
-            p("control.kp", "1/rad", G, "Proportional gain: command (fraction of nominal) per rad of swivel-angle error")
-                .range(0.0, 1e4)
-                .tunable(),
-            p("control.ti", "s", G, "Integral time (large: no integral action)").range(1e-4, 1e6).tunable(),
-            p("control.td", "s", G, "Derivative time (on the measured angle; 0: none)").range(0.0, 10.0).tunable(),
-            p("control.tf", "s", G, "Time constant of the derivative's first-order filter").range(1e-5, 1.0),
-            p("command.max", "1", G, "Largest command magnitude (fraction of nominal)").range(0.0, 1.0),
-            p("control.direction", "1", G, "+1: a positive command increases the swivel angle; -1: it decreases it (valve and piston plumbing)")
-                .range(-1.0, 1.0)
-                .integer(),
-            p("control.integral_start", "1", G, "Integral part of the command at the start time")
-                .range(-1.0, 1.0)
-                .default(0.0, Provenance::Assumed, "no stored integral action at the start"),
-        ]
+        AngleController::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -100,24 +91,12 @@ impl Component for AngleController {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let dir = p.get("control.direction");
-        let c = AngleController {
-            kp: p.get("control.kp"),
-            ti: p.get("control.ti"),
-            td: p.get("control.td"),
-            tf: p.get("control.tf"),
-            u_max: p.get("command.max"),
-            direction: dir,
-            i_start: p.get("control.integral_start"),
-        };
-        if ![c.kp, c.ti, c.td, c.tf, c.u_max, c.i_start]
-            .iter()
-            .all(|x| x.is_finite())
-        {
-            return Err("internal: angle controller parameter missing".into());
-        }
-        if dir != 1.0 && dir != -1.0 {
-            return Err(format!("control.direction must be +1 or -1 (found {dir})"));
+        let c = AngleController::read(p, "");
+        if c.direction != 1.0 && c.direction != -1.0 {
+            return Err(format!(
+                "control.direction must be +1 or -1 (found {})",
+                c.direction
+            ));
         }
         Ok(c)
     }

@@ -21,10 +21,10 @@
 //! orifice is adjusted by using a look up table").
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{fluid_params, leak_area, orifice_factor, HoleShape};
+use crate::components::metering::{leak_area, orifice_factor, FluidParams, HoleShape};
 use crate::model::chamber::orifice_flow;
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G_CMD: &str = "command and spool dynamics";
@@ -174,60 +174,69 @@ fn command_type(code: f64) -> Option<CommandType> {
     }
 }
 
+declare_params! {
+    /// The D1FB's parameters as the description file gives them.
+    pub struct D1fbParams {
+        command_type: "command.type", "1", G_CMD, "What the command input is: 1 = command signal to the onboard electronics (spool position loop, linear), 2 = solenoid current (open loop, deadband from the centring-spring preload)"
+            .range(1.0, 2.0)
+            .integer();
+        deadband: "command.deadband", "1", G_CMD, "Deadband of the solenoid-current type, fraction of the nominal command (unused by type 1)"
+            .range(0.0, 0.5);
+        f_n: "spool.f_n", "Hz", G_CMD, "Natural frequency of the spool's response to its target position".range(1.0, 1e3);
+        zeta: "spool.zeta", "1", G_CMD, "Damping ratio of the spool's response".range(0.05, 5.0);
+        x_start: "spool.x_start", "1", G_CMD, "Spool position at the start time, fraction of the stroke; outside -1..1: at rest at the target of the start command"
+            .range(-2.0, 2.0)
+            .default(-2.0, Provenance::Assumed, "start at rest at the target of the start command");
+        q_nom: "flow.Q_nom", "m3/s", G_METER, "Nominal flow of one fully open metering edge at flow.dp_nom".range(1e-6, 1e-1);
+        dp_nom: "flow.dp_nom", "Pa", G_METER, "Pressure drop per metering edge at which the nominal flow is rated".range(1e4, 1e7);
+        hole_shape: "metering.hole_shape", "1", G_METER, "Shape of the metering holes in the bushing: 1 = circular, 2 = square"
+            .range(1.0, 2.0)
+            .integer();
+        holes: "metering.holes", "1", G_METER, "Number of metering holes per edge".range(1.0, 16.0).integer();
+        overlap: "metering.overlap", "m", G_METER, "Overlap of each metering edge at the centre position (0: zero lap, negative: underlap)"
+            .range(-2e-3, 5e-3);
+        limit: FlowLimitParams();
+        leak: "leak.conductance", "m3/(s.Pa)", G_FLUID, "Laminar leakage conductance over each land".range(0.0, 1e-9);
+        fluid: FluidParams(G_FLUID);
+    }
+}
+
+declare_params! {
+    /// The E01H flow-limit table: [`N_LIMIT`] breakpoints (pressure drop,
+    /// largest flow).
+    pub struct FlowLimitParams {
+        dp_1: "flow_limit.dp_1", "Pa", G_LIMIT, "Pressure drop across a metering edge, breakpoint 1 (increasing)".range(1e4, 1e9);
+        q_1: "flow_limit.Q_1", "m3/s", G_LIMIT, "Largest flow through a metering edge at flow_limit.dp_1".range(1e-7, 1.0);
+        dp_2: "flow_limit.dp_2", "Pa", G_LIMIT, "Pressure drop across a metering edge, breakpoint 2 (increasing)".range(1e4, 1e9);
+        q_2: "flow_limit.Q_2", "m3/s", G_LIMIT, "Largest flow through a metering edge at flow_limit.dp_2".range(1e-7, 1.0);
+        dp_3: "flow_limit.dp_3", "Pa", G_LIMIT, "Pressure drop across a metering edge, breakpoint 3 (increasing)".range(1e4, 1e9);
+        q_3: "flow_limit.Q_3", "m3/s", G_LIMIT, "Largest flow through a metering edge at flow_limit.dp_3".range(1e-7, 1.0);
+        dp_4: "flow_limit.dp_4", "Pa", G_LIMIT, "Pressure drop across a metering edge, breakpoint 4 (increasing)".range(1e4, 1e9);
+        q_4: "flow_limit.Q_4", "m3/s", G_LIMIT, "Largest flow through a metering edge at flow_limit.dp_4".range(1e-7, 1.0);
+        dp_5: "flow_limit.dp_5", "Pa", G_LIMIT, "Pressure drop across a metering edge, breakpoint 5 (increasing)".range(1e4, 1e9);
+        q_5: "flow_limit.Q_5", "m3/s", G_LIMIT, "Largest flow through a metering edge at flow_limit.dp_5".range(1e-7, 1.0);
+        dp_6: "flow_limit.dp_6", "Pa", G_LIMIT, "Pressure drop across a metering edge, breakpoint 6 (increasing)".range(1e4, 1e9);
+        q_6: "flow_limit.Q_6", "m3/s", G_LIMIT, "Largest flow through a metering edge at flow_limit.dp_6".range(1e-7, 1.0);
+    }
+}
+
+impl FlowLimitParams {
+    /// Breakpoints: pressure drops [Pa] and largest flows [m3/s].
+    fn table(&self) -> ([f64; N_LIMIT], [f64; N_LIMIT]) {
+        (
+            [
+                self.dp_1, self.dp_2, self.dp_3, self.dp_4, self.dp_5, self.dp_6,
+            ],
+            [self.q_1, self.q_2, self.q_3, self.q_4, self.q_5, self.q_6],
+        )
+    }
+}
+
 impl Component for D1fb {
     const KIND: &'static str = "controller_d1fb";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        let mut v = vec![
-            p("command.type", "1", G_CMD, "What the command input is: 1 = command signal to the onboard electronics (spool position loop, linear), 2 = solenoid current (open loop, deadband from the centring-spring preload)")
-                .range(1.0, 2.0)
-                .integer(),
-            p("command.deadband", "1", G_CMD, "Deadband of the solenoid-current type, fraction of the nominal command (unused by type 1)")
-                .range(0.0, 0.5),
-            p("spool.f_n", "Hz", G_CMD, "Natural frequency of the spool's response to its target position").range(1.0, 1e3),
-            p("spool.zeta", "1", G_CMD, "Damping ratio of the spool's response").range(0.05, 5.0),
-            p("spool.x_start", "1", G_CMD, "Spool position at the start time, fraction of the stroke; outside -1..1: at rest at the target of the start command")
-                .range(-2.0, 2.0)
-                .default(-2.0, Provenance::Assumed, "start at rest at the target of the start command"),
-            p("flow.Q_nom", "m3/s", G_METER, "Nominal flow of one fully open metering edge at flow.dp_nom").range(1e-6, 1e-1),
-            p("flow.dp_nom", "Pa", G_METER, "Pressure drop per metering edge at which the nominal flow is rated").range(1e4, 1e7),
-            p("metering.hole_shape", "1", G_METER, "Shape of the metering holes in the bushing: 1 = circular, 2 = square")
-                .range(1.0, 2.0)
-                .integer(),
-            p("metering.holes", "1", G_METER, "Number of metering holes per edge").range(1.0, 16.0).integer(),
-            p("metering.overlap", "m", G_METER, "Overlap of each metering edge at the centre position (0: zero lap, negative: underlap)")
-                .range(-2e-3, 5e-3),
-        ];
-        for i in 1..=N_LIMIT {
-            v.push(
-                p(
-                    &format!("flow_limit.dp_{i}"),
-                    "Pa",
-                    G_LIMIT,
-                    &format!("Pressure drop across a metering edge, breakpoint {i} (increasing)"),
-                )
-                .range(1e4, 1e9),
-            );
-            v.push(
-                p(
-                    &format!("flow_limit.Q_{i}"),
-                    "m3/s",
-                    G_LIMIT,
-                    &format!("Largest flow through a metering edge at flow_limit.dp_{i}"),
-                )
-                .range(1e-7, 1.0),
-            );
-        }
-        v.extend([p(
-            "leak.conductance",
-            "m3/(s.Pa)",
-            G_FLUID,
-            "Laminar leakage conductance over each land",
-        )
-        .range(0.0, 1e-9)]);
-        v.extend(fluid_params(G_FLUID));
-        v
+        D1fbParams::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -310,57 +319,41 @@ impl Component for D1fb {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let cmd = command_type(p.get("command.type"))
+        let q = D1fbParams::read(p, "");
+        let cmd = command_type(q.command_type)
             .ok_or("command.type must be 1 (signal) or 2 (solenoid current)")?;
-        let shape = HoleShape::from_code(p.get("metering.hole_shape"))
+        let shape = HoleShape::from_code(q.hole_shape)
             .ok_or("metering.hole_shape must be 1 (circular) or 2 (square)")?;
-        let (cd, rho, dp_t) = (
-            p.get("fluid.Cd"),
-            p.get("fluid.rho"),
-            p.get("fluid.dp_transition"),
-        );
-        let (q_nom, dp_nom) = (p.get("flow.Q_nom"), p.get("flow.dp_nom"));
-        let holes = p.get("metering.holes");
-        let area_full = q_nom / orifice_factor(dp_nom, cd, rho, dp_t);
-        let hole_size = shape.size_for_area(area_full, holes);
-        let overlap = p.get("metering.overlap");
+        let (cd, rho, dp_t) = (q.fluid.cd, q.fluid.rho, q.fluid.dp_t);
+        let area_full = q.q_nom / orifice_factor(q.dp_nom, cd, rho, dp_t);
+        let hole_size = shape.size_for_area(area_full, q.holes);
+        let overlap = q.overlap;
         let stroke = overlap + hole_size;
-        let mut limit_dp = [0.0; N_LIMIT];
-        let mut limit_q = [0.0; N_LIMIT];
-        for i in 0..N_LIMIT {
-            limit_dp[i] = p.get(&format!("flow_limit.dp_{}", i + 1));
-            limit_q[i] = p.get(&format!("flow_limit.Q_{}", i + 1));
-        }
-        let x0 = p.get("spool.x_start");
+        let (limit_dp, limit_q) = q.limit.table();
         let d = D1fb {
-            x_start: if x0.abs() <= 1.0 { Some(x0) } else { None },
+            x_start: if q.x_start.abs() <= 1.0 {
+                Some(q.x_start)
+            } else {
+                None
+            },
             command_type: cmd,
-            deadband: p.get("command.deadband"),
-            omega: std::f64::consts::TAU * p.get("spool.f_n"),
-            zeta: p.get("spool.zeta"),
+            deadband: q.deadband,
+            omega: std::f64::consts::TAU * q.f_n,
+            zeta: q.zeta,
             shape,
-            holes,
+            holes: q.holes,
             hole_size,
             overlap,
             stroke,
-            q_nom,
-            dp_nom,
+            q_nom: q.q_nom,
+            dp_nom: q.dp_nom,
             limit_dp,
             limit_q,
-            leak: p.get("leak.conductance"),
+            leak: q.leak,
             cd,
             rho,
             dp_t,
         };
-        let all = [d.deadband, d.omega, d.zeta, hole_size, d.leak, x0];
-        if all
-            .iter()
-            .chain(limit_dp.iter())
-            .chain(limit_q.iter())
-            .any(|x| !x.is_finite())
-        {
-            return Err("internal: D1FB parameter missing".into());
-        }
         if stroke <= 0.0 {
             return Err(format!(
                 "metering.overlap ({:.3} mm) is an underlap larger than the hole size ({:.3} mm): the spool would have no stroke",

@@ -16,7 +16,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use crate::description::{BuildError, Description, DescriptionError, DescriptionErrors};
-use crate::params::{ParamReader, ParamSpec};
+use crate::params::{Lookup, ParamReader, ParamSpec};
 use crate::registry::{
     Causality, Provenance, Registry, Start, Store, Values, VarSpec, Variability,
 };
@@ -56,6 +56,12 @@ impl<'a> ParamValues<'a> {
             Some(v) if v.var_type.store() == Store::Integer => self.values.integers[v.slot] as f64,
             _ => f64::NAN,
         }
+    }
+}
+
+impl Lookup for ParamValues<'_> {
+    fn get(&self, name: &str) -> f64 {
+        ParamValues::get(self, name)
     }
 }
 

@@ -18,11 +18,9 @@
 //! follow from them (calculated parameters).
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{
-    fluid_params, leak_area, stop_contact, stop_energy, stop_params,
-};
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::components::metering::{leak_area, stop_contact, stop_energy, FluidParams, StopParams};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G_CTRL: &str = "threshold and modulating range";
@@ -123,39 +121,38 @@ impl Hp {
     }
 }
 
+declare_params! {
+    /// The HP control's parameters as the description file gives them.
+    pub struct HpParams {
+        p_th: "control.p_threshold", "Pa", G_CTRL, "Threshold pilot pressure (over case): below it the motor stays at maximum displacement"
+            .range(1e5, 1e8);
+        p_range: "control.p_range", "Pa", G_CTRL, "Modulating pressure range: the pilot pressure rise over which the displacement falls from maximum to minimum"
+            .range(1e5, 1e8);
+        pilot_d: "pilot.d", "m", G_SPOOL, "Diameter of the pilot piston under the X5 pressure".range(1e-3, 0.05);
+        ratio: "feedback.ratio", "1", G_SPOOL, "Feedback lever ratio: spring travel per setting piston travel".range(1e-3, 10.0);
+        piston_stroke: "feedback.piston_stroke", "m", G_SPOOL, "Setting piston travel from maximum to minimum displacement (the machine's setting_piston_A.stroke)"
+            .range(1e-3, 0.5);
+        mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool, pilot piston and a third of the spring".range(1e-4, 10.0);
+        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool".range(0.0, 1e5).tunable();
+        stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the metering null to either stop".range(1e-5, 0.02);
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool travel at the start time; below -1 m: at rest in equilibrium with the start inputs"
+            .range(-2.0, 0.02)
+            .default(-2.0, Provenance::Assumed, "start at rest in equilibrium");
+        w_pa: "metering.w_PA", "m", G_METER, "Area gradient of the P->A edge".range(1e-5, 1.0);
+        w_at: "metering.w_AT", "m", G_METER, "Area gradient of the A->T edge".range(1e-5, 1.0);
+        overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the null (0: zero lap, negative: underlap)".range(-1e-3, 1e-3);
+        area_max: "metering.area_max", "m2", G_METER, "Largest open area of an edge".range(1e-9, 1e-2);
+        leak: "leak.conductance", "m3/(s.Pa)", G_FLUID, "Laminar leakage conductance over each land".range(0.0, 1e-9);
+        fluid: FluidParams(G_FLUID);
+        stop: StopParams(G_STOP, 1e3, "a third of critical for the default mass and stiffness");
+    }
+}
+
 impl Component for Hp {
     const KIND: &'static str = "controller_hp";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        let mut v = vec![
-            p("control.p_threshold", "Pa", G_CTRL, "Threshold pilot pressure (over case): below it the motor stays at maximum displacement")
-                .range(1e5, 1e8),
-            p("control.p_range", "Pa", G_CTRL, "Modulating pressure range: the pilot pressure rise over which the displacement falls from maximum to minimum")
-                .range(1e5, 1e8),
-            p("pilot.d", "m", G_SPOOL, "Diameter of the pilot piston under the X5 pressure").range(1e-3, 0.05),
-            p("feedback.ratio", "1", G_SPOOL, "Feedback lever ratio: spring travel per setting piston travel").range(1e-3, 10.0),
-            p("feedback.piston_stroke", "m", G_SPOOL, "Setting piston travel from maximum to minimum displacement (the machine's setting_piston_A.stroke)")
-                .range(1e-3, 0.5),
-            p("spool.mass", "kg", G_SPOOL, "Moving mass: spool, pilot piston and a third of the spring").range(1e-4, 10.0),
-            p("spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool").range(0.0, 1e5).tunable(),
-            p("spool.stroke", "m", G_SPOOL, "Spool travel from the metering null to either stop").range(1e-5, 0.02),
-            p("spool.x_start", "m", G_SPOOL, "Spool travel at the start time; below -1 m: at rest in equilibrium with the start inputs")
-                .range(-2.0, 0.02)
-                .default(-2.0, Provenance::Assumed, "start at rest in equilibrium"),
-            p("metering.w_PA", "m", G_METER, "Area gradient of the P->A edge").range(1e-5, 1.0),
-            p("metering.w_AT", "m", G_METER, "Area gradient of the A->T edge").range(1e-5, 1.0),
-            p("metering.overlap", "m", G_METER, "Overlap of each edge at the null (0: zero lap, negative: underlap)").range(-1e-3, 1e-3),
-            p("metering.area_max", "m2", G_METER, "Largest open area of an edge").range(1e-9, 1e-2),
-            p("leak.conductance", "m3/(s.Pa)", G_FLUID, "Laminar leakage conductance over each land").range(0.0, 1e-9),
-        ];
-        v.extend(fluid_params(G_FLUID));
-        v.extend(stop_params(
-            G_STOP,
-            1e3,
-            "a third of critical for the default mass and stiffness",
-        ));
-        v
+        HpParams::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -234,42 +231,35 @@ impl Component for Hp {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let d = p.get("pilot.d");
-        let a_x = std::f64::consts::PI * d * d / 4.0;
-        let p_th = p.get("control.p_threshold");
-        let p_range = p.get("control.p_range");
-        let ratio = p.get("feedback.ratio");
-        let piston_stroke = p.get("feedback.piston_stroke");
-        let x0 = p.get("spool.x_start");
+        let q = HpParams::read(p, "");
+        let a_x = std::f64::consts::PI * q.pilot_d * q.pilot_d / 4.0;
         let h = Hp {
             a_x,
-            p_th,
-            p_range,
-            ratio,
-            piston_stroke,
-            f_pre: p_th * a_x,
-            k_fb: p_range * a_x / (ratio * piston_stroke),
-            mass: p.get("spool.mass"),
-            damping: p.get("spool.damping"),
-            stroke: p.get("spool.stroke"),
-            w_pa: p.get("metering.w_PA"),
-            w_at: p.get("metering.w_AT"),
-            overlap: p.get("metering.overlap"),
-            area_max: p.get("metering.area_max"),
-            leak: p.get("leak.conductance"),
-            cd: p.get("fluid.Cd"),
-            rho: p.get("fluid.rho"),
-            dp_t: p.get("fluid.dp_transition"),
-            k_stop: p.get("stop.stiffness"),
-            c_stop: p.get("stop.damping"),
-            x_start: if x0 >= -1.0 { Some(x0) } else { None },
+            p_th: q.p_th,
+            p_range: q.p_range,
+            ratio: q.ratio,
+            piston_stroke: q.piston_stroke,
+            f_pre: q.p_th * a_x,
+            k_fb: q.p_range * a_x / (q.ratio * q.piston_stroke),
+            mass: q.mass,
+            damping: q.damping,
+            stroke: q.stroke,
+            w_pa: q.w_pa,
+            w_at: q.w_at,
+            overlap: q.overlap,
+            area_max: q.area_max,
+            leak: q.leak,
+            cd: q.fluid.cd,
+            rho: q.fluid.rho,
+            dp_t: q.fluid.dp_t,
+            k_stop: q.stop.stiffness,
+            c_stop: q.stop.damping,
+            x_start: if q.x_start >= -1.0 {
+                Some(q.x_start)
+            } else {
+                None
+            },
         };
-        let all = [
-            h.f_pre, h.k_fb, h.mass, h.damping, h.stroke, h.w_pa, h.w_at, h.overlap,
-        ];
-        if !x0.is_finite() || all.iter().any(|x| !x.is_finite()) {
-            return Err("internal: HP parameter missing".into());
-        }
         if h.overlap >= h.stroke {
             return Err(format!(
                 "metering.overlap ({:.3} mm) must be below spool.stroke ({:.3} mm): the edges could never open",

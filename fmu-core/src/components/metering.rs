@@ -5,8 +5,7 @@
 
 use std::f64::consts::PI;
 
-use crate::params::ParamSpec;
-use crate::registry::Provenance;
+use crate::params::{declare_params, Provenance};
 
 /// Shape of the metering holes in a bushing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -97,66 +96,31 @@ pub fn stop_energy(x: f64, lo: f64, hi: f64, k: f64) -> f64 {
     }
 }
 
-/// Parameters of the metering edges' fluid, which must equal the machine's
-/// `chamber.Cd`, `chamber.rho` and `chamber.dp_transition` (the machine
-/// computes the flows from the areas a controller sends).
-pub fn fluid_params(group: &'static str) -> Vec<ParamSpec> {
-    let p = ParamSpec::new;
-    vec![
-        p(
-            "fluid.Cd",
-            "1",
-            group,
-            "Discharge coefficient of the metering edges (the machine's chamber.Cd)",
-        )
-        .range(0.1, 1.0),
-        p(
-            "fluid.rho",
-            "kg/m3",
-            group,
-            "Oil density (the machine's chamber.rho)",
-        )
-        .range(500.0, 1500.0),
-        p(
-            "fluid.dp_transition",
-            "Pa",
-            group,
-            "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)",
-        )
-        .range(1.0, 1e6),
-    ]
+declare_params! {
+    /// The metering edges' fluid, which must equal the machine's
+    /// `chamber.Cd`, `chamber.rho` and `chamber.dp_transition` (the machine
+    /// computes the flows from the areas a controller sends).
+    pub struct FluidParams(group: &'static str) {
+        cd: "fluid.Cd", "1", group, "Discharge coefficient of the metering edges (the machine's chamber.Cd)"
+            .range(0.1, 1.0);
+        rho: "fluid.rho", "kg/m3", group, "Oil density (the machine's chamber.rho)"
+            .range(500.0, 1500.0);
+        dp_t: "fluid.dp_transition", "Pa", group, "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)"
+            .range(1.0, 1e6);
+    }
 }
 
-/// Parameters of a spool's end-stop contact, with the default damping and
-/// its note.
-pub fn stop_params(
-    group: &'static str,
-    damping: f64,
-    damping_note: &'static str,
-) -> Vec<ParamSpec> {
-    let p = ParamSpec::new;
-    vec![
-        p(
-            "stop.stiffness",
-            "N/m",
-            group,
-            "Contact stiffness of the spool end stops",
-        )
-        .range(1e4, 1e10)
-        .default(
-            1e8,
-            Provenance::Assumed,
-            "stiff steel contact; penetration below 0.1 mm at 10 kN",
-        ),
-        p(
-            "stop.damping",
-            "N.s/m",
-            group,
-            "Contact damping of the spool end stops",
-        )
-        .range(0.0, 1e6)
-        .default(damping, Provenance::Assumed, damping_note),
-    ]
+declare_params! {
+    /// A spool's end-stop contact, with the default damping [N.s/m] and its
+    /// note.
+    pub struct StopParams(group: &'static str, default_damping: f64, damping_note: &'static str) {
+        stiffness: "stop.stiffness", "N/m", group, "Contact stiffness of the spool end stops"
+            .range(1e4, 1e10)
+            .default(1e8, Provenance::Assumed, "stiff steel contact; penetration below 0.1 mm at 10 kN");
+        damping: "stop.damping", "N.s/m", group, "Contact damping of the spool end stops"
+            .range(0.0, 1e6)
+            .default(default_damping, Provenance::Assumed, damping_note);
+    }
 }
 
 #[cfg(test)]

@@ -24,11 +24,9 @@
 //! equivalent area of the laminar clearance leakage over the lands.
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{
-    fluid_params, leak_area, stop_contact, stop_energy, stop_params,
-};
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::components::metering::{leak_area, stop_contact, stop_energy, FluidParams, StopParams};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::sim::NEVENT;
 use crate::units::u;
 
@@ -188,47 +186,46 @@ impl Mmc {
     }
 }
 
+declare_params! {
+    /// The MMC's parameters as the description file gives them.
+    pub struct MmcParams {
+        d: "spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)".range(1e-3, 0.1);
+        mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses".range(1e-4, 10.0);
+        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)"
+            .range(0.0, 1e5)
+            .tunable();
+        stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop".range(1e-4, 0.05);
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs"
+            .range(-1e-3, 0.05)
+            .default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
+        k1: "spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)".range(1.0, 1e8);
+        f1: "spring1.preload", "N", G_SPRING, "Force of the small spring at the neutral stop".range(0.0, 1e5);
+        k2: "spring2.k", "N/m", G_SPRING, "Rate of the larger spring, reached at the control position".range(0.0, 1e9);
+        dp: "control.dp", "Pa", G_SPRING, "Differential pressure across the spool at the control position (sets the control position)"
+            .range(1e5, 1e7);
+        w_pa: "metering.w_PA", "m", G_METER, "Area gradient of the P->A edge (open area per spool travel)".range(1e-5, 1.0);
+        w_at: "metering.w_AT", "m", G_METER, "Area gradient of the A->T edge".range(1e-5, 1.0);
+        overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the control position (negative: underlap, 0: zero lap)"
+            .range(-1e-3, 1e-3);
+        area_max: "metering.area_max", "m2", G_METER, "Largest open area of an edge (port bore)".range(1e-8, 1e-2);
+        leak: "leak.conductance", "m3/(s.Pa)", G_LEAK, "Laminar leakage conductance over each land (P->A and A->T), pi d c^3 / (12 mu L)"
+            .range(0.0, 1e-9);
+        jet_angle: "flow_force.jet_angle", "rad", G_LEAK, "Jet angle of the steady flow force at the metering edges"
+            .range(0.0, std::f64::consts::FRAC_PI_2);
+        flow_force_scale: "flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)"
+            .range(0.0, 3.0)
+            .tunable()
+            .default(1.0, Provenance::Assumed, "no scaling");
+        fluid: FluidParams(G_FLUID);
+        stop: StopParams(G_STOP, 3e3, "about critical for the default mass and stiffness");
+    }
+}
+
 impl Component for Mmc {
     const KIND: &'static str = "controller_mmc";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        let mut v = vec![
-            p("spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)").range(1e-3, 0.1),
-            p("spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses").range(1e-4, 10.0),
-            p("spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)")
-                .range(0.0, 1e5)
-                .tunable(),
-            p("spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop").range(1e-4, 0.05),
-            p("spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs")
-                .range(-1e-3, 0.05)
-                .default(-1e-3, Provenance::Assumed, "start at rest in equilibrium"),
-            p("spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)").range(1.0, 1e8),
-            p("spring1.preload", "N", G_SPRING, "Force of the small spring at the neutral stop").range(0.0, 1e5),
-            p("spring2.k", "N/m", G_SPRING, "Rate of the larger spring, reached at the control position").range(0.0, 1e9),
-            p("control.dp", "Pa", G_SPRING, "Differential pressure across the spool at the control position (sets the control position)")
-                .range(1e5, 1e7),
-            p("metering.w_PA", "m", G_METER, "Area gradient of the P->A edge (open area per spool travel)").range(1e-5, 1.0),
-            p("metering.w_AT", "m", G_METER, "Area gradient of the A->T edge").range(1e-5, 1.0),
-            p("metering.overlap", "m", G_METER, "Overlap of each edge at the control position (negative: underlap, 0: zero lap)")
-                .range(-1e-3, 1e-3),
-            p("metering.area_max", "m2", G_METER, "Largest open area of an edge (port bore)").range(1e-8, 1e-2),
-            p("leak.conductance", "m3/(s.Pa)", G_LEAK, "Laminar leakage conductance over each land (P->A and A->T), pi d c^3 / (12 mu L)")
-                .range(0.0, 1e-9),
-            p("flow_force.jet_angle", "rad", G_LEAK, "Jet angle of the steady flow force at the metering edges")
-                .range(0.0, std::f64::consts::FRAC_PI_2),
-            p("flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)")
-                .range(0.0, 3.0)
-                .tunable()
-                .default(1.0, Provenance::Assumed, "no scaling"),
-        ];
-        v.extend(fluid_params(G_FLUID));
-        v.extend(stop_params(
-            G_STOP,
-            3e3,
-            "about critical for the default mass and stiffness",
-        ));
-        v
+        MmcParams::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -328,42 +325,39 @@ impl Component for Mmc {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let d = p.get("spool.d");
-        let a_s = std::f64::consts::PI * d * d / 4.0;
-        let k1 = p.get("spring1.k");
-        let f1 = p.get("spring1.preload");
-        let dp = p.get("control.dp");
+        let q = MmcParams::read(p, "");
+        let a_s = std::f64::consts::PI * q.d * q.d / 4.0;
+        let (k1, f1, dp) = (q.k1, q.f1, q.dp);
         let x_c = (dp * a_s - f1) / k1;
-        let stroke = p.get("spool.stroke");
-        let overlap = p.get("metering.overlap");
-        let x0 = p.get("spool.x_start");
+        let (stroke, overlap) = (q.stroke, q.overlap);
         let m = Mmc {
             a_s,
-            mass: p.get("spool.mass"),
-            damping: p.get("spool.damping"),
+            mass: q.mass,
+            damping: q.damping,
             stroke,
             k1,
             f1,
-            k2: p.get("spring2.k"),
+            k2: q.k2,
             dp,
             x_c,
-            w_pa: p.get("metering.w_PA"),
-            w_at: p.get("metering.w_AT"),
+            w_pa: q.w_pa,
+            w_at: q.w_at,
             overlap,
-            area_max: p.get("metering.area_max"),
-            leak: p.get("leak.conductance"),
-            cos_jet: p.get("flow_force.jet_angle").cos(),
-            flow_force_scale: p.get("flow_force.scale"),
-            cd: p.get("fluid.Cd"),
-            rho: p.get("fluid.rho"),
-            dp_t: p.get("fluid.dp_transition"),
-            k_stop: p.get("stop.stiffness"),
-            c_stop: p.get("stop.damping"),
-            x_start: if x0 >= 0.0 { Some(x0) } else { None },
+            area_max: q.area_max,
+            leak: q.leak,
+            cos_jet: q.jet_angle.cos(),
+            flow_force_scale: q.flow_force_scale,
+            cd: q.fluid.cd,
+            rho: q.fluid.rho,
+            dp_t: q.fluid.dp_t,
+            k_stop: q.stop.stiffness,
+            c_stop: q.stop.damping,
+            x_start: if q.x_start >= 0.0 {
+                Some(q.x_start)
+            } else {
+                None
+            },
         };
-        if !x0.is_finite() || !m.mass.is_finite() || !m.c_stop.is_finite() || !m.k2.is_finite() {
-            return Err("internal: MMC parameter missing".into());
-        }
         if x_c <= 0.0 {
             return Err(format!(
                 "control position x_c = (control.dp * A_s - spring1.preload) / spring1.k = {:.4} mm must be positive: \

@@ -4,17 +4,22 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::orifice_flow;
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G: &str = "orifice";
 
-#[derive(Debug, Clone)]
-pub struct Orifice {
-    pub cd: f64,
-    pub rho: f64,
-    pub dp_t: f64,
+declare_params! {
+    /// A sharp-edged orifice; its parameters as the description file gives
+    /// them.
+    pub struct Orifice {
+        cd: "orifice.Cd", "1", G, "Discharge coefficient".range(0.1, 1.0);
+        rho: "fluid.rho", "kg/m3", G, "Oil density".range(500.0, 1500.0);
+        dp_t: "orifice.dp_transition", "Pa", G, "Pressure drop of the laminar-turbulent transition (the flow is linear in dp below it)"
+            .range(1.0, 1e6)
+            .default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
+    }
 }
 
 impl Orifice {
@@ -28,18 +33,7 @@ impl Component for Orifice {
     const KIND: &'static str = "orifice";
 
     fn params() -> Vec<ParamSpec> {
-        vec![
-            ParamSpec::new("orifice.Cd", "1", G, "Discharge coefficient").range(0.1, 1.0),
-            ParamSpec::new("fluid.rho", "kg/m3", G, "Oil density").range(500.0, 1500.0),
-            ParamSpec::new(
-                "orifice.dp_transition",
-                "Pa",
-                G,
-                "Pressure drop of the laminar-turbulent transition (the flow is linear in dp below it)",
-            )
-            .range(1.0, 1e6)
-            .default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges"),
-        ]
+        Orifice::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -83,15 +77,7 @@ impl Component for Orifice {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let o = Orifice {
-            cd: p.get("orifice.Cd"),
-            rho: p.get("fluid.rho"),
-            dp_t: p.get("orifice.dp_transition"),
-        };
-        if ![o.cd, o.rho, o.dp_t].iter().all(|x| x.is_finite()) {
-            return Err("internal: orifice parameter missing".into());
-        }
-        Ok(o)
+        Ok(Orifice::read(p, ""))
     }
 
     fn init(&self, _u: &[f64], _x: &mut [f64]) {}

@@ -4,33 +4,25 @@
 //! delivered is integrated as a state (for energy balances).
 
 use crate::components::framework::{Component, ParamValues};
-use crate::params::ParamSpec;
+use crate::params::{declare_params, ParamSpec};
 use crate::registry::VarSpec;
 use crate::units::u;
 
 const G: &str = "prime mover";
 
-#[derive(Debug, Clone)]
-pub struct PrimeMover {
-    pub tau: f64,
-    pub w_start: f64,
+declare_params! {
+    /// A speed source; its parameters as the description file gives them.
+    pub struct PrimeMover {
+        tau: "drive.tau", "s", G, "Time constant of the speed following the set speed".range(1e-5, 100.0);
+        w_start: "drive.speed_start", "rad/s", G, "Speed at the start time".range(-1e4, 1e4);
+    }
 }
 
 impl Component for PrimeMover {
     const KIND: &'static str = "prime_mover";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        vec![
-            p(
-                "drive.tau",
-                "s",
-                G,
-                "Time constant of the speed following the set speed",
-            )
-            .range(1e-5, 100.0),
-            p("drive.speed_start", "rad/s", G, "Speed at the start time").range(-1e4, 1e4),
-        ]
+        PrimeMover::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -69,14 +61,7 @@ impl Component for PrimeMover {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let r = PrimeMover {
-            tau: p.get("drive.tau"),
-            w_start: p.get("drive.speed_start"),
-        };
-        if !(r.tau.is_finite() && r.w_start.is_finite()) {
-            return Err("internal: prime mover parameter missing".into());
-        }
-        Ok(r)
+        Ok(PrimeMover::read(p, ""))
     }
 
     fn init(&self, _u: &[f64], x: &mut [f64]) {

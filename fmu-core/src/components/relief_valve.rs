@@ -4,21 +4,29 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::orifice_flow;
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G: &str = "relief valve";
 
-#[derive(Debug, Clone)]
-pub struct ReliefValve {
-    pub p_crack: f64,
-    pub dp_full: f64,
-    pub area_max: f64,
-    pub tau: f64,
-    pub cd: f64,
-    pub rho: f64,
-    pub dp_t: f64,
+declare_params! {
+    /// A direct-acting relief valve; its parameters as the description file
+    /// gives them.
+    pub struct ReliefValve {
+        p_crack: "relief.p_crack", "Pa", G, "Cracking pressure difference (inlet over outlet)"
+            .range(1e4, 1e9)
+            .tunable();
+        dp_full: "relief.dp_full", "Pa", G, "Pressure rise above cracking to full opening (pressure override)"
+            .range(1e3, 1e8);
+        area_max: "relief.area_max", "m2", G, "Open area at full opening".range(1e-9, 1e-1);
+        tau: "relief.tau", "s", G, "Time constant of the poppet opening".range(1e-5, 1.0);
+        cd: "relief.Cd", "1", G, "Discharge coefficient".range(0.1, 1.0);
+        rho: "fluid.rho", "kg/m3", G, "Oil density".range(500.0, 1500.0);
+        dp_t: "relief.dp_transition", "Pa", G, "Laminar-turbulent transition of the orifice law"
+            .range(1.0, 1e6)
+            .default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
+    }
 }
 
 impl ReliefValve {
@@ -42,40 +50,7 @@ impl Component for ReliefValve {
     const KIND: &'static str = "relief_valve";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        vec![
-            p(
-                "relief.p_crack",
-                "Pa",
-                G,
-                "Cracking pressure difference (inlet over outlet)",
-            )
-            .range(1e4, 1e9)
-            .tunable(),
-            p(
-                "relief.dp_full",
-                "Pa",
-                G,
-                "Pressure rise above cracking to full opening (pressure override)",
-            )
-            .range(1e3, 1e8),
-            p("relief.area_max", "m2", G, "Open area at full opening").range(1e-9, 1e-1),
-            p("relief.tau", "s", G, "Time constant of the poppet opening").range(1e-5, 1.0),
-            p("relief.Cd", "1", G, "Discharge coefficient").range(0.1, 1.0),
-            p("fluid.rho", "kg/m3", G, "Oil density").range(500.0, 1500.0),
-            p(
-                "relief.dp_transition",
-                "Pa",
-                G,
-                "Laminar-turbulent transition of the orifice law",
-            )
-            .range(1.0, 1e6)
-            .default(
-                0.2e5,
-                Provenance::Assumed,
-                "0.2 bar, as the machine's metering edges",
-            ),
-        ]
+        ReliefValve::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -115,22 +90,7 @@ impl Component for ReliefValve {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let r = ReliefValve {
-            p_crack: p.get("relief.p_crack"),
-            dp_full: p.get("relief.dp_full"),
-            area_max: p.get("relief.area_max"),
-            tau: p.get("relief.tau"),
-            cd: p.get("relief.Cd"),
-            rho: p.get("fluid.rho"),
-            dp_t: p.get("relief.dp_transition"),
-        };
-        if ![r.p_crack, r.dp_full, r.area_max, r.tau, r.cd, r.rho, r.dp_t]
-            .iter()
-            .all(|x| x.is_finite())
-        {
-            return Err("internal: relief valve parameter missing".into());
-        }
-        Ok(r)
+        Ok(ReliefValve::read(p, ""))
     }
 
     fn init(&self, u: &[f64], x: &mut [f64]) {

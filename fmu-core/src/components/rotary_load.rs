@@ -4,19 +4,24 @@
 //! to the machine) comes back negated as `torque_drive`.
 
 use crate::components::framework::{Component, ParamValues};
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 const G: &str = "rotary load";
 
-#[derive(Debug, Clone)]
-pub struct RotaryLoad {
-    pub j: f64,
-    pub c_visc: f64,
-    pub t_coulomb: f64,
-    pub w_smooth: f64,
-    pub w_start: f64,
+declare_params! {
+    /// A flywheel with bearing friction; its parameters as the description
+    /// file gives them.
+    pub struct RotaryLoad {
+        j: "load.J", "kg.m2", G, "Moment of inertia of the flywheel and shaft".range(1e-6, 1e5);
+        c_visc: "load.friction_viscous", "N.m.s/rad", G, "Viscous friction coefficient of the bearings".range(0.0, 1e4);
+        t_coulomb: "load.friction_coulomb", "N.m", G, "Coulomb friction torque of the bearings".range(0.0, 1e5);
+        w_smooth: "load.speed_smoothing", "rad/s", G, "Speed over which the Coulomb friction fades in around standstill"
+            .range(1e-4, 100.0)
+            .default(1.0, Provenance::Assumed, "numerical smoothing, as the machine's shaft friction");
+        w_start: "load.speed_start", "rad/s", G, "Speed at the start time".range(-1e4, 1e4);
+    }
 }
 
 impl RotaryLoad {
@@ -30,43 +35,7 @@ impl Component for RotaryLoad {
     const KIND: &'static str = "rotary_load";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        vec![
-            p(
-                "load.J",
-                "kg.m2",
-                G,
-                "Moment of inertia of the flywheel and shaft",
-            )
-            .range(1e-6, 1e5),
-            p(
-                "load.friction_viscous",
-                "N.m.s/rad",
-                G,
-                "Viscous friction coefficient of the bearings",
-            )
-            .range(0.0, 1e4),
-            p(
-                "load.friction_coulomb",
-                "N.m",
-                G,
-                "Coulomb friction torque of the bearings",
-            )
-            .range(0.0, 1e5),
-            p(
-                "load.speed_smoothing",
-                "rad/s",
-                G,
-                "Speed over which the Coulomb friction fades in around standstill",
-            )
-            .range(1e-4, 100.0)
-            .default(
-                1.0,
-                Provenance::Assumed,
-                "numerical smoothing, as the machine's shaft friction",
-            ),
-            p("load.speed_start", "rad/s", G, "Speed at the start time").range(-1e4, 1e4),
-        ]
+        RotaryLoad::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -107,20 +76,7 @@ impl Component for RotaryLoad {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let r = RotaryLoad {
-            j: p.get("load.J"),
-            c_visc: p.get("load.friction_viscous"),
-            t_coulomb: p.get("load.friction_coulomb"),
-            w_smooth: p.get("load.speed_smoothing"),
-            w_start: p.get("load.speed_start"),
-        };
-        if ![r.j, r.c_visc, r.t_coulomb, r.w_smooth, r.w_start]
-            .iter()
-            .all(|x| x.is_finite())
-        {
-            return Err("internal: rotary load parameter missing".into());
-        }
-        Ok(r)
+        Ok(RotaryLoad::read(p, ""))
     }
 
     fn init(&self, _u: &[f64], x: &mut [f64]) {

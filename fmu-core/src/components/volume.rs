@@ -9,8 +9,8 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::effective_bulk_modulus;
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
 use crate::units::u;
 
 /// Number of flow ports (unused ports stay at their start value 0).
@@ -18,16 +18,19 @@ pub const PORTS: usize = 4;
 
 const G: &str = "volume";
 
-#[derive(Debug, Clone)]
-pub struct Volume {
-    /// Volume [m3].
-    pub v: f64,
-    /// Bulk modulus of the oil [Pa].
-    pub k: f64,
-    /// Knee pressure of the effective bulk modulus [Pa].
-    pub p_knee: f64,
-    /// Pressure at the start time [Pa].
-    pub p_start: f64,
+declare_params! {
+    /// A pressure node; its parameters as the description file gives them.
+    pub struct Volume {
+        v: "volume.V", "m3", G, "Oil volume of the node (line, hose, cavity)".range(1e-9, 10.0);
+        k: "volume.bulk_modulus", "Pa", G, "Bulk modulus of the oil (with the hose or pipe compliance folded in)"
+            .range(1e7, 1e10);
+        p_knee: "volume.p_knee", "Pa", G, "Pressure below which the effective bulk modulus falls (air release, cavitation)"
+            .range(1e3, 1e6)
+            .default(1e5, Provenance::Assumed, "1 bar, as the machine's setting chambers");
+        p_start: "volume.p_start", "Pa", G, "Pressure at the start time (absolute)"
+            .range(0.0, 1e9)
+            .default(1e5, Provenance::Assumed, "atmospheric: the circuit starts unloaded");
+    }
 }
 
 impl Volume {
@@ -78,46 +81,7 @@ impl Component for Volume {
     const KIND: &'static str = "volume";
 
     fn params() -> Vec<ParamSpec> {
-        vec![
-            ParamSpec::new(
-                "volume.V",
-                "m3",
-                G,
-                "Oil volume of the node (line, hose, cavity)",
-            )
-            .range(1e-9, 10.0),
-            ParamSpec::new(
-                "volume.bulk_modulus",
-                "Pa",
-                G,
-                "Bulk modulus of the oil (with the hose or pipe compliance folded in)",
-            )
-            .range(1e7, 1e10),
-            ParamSpec::new(
-                "volume.p_knee",
-                "Pa",
-                G,
-                "Pressure below which the effective bulk modulus falls (air release, cavitation)",
-            )
-            .range(1e3, 1e6)
-            .default(
-                1e5,
-                Provenance::Assumed,
-                "1 bar, as the machine's setting chambers",
-            ),
-            ParamSpec::new(
-                "volume.p_start",
-                "Pa",
-                G,
-                "Pressure at the start time (absolute)",
-            )
-            .range(0.0, 1e9)
-            .default(
-                1e5,
-                Provenance::Assumed,
-                "atmospheric: the circuit starts unloaded",
-            ),
-        ]
+        Volume::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
@@ -175,19 +139,7 @@ impl Component for Volume {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let v = Volume {
-            v: p.get("volume.V"),
-            k: p.get("volume.bulk_modulus"),
-            p_knee: p.get("volume.p_knee"),
-            p_start: p.get("volume.p_start"),
-        };
-        if ![v.v, v.k, v.p_knee, v.p_start]
-            .iter()
-            .all(|x| x.is_finite())
-        {
-            return Err("internal: volume parameter missing".into());
-        }
-        Ok(v)
+        Ok(Volume::read(p, ""))
     }
 
     fn init(&self, _u: &[f64], x: &mut [f64]) {
