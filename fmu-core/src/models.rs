@@ -13,7 +13,7 @@ pub fn registry_for(
     resource_dir: Option<&Path>,
 ) -> Result<Registry, BuildError> {
     match desc.kind.as_str() {
-        "machine" => crate::fmu::machine::registry(desc, resource_dir).map_err(BuildError::other),
+        "machine" => crate::fmu::machine::registry(desc, resource_dir),
         "test_lag" => crate::test_lag::registry(desc),
         k if crate::components::KINDS.contains(&k) => crate::components::registry(desc, resource_dir),
         other => Err(BuildError::other(format!(

@@ -364,18 +364,12 @@ impl<'a> ParamReader<'a> {
     }
 
     /// Ok if no problem was found.
-    pub fn check(self) -> Result<(), DescriptionErrors> {
+    pub fn finish(self) -> Result<(), DescriptionErrors> {
         if self.errors.is_empty() {
             Ok(())
         } else {
             Err(DescriptionErrors(self.errors))
         }
-    }
-
-    /// [`ParamReader::check`] with the problems as one message text (the
-    /// machine build, until it collects typed problems).
-    pub fn finish(self) -> Result<(), String> {
-        self.check().map_err(|e| e.to_string())
     }
 }
 

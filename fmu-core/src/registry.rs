@@ -207,6 +207,28 @@ impl VarSpec {
         v
     }
 
+    /// A real input by its unit's name, with its start value and `(min,
+    /// max)` range in SI and its description.
+    pub fn input(
+        name: &str,
+        unit: &str,
+        start: f64,
+        (min, max): (f64, f64),
+        description: &str,
+    ) -> Self {
+        Self::real_input(name, units::u(unit), start)
+            .describe(description)
+            .range(Some(min), Some(max))
+    }
+
+    /// A continuous real output by its unit's name, with its description
+    /// and the inputs it depends on directly.
+    pub fn output(name: &str, unit: &str, description: &str, depends: &[&str]) -> Self {
+        Self::real_output(name, units::u(unit))
+            .describe(description)
+            .depends(depends)
+    }
+
     /// A continuous real output (initial="calculated", no start).
     pub fn real_output(name: &str, unit: &Unit) -> Self {
         let mut v = Self::base(
@@ -324,13 +346,6 @@ impl std::fmt::Display for RegistryError {
 }
 
 impl std::error::Error for RegistryError {}
-
-/// The message text, for callers that report errors as strings.
-impl From<RegistryError> for String {
-    fn from(e: RegistryError) -> String {
-        e.to_string()
-    }
-}
 
 /// The registry of one FMU (one machine or controller description).
 #[derive(Debug, Clone, Serialize)]

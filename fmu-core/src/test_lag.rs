@@ -29,7 +29,7 @@ pub fn registry(desc: &Description) -> Result<Registry, BuildError> {
     let (_, tau) = r.read(&ParamSpec::new("tau", "s", "lag", "time constant").range(1e-6, 1e6));
     let (_, y0) = r.read(&ParamSpec::new("y0", "1", "lag", "initial output").range(-1e9, 1e9));
     r.check_unused();
-    r.check()?;
+    r.finish()?;
     let specs = vec![
         tau,
         y0,

@@ -687,14 +687,14 @@ fn piston_area(d: f64) -> f64 {
     std::f64::consts::PI * d * d / 4.0
 }
 
-/// Build the pumping group of a module choice with `z` pistons;
-/// `beta_abs_max` [rad] is the largest swivel angle it must reach.
+/// Build the pumping group of a module choice; `beta_abs_max` [rad] is the
+/// largest swivel angle it must reach.
 pub fn build_group(
     kind: &str,
     g: &dyn Lookup,
-    z: i32,
     beta_abs_max: f64,
 ) -> Result<Arc<dyn PumpingGroup>, String> {
+    let z = GroupParams::read(g, GROUP).z as i32;
     if !(1..=15).contains(&z) {
         return Err(format!("pumping_group.z = {z}: allowed 1 .. 15"));
     }

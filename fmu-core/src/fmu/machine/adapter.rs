@@ -9,7 +9,9 @@ use std::sync::Arc;
 
 use crate::description::Description;
 use crate::fmu::machine::build::{build, read_table, ValueLookup};
-use crate::fmu::machine::declarations::{output_specs, parameter_specs, Choice};
+use crate::fmu::machine::declarations::{
+    output_names, parameter_specs, write_outputs, Choice, OutputCtx,
+};
 use crate::model::machine::{Inputs, Machine, Tables};
 use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
 use crate::registry::{Registry, Values};
@@ -75,9 +77,9 @@ impl IoSlots {
             a_t: [o("valve.area_AT".into()), o("valve.area_BT".into())],
             p_sup: s("valve.p_supply")?,
             p_tank: s("valve.p_tank")?,
-            outputs: output_specs(choice)
+            outputs: output_names(choice)
                 .iter()
-                .map(|o| s(&o.0))
+                .map(|n| s(n))
                 .collect::<Result<_, _>>()?,
             swivel_state: s("swivel_state")?,
             operating_mode: s("operating_mode")?,
@@ -264,68 +266,13 @@ impl MachineModel {
         Ok(())
     }
 
-    /// Output values in the order of `output_specs`.
-    fn output_values(&self, m: &Machine) -> Vec<f64> {
-        let inp = self.inputs();
-        let y = self.dynamic.y;
-        let mode = self.dynamic.mode;
-        let dbeta = if matches!(mode, SwivelMode::Free { .. }) {
-            y[IV]
-        } else {
-            0.0
-        };
-        let f = m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(&y));
-        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &m.friction);
-        let pr = m.ports(&inp, y[IB]);
-        let disp = m.group.displacement(y[IB]);
-        let mut v = vec![
-            y[IB],
-            dbeta,
-            disp / m.v_max,
-            disp,
-            pr.q_a,
-            pr.q_b,
-            pr.q_case,
-            pr.torque,
-        ];
-        for ps in f.pistons.iter().take(m.pistons.len()) {
-            v.extend([ps.x, ps.dx * dbeta, ps.force, ps.torque]);
-        }
-        for c in 0..m.chambers.len() {
-            v.extend([f.p_ch[c], f.q_leak[c]]);
-        }
-        v.extend([
-            f.q_sup,
-            f.q_tank,
-            f.t_setting,
-            f.t_spring,
-            f.t_group,
-            f.t_pulsation,
-            f.active(),
-            t_fric,
-            t_stop,
-            f.active() + t_fric + t_stop,
-            f.mx,
-            f.mz,
-            f.j_eff,
-            y[IPHI].rem_euclid(std::f64::consts::TAU),
-            pr.loss_total(),
-            pr.loss_friction,
-            pr.loss_leak_internal + pr.loss_leak_external,
-            pr.torque * inp.w,
-        ]);
-        v
-    }
-
     pub(crate) fn write_outputs(&mut self) {
         let Some(m) = self.machine.clone() else {
             return;
         };
-        let vals = self.output_values(&m);
+        let ctx = OutputCtx::new(&m, self.inputs(), self.dynamic.y, self.dynamic.mode);
         let s = self.slots.clone();
-        for (slot, x) in s.outputs.iter().zip(vals) {
-            self.values.reals[*slot] = x;
-        }
+        write_outputs(&ctx, &s.outputs, &mut self.values.reals);
         self.values.reals[s.displacement_max] = m.v_max;
         self.values.reals[s.stroke] = m.stroke();
         self.values.integers[s.swivel_state] = self.dynamic.mode.code();

@@ -5,20 +5,20 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::description::Description;
+use crate::description::{BuildError, Description, DescriptionError, DescriptionErrors};
 use crate::fmu::machine::declarations::{
-    input_specs, output_specs, parameter_specs, read_choice, union_specs, widest, Choice, G_OTHER,
-    G_PULS,
+    chamber_prefix, input_specs, output_specs, parameter_specs, piston_prefix, read_choice,
+    union_specs, widest, ChamberParams, Choice, LossParams, OilParams, RatingParams, ScaleParams,
+    SwivelParams, G_OTHER, G_PULS,
 };
 use crate::model::losses::LossModel;
 use crate::model::machine::{ChamberData, Machine, PistonPressure, SettingPiston, Tables};
 use crate::model::mechanism;
-use crate::model::modules::{self, Lookup, SLOTS};
+use crate::model::modules::{self, Lookup, PistonBiasParams, SettingPistonParams, Spring, SLOTS};
 use crate::model::pulsation::{PulsationMode, PulsationTable};
 use crate::model::swivel::Friction;
 use crate::params::ParamReader;
 use crate::registry::{Causality, EnumType, Registry, Store, Values, VarSpec, Variability};
-use crate::units::u;
 
 /// Everything a description produces.
 pub(crate) struct Built {
@@ -51,9 +51,8 @@ pub(crate) fn read_table(
     }
 }
 
-pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<Built, String> {
-    let mut errors = Vec::new();
-    let choice = read_choice(desc, &mut errors);
+/// The module slots' enumeration types and the module-choice parameters.
+fn module_parameters(choice: &Choice) -> (Vec<EnumType>, Vec<VarSpec>) {
     let mut enum_types = Vec::new();
     let mut specs = Vec::new();
     for (i, s) in SLOTS.iter().enumerate() {
@@ -78,25 +77,18 @@ pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<B
                 .group("modules"),
         );
     }
-    let mut reader = ParamReader::new(desc);
-    let specs_list = if desc.generic {
-        union_specs(&choice)
-    } else {
-        parameter_specs(&choice)
-    };
-    let io_choice = if desc.generic {
-        widest(&choice)
-    } else {
-        choice.clone()
-    };
-    for spec in specs_list {
-        let (_, v) = reader.read(&spec);
-        specs.push(v);
-    }
-    reader.check_unused();
-    if let Err(e) = reader.finish() {
-        errors.push(e);
-    }
+    (enum_types, specs)
+}
+
+/// The pulsation tables a description names in its resources (loaded from
+/// `resource_dir` when the pulsation slot needs them), and the string
+/// parameters naming them.
+fn pulsation_tables(
+    desc: &Description,
+    choice: &Choice,
+    resource_dir: Option<&Path>,
+    errors: &mut Vec<DescriptionError>,
+) -> (Tables, [VarSpec; 2]) {
     let pump_name = desc
         .resources
         .iter()
@@ -108,35 +100,40 @@ pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<B
         .find(|r| r.contains("pulsation_motor"))
         .cloned();
     let mut tables = Tables::default();
+    let mut problems = Vec::new();
     if choice.of("pulsation") != "off" {
         match (&pump_name, resource_dir) {
             (None, _) => {
-                errors.push("field 'resources': pulsation mode 'mean' or 'table' needs a pulsation table file (name containing 'pulsation')".into())
+                problems.push("field 'resources': pulsation mode 'mean' or 'table' needs a pulsation table file (name containing 'pulsation')".into())
             }
             (Some(n), Some(dir)) => {
-                tables.pump = read_table(dir, n, &mut errors);
+                tables.pump = read_table(dir, n, &mut problems);
                 tables.motor = match &motor_name {
-                    Some(m) => read_table(dir, m, &mut errors),
+                    Some(m) => read_table(dir, m, &mut problems),
                     None => tables.pump.clone(),
                 };
             }
             (Some(_), None) => {}
         }
     }
-    specs.push(
+    errors.extend(problems.into_iter().map(DescriptionError::Other));
+    let names = [
         VarSpec::string_parameter("pulsation.table", pump_name.as_deref().unwrap_or(""))
             .describe("Pulsation table file (pump operation) in the FMU's resources folder")
             .group(G_PULS),
-    );
-    specs.push(
         VarSpec::string_parameter(
             "pulsation.table_motor",
             motor_name.as_deref().or(pump_name.as_deref()).unwrap_or(""),
         )
         .describe("Pulsation table file (motor operation) in the FMU's resources folder")
         .group(G_PULS),
-    );
-    for (name, unit, d, group) in [
+    ];
+    (tables, names)
+}
+
+/// The calculated parameters (set from the assembled machine).
+fn calculated_parameters() -> Vec<VarSpec> {
+    [
         (
             "machine.displacement_max",
             "m3",
@@ -149,40 +146,49 @@ pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<B
             "Setting piston A travel between the max and min swivel angles",
             modules::G_SPM,
         ),
-    ] {
-        let mut c = VarSpec::real_output(name, u(unit)).describe(d);
+    ]
+    .into_iter()
+    .map(|(name, unit, d, group)| {
+        let mut c = VarSpec::output(name, unit, d, &[]);
         c.causality = Causality::CalculatedParameter;
         c.variability = Variability::Fixed;
         c.group = Some(group.into());
-        specs.push(c);
+        c
+    })
+    .collect()
+}
+
+pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<Built, BuildError> {
+    let mut errors = Vec::new();
+    let choice = read_choice(desc, &mut errors);
+    let (enum_types, mut specs) = module_parameters(&choice);
+    let mut reader = ParamReader::new(desc);
+    // A generic machine holds every module's parameters and the widest
+    // inputs and outputs; the module choice selects among them.
+    let (specs_list, io_choice) = if desc.generic {
+        (union_specs(&choice), widest(&choice))
+    } else {
+        (parameter_specs(&choice), choice.clone())
+    };
+    for spec in specs_list {
+        let (_, v) = reader.read(&spec);
+        specs.push(v);
     }
+    reader.check_unused();
+    errors.extend(reader.into_errors());
+    let (tables, table_names) = pulsation_tables(desc, &choice, resource_dir, &mut errors);
+    specs.extend(table_names);
+    specs.extend(calculated_parameters());
     specs.extend(input_specs(&io_choice));
-    for (name, unit, display, d, deps) in output_specs(&io_choice) {
-        let deps: Vec<&str> = deps.iter().map(|s| s.as_str()).collect();
-        let mut o = VarSpec::real_output(&name, u(unit))
-            .describe(&d)
-            .depends(&deps);
-        if let Some(du) = display {
-            o.display_unit = Some(du);
-        }
-        specs.push(o);
-    }
-    specs.push(
-        VarSpec::integer_output("swivel_state")
-            .describe("Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop"),
-    );
-    specs.push(
-        VarSpec::integer_output("operating_mode")
-            .describe("1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow"),
-    );
+    specs.extend(output_specs(&io_choice));
     if !errors.is_empty() {
-        return Err(errors.join("\n"));
+        return Err(DescriptionErrors(errors).into());
     }
     let registry = Registry::build(specs, enum_types)?;
     // Consistency checks that need several values: build the machine once.
     let values = registry.start_values();
     Machine::from_values(&registry, &values, &tables)
-        .map_err(|e| format!("inconsistent machine: {e}"))?;
+        .map_err(|e| BuildError::other(format!("inconsistent machine: {e}")))?;
     Ok(Built {
         registry,
         choice,
@@ -191,7 +197,7 @@ pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<B
 }
 
 /// The registry of a machine description.
-pub fn registry(desc: &Description, resource_dir: Option<&Path>) -> Result<Registry, String> {
+pub fn registry(desc: &Description, resource_dir: Option<&Path>) -> Result<Registry, BuildError> {
     build(desc, resource_dir).map(|b| b.registry)
 }
 
@@ -232,6 +238,100 @@ impl ValueLookup<'_> {
     }
 }
 
+/// Area of a circle of diameter `d` [m2].
+fn disc(d: f64) -> f64 {
+    std::f64::consts::PI * d * d / 4.0
+}
+
+/// The setting pistons of the module choice held in the values, and the
+/// chambers feeding them.
+fn pistons_and_chambers(
+    lk: &ValueLookup,
+    beta_min: f64,
+    beta_max: f64,
+) -> Result<(Vec<SettingPiston>, Vec<ChamberData>), String> {
+    let mut pistons = Vec::new();
+    let mut chambers = Vec::new();
+    let b_kind = lk.choice("setting_piston_B")?;
+    let b_own_chamber = lk.choice("setting_piston_B_pressure")? == "chamber_B";
+    let mut list = vec![("A", lk.choice("setting_piston_A")?)];
+    if b_kind != "none" {
+        list.push(("B", b_kind));
+    }
+    for (i, (name, kind)) in list.iter().enumerate() {
+        let prefix = piston_prefix(name);
+        let mech =
+            modules::build_setting_mechanism(kind, &prefix, lk, beta_min, beta_max, *name == "B")?;
+        mechanism::check_range(
+            mech.as_ref(),
+            beta_min,
+            beta_max,
+            &format!("setting piston {name} mechanism"),
+        )?;
+        let sp = SettingPistonParams::read(lk, &prefix);
+        // Only piston A declares an opposing face.
+        let db = if *name == "A" {
+            PistonBiasParams::read(lk, &prefix).d_bias
+        } else {
+            0.0
+        };
+        let dc = sp.d_control;
+        if db >= dc {
+            return Err(format!(
+                "{prefix}d_bias ({:.2} mm) must be smaller than {prefix}d_control ({:.2} mm)",
+                db * 1e3,
+                dc * 1e3
+            ));
+        }
+        let pressure = if *name == "A" || b_own_chamber {
+            let ch = ChamberParams::read(lk, &chamber_prefix(name));
+            chambers.push(ChamberData {
+                dead_volume: ch.dead_volume,
+                leak: ch.leak_conductance,
+                lubrication_area: disc(ch.lubrication_d),
+                piston: i,
+            });
+            PistonPressure::Chamber(chambers.len() - 1)
+        } else {
+            PistonPressure::PortB
+        };
+        pistons.push(SettingPiston {
+            name,
+            mechanism: mech,
+            mass: sp.mass,
+            a_control: disc(dc),
+            a_bias: disc(db),
+            pressure,
+        });
+    }
+    Ok((pistons, chambers))
+}
+
+/// The servo spring of the module choice held in the values, checked over
+/// the swivel range.
+fn servo_spring(lk: &ValueLookup, beta_min: f64, beta_max: f64) -> Result<Option<Spring>, String> {
+    let spring = modules::build_spring(lk.choice("servo_spring")?, lk)?;
+    if let Some(sp) = &spring {
+        mechanism::check_range(
+            sp.mechanism.as_ref(),
+            beta_min,
+            beta_max,
+            "servo spring mechanism",
+        )?;
+        for b in [beta_min, beta_max] {
+            let l = sp.length(sp.mechanism.kinematics(b).x);
+            if l <= 0.0 {
+                return Err(format!(
+                    "servo spring length is {:.2} mm at {:.2} deg: it must stay positive",
+                    l * 1e3,
+                    b.to_degrees()
+                ));
+            }
+        }
+    }
+    Ok(spring)
+}
+
 impl Machine {
     pub(crate) fn from_values(
         reg: &Registry,
@@ -239,8 +339,8 @@ impl Machine {
         tables: &Tables,
     ) -> Result<Machine, String> {
         let lk = ValueLookup { reg, values };
-        let g = |n: &str| lk.get(n);
-        let (beta_min, beta_max) = (g("swivel.beta_min"), g("swivel.beta_max"));
+        let sw = SwivelParams::read(&lk, "");
+        let (beta_min, beta_max) = (sw.beta_min, sw.beta_max);
         if beta_min >= beta_max {
             return Err(format!(
                 "swivel.beta_min ({:.3} deg) must be below swivel.beta_max ({:.3} deg)",
@@ -248,7 +348,7 @@ impl Machine {
                 beta_max.to_degrees()
             ));
         }
-        let b0 = g("swivel.beta_start");
+        let b0 = sw.beta_start;
         if b0 < beta_min || b0 > beta_max {
             return Err(format!(
                 "swivel.beta_start ({:.3} deg) must lie between the end stops ({:.3} .. {:.3} deg)",
@@ -257,87 +357,10 @@ impl Machine {
                 beta_max.to_degrees()
             ));
         }
-        let mut pistons = Vec::new();
-        let mut chambers = Vec::new();
-        let b_kind = lk.choice("setting_piston_B")?;
-        let b_own_chamber = lk.choice("setting_piston_B_pressure")? == "chamber_B";
-        let mut list = vec![("A", lk.choice("setting_piston_A")?)];
-        if b_kind != "none" {
-            list.push(("B", b_kind));
-        }
-        for (i, (name, kind)) in list.iter().enumerate() {
-            let prefix = format!("setting_piston_{name}.");
-            let mech = modules::build_setting_mechanism(
-                kind,
-                &prefix,
-                &lk,
-                beta_min,
-                beta_max,
-                *name == "B",
-            )?;
-            mechanism::check_range(
-                mech.as_ref(),
-                beta_min,
-                beta_max,
-                &format!("setting piston {name} mechanism"),
-            )?;
-            let dc = g(&format!("{prefix}d_control"));
-            let db = g(&format!("{prefix}d_bias"));
-            if db >= dc {
-                return Err(format!(
-                    "{prefix}d_bias ({:.2} mm) must be smaller than {prefix}d_control ({:.2} mm)",
-                    db * 1e3,
-                    dc * 1e3
-                ));
-            }
-            let pressure = if *name == "A" || b_own_chamber {
-                chambers.push(ChamberData {
-                    dead_volume: g(&format!("chamber_{name}.dead_volume")),
-                    leak: g(&format!("chamber_{name}.leak_conductance")),
-                    lubrication_area: {
-                        let d = g(&format!("chamber_{name}.lubrication_d"));
-                        std::f64::consts::PI * d * d / 4.0
-                    },
-                    piston: i,
-                });
-                PistonPressure::Chamber(chambers.len() - 1)
-            } else {
-                PistonPressure::PortB
-            };
-            pistons.push(SettingPiston {
-                name,
-                mechanism: mech,
-                mass: g(&format!("{prefix}mass")),
-                a_control: std::f64::consts::PI * dc * dc / 4.0,
-                a_bias: std::f64::consts::PI * db * db / 4.0,
-                pressure,
-            });
-        }
-        let spring = modules::build_spring(lk.choice("servo_spring")?, &lk)?;
-        if let Some(sp) = &spring {
-            mechanism::check_range(
-                sp.mechanism.as_ref(),
-                beta_min,
-                beta_max,
-                "servo spring mechanism",
-            )?;
-            for b in [beta_min, beta_max] {
-                let l = sp.length(sp.mechanism.kinematics(b).x);
-                if l <= 0.0 {
-                    return Err(format!(
-                        "servo spring length is {:.2} mm at {:.2} deg: it must stay positive",
-                        l * 1e3,
-                        b.to_degrees()
-                    ));
-                }
-            }
-        }
-        let group = modules::build_group(
-            lk.choice("pumping_group")?,
-            &lk,
-            g("pumping_group.z") as i32,
-            beta_max.abs().max(beta_min.abs()),
-        )?;
+        let (pistons, chambers) = pistons_and_chambers(&lk, beta_min, beta_max)?;
+        let spring = servo_spring(&lk, beta_min, beta_max)?;
+        let beta_abs_max = beta_max.abs().max(beta_min.abs());
+        let group = modules::build_group(lk.choice("pumping_group")?, &lk, beta_abs_max)?;
         let pulsation = match lk.choice("pulsation")? {
             "off" => PulsationMode::Off,
             "mean" => PulsationMode::Mean,
@@ -346,16 +369,20 @@ impl Machine {
         if pulsation != PulsationMode::Off && tables.pump.is_none() {
             return Err("pulsation mode 'mean' or 'table' needs a pulsation table".into());
         }
-        let v_max = group.displacement(beta_max.abs().max(beta_min.abs())).abs();
+        let v_max = group.displacement(beta_abs_max).abs();
+        let oil = OilParams::read(&lk, "");
+        let loss = LossParams::read(&lk, "");
+        let rating = RatingParams::read(&lk, "");
+        let scale = ScaleParams::read(&lk, "");
         Ok(Machine {
             beta_min,
             beta_max,
-            j_swivel: g("swivel.J"),
+            j_swivel: sw.j,
             friction: Friction {
-                viscous: g("friction.viscous"),
-                coulomb: g("friction.coulomb"),
-                stiction: g("friction.stiction"),
-                stick_band: g("friction.stick_band"),
+                viscous: sw.viscous,
+                coulomb: sw.coulomb,
+                stiction: sw.stiction,
+                stick_band: sw.stick_band,
             },
             pistons,
             chambers,
@@ -364,32 +391,32 @@ impl Machine {
             pulsation,
             tables: tables.clone(),
             losses: LossModel {
-                k_int: g("losses.leak_internal"),
-                k_ext: g("losses.leak_external"),
-                v_comp: g("losses.compression_volume"),
-                bulk_modulus: g("chamber.bulk_modulus"),
-                c_visc: g("losses.friction_viscous"),
-                t_coulomb: g("losses.friction_coulomb"),
-                c_press: g("losses.friction_pressure"),
+                k_int: loss.leak_internal,
+                k_ext: loss.leak_external,
+                v_comp: loss.compression_volume,
+                bulk_modulus: oil.bulk_modulus,
+                c_visc: loss.friction_viscous,
+                t_coulomb: loss.friction_coulomb,
+                c_press: loss.friction_pressure,
                 v_max,
-                w_smooth: g("losses.speed_smoothing"),
+                w_smooth: loss.speed_smoothing,
             },
             valve_mode: lk.choice("control_mode")? == "valve",
-            bulk: g("chamber.bulk_modulus"),
-            p_knee: g("chamber.p_knee"),
-            cd: g("chamber.Cd"),
-            rho: g("chamber.rho"),
-            dp_t: g("chamber.dp_transition"),
+            bulk: oil.bulk_modulus,
+            p_knee: oil.p_knee,
+            cd: oil.cd,
+            rho: oil.rho,
+            dp_t: oil.dp_t,
             scale: [
-                g("scale.setting_piston"),
-                g("scale.servo_spring"),
-                g("scale.pumping_group"),
-                g("scale.pulsation"),
+                scale.setting_piston,
+                scale.servo_spring,
+                scale.pumping_group,
+                scale.pulsation,
             ],
             v_max,
-            p_rated: g("machine.pressure_rated"),
-            w_rated: g("machine.speed_rated"),
-            w_min: g("machine.speed_min"),
+            p_rated: rating.pressure_rated,
+            w_rated: rating.speed_rated,
+            w_min: rating.speed_min,
         })
     }
 }

@@ -1,11 +1,19 @@
 //! What a machine FMU declares: the module choice of a description, the
-//! parameter specifications of a choice, and the input and output
-//! variables.
+//! parameters of a choice, and the input and output variables. Each
+//! parameter set is declared once ([`declare_params!`]) and read by
+//! `build.rs` through its struct; each output is declared once with the
+//! expression of its value ([`Output`]), so the registry's output list and
+//! the values written at a communication point cannot disagree.
 
-use crate::description::Description;
+use crate::description::{Description, DescriptionError, DescriptionErrors};
+use crate::model::losses::PortResult;
+use crate::model::machine::{Forces, Inputs, Machine};
 use crate::model::modules::{self, SLOTS};
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::model::swivel::{reactions, SwivelMode};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::VarSpec;
+use crate::sim::machine_piece::{pstate, IB, IPHI, IV};
+use crate::sim::State;
 use crate::units::u;
 
 pub(crate) const G_LIMITS: &str = "swivel limits";
@@ -50,28 +58,33 @@ impl Choice {
     }
 }
 
-pub(crate) fn read_choice(desc: &Description, errors: &mut Vec<String>) -> Choice {
+/// The module choice of a description; a problem per missing or unknown
+/// slot or choice (the slot's first choice stands in for it).
+pub(crate) fn read_choice(desc: &Description, errors: &mut Vec<DescriptionError>) -> Choice {
     let mut names = Vec::new();
     for s in SLOTS {
         let allowed = || s.choices.iter().map(|c| c.0).collect::<Vec<_>>().join(", ");
         let given = desc.modules.get(s.key).map(|x| x.as_str()).or(s.default);
         match given {
             None => {
-                errors.push(format!(
-                    "field 'modules.{}' is missing; allowed: {}",
-                    s.key,
-                    allowed()
-                ));
+                errors.push(DescriptionError::MissingModule {
+                    slot: s.key.to_string(),
+                    message: format!(
+                        "field 'modules.{}' is missing; allowed: {}",
+                        s.key,
+                        allowed()
+                    ),
+                });
                 names.push(s.choices[0].0);
             }
             Some(v) => match s.choices.iter().find(|c| c.0 == v) {
                 Some(c) => names.push(c.0),
                 None => {
-                    errors.push(format!(
+                    errors.push(DescriptionError::Other(format!(
                         "field 'modules.{}': '{v}' is not a module; allowed: {}",
                         s.key,
                         allowed()
-                    ));
+                    )));
                     names.push(s.choices[0].0);
                 }
             },
@@ -79,10 +92,10 @@ pub(crate) fn read_choice(desc: &Description, errors: &mut Vec<String>) -> Choic
     }
     for k in desc.modules.keys() {
         if !SLOTS.iter().any(|s| s.key == k) {
-            errors.push(format!(
+            errors.push(DescriptionError::Other(format!(
                 "field 'modules.{k}' is not a module slot; allowed: {}",
                 SLOTS.iter().map(|s| s.key).collect::<Vec<_>>().join(", ")
-            ));
+            )));
         }
     }
     Choice { names }
@@ -128,402 +141,697 @@ pub(crate) fn union_specs(base: &Choice) -> Vec<ParamSpec> {
     out
 }
 
+declare_params! {
+    /// Swivel limits, start, inertia and bearing friction.
+    pub struct SwivelParams {
+        beta_max: "swivel.beta_max", "rad", G_LIMITS, "Maximum swivel angle (end stop)"
+            .range(-45.0 * DEG, 45.0 * DEG);
+        beta_min: "swivel.beta_min", "rad", G_LIMITS, "Minimum swivel angle (end stop)"
+            .range(-45.0 * DEG, 45.0 * DEG);
+        beta_start: "swivel.beta_start", "rad", G_LIMITS, "Swivel angle at the start time"
+            .range(-45.0 * DEG, 45.0 * DEG);
+        velocity_start: "swivel.velocity_start", "rad/s", G_LIMITS, "Swivel velocity at the start time"
+            .range(-100.0, 100.0)
+            .display("deg/s");
+        j: "swivel.J", "kg.m2", G_SWIVEL, "Inertia of the swash plate (or yoke) about the swivel axis"
+            .range(1e-7, 10.0);
+        viscous: "friction.viscous", "N.m.s/rad", G_SWIVEL, "Viscous friction coefficient of the swivel bearing"
+            .range(0.0, 1e4)
+            .tunable();
+        coulomb: "friction.coulomb", "N.m", G_SWIVEL, "Coulomb friction torque of the swivel bearing"
+            .range(0.0, 1e5)
+            .tunable();
+        stiction: "friction.stiction", "N.m", G_SWIVEL, "Stiction (breakaway) torque of the swivel bearing"
+            .range(0.0, 1e5)
+            .tunable();
+        stick_band: "friction.stick_band", "rad/s", G_SWIVEL, "Karnopp stick band: below this speed a decelerating swivel sticks"
+            .range(0.0, 1.0)
+            .display("deg/s")
+            .tunable();
+    }
+}
+
+declare_params! {
+    /// A setting chamber's own parameters (names after "chamber_A." or
+    /// "chamber_B.").
+    pub struct ChamberParams {
+        dead_volume: "dead_volume", "m3", G_CHAMBER, "Setting chamber volume at zero piston travel"
+            .range(1e-8, 1e-2);
+        leak_conductance: "leak_conductance", "m3/(s.Pa)", G_CHAMBER, "Laminar clearance leakage from the chamber to the case"
+            .range(0.0, 1e-8);
+        lubrication_d: "lubrication_d", "m", G_CHAMBER, "Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges' Cd; 0: none)"
+            .range(0.0, 5e-3)
+            .default(0.0, Provenance::Assumed, "no lubrication orifice (the thesis's appendix A varies it)");
+        p_start: "p_start", "Pa", G_CHAMBER, "Chamber pressure at the start time (valve mode)"
+            .range(0.0, 1e8);
+    }
+}
+
+declare_params! {
+    /// The oil of the setting chambers and the law of their metering edges.
+    pub struct OilParams {
+        bulk_modulus: "chamber.bulk_modulus", "Pa", G_CHAMBER, "Bulk modulus of the oil in the setting chambers"
+            .range(1e7, 1e10);
+        p_knee: "chamber.p_knee", "Pa", G_CHAMBER, "Pressure below which the effective bulk modulus falls (air release, cavitation)"
+            .range(1e3, 1e6)
+            .default(1e5, Provenance::Assumed, "1 bar");
+        cd: "chamber.Cd", "1", G_CHAMBER, "Discharge coefficient of the metering edges".range(0.1, 1.0);
+        rho: "chamber.rho", "kg/m3", G_CHAMBER, "Oil density".range(500.0, 1500.0);
+        dp_t: "chamber.dp_transition", "Pa", G_CHAMBER, "Pressure drop of the laminar-turbulent transition of the metering edges"
+            .range(1.0, 1e6);
+    }
+}
+
+declare_params! {
+    /// Catalogue data: displacement and the rated ranges (warnings).
+    pub struct RatingParams {
+        displacement_catalogue: "machine.displacement_catalogue", "m3", G_OTHER, "Catalogue maximum displacement per revolution"
+            .range(1e-7, 1e-2);
+        pressure_rated: "machine.pressure_rated", "Pa", G_OTHER, "Rated (continuous) pressure; above it a warning is logged"
+            .range(1e5, 1e9);
+        speed_rated: "machine.speed_rated", "rad/s", G_OTHER, "Rated maximum shaft speed; above it a warning is logged"
+            .range(1.0, 2e3);
+        speed_min: "machine.speed_min", "rad/s", G_OTHER, "Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged"
+            .range(-2e3, 2e3)
+            .default(0.0, Provenance::Assumed, "unidirectional: reverse rotation is not rated");
+    }
+}
+
+declare_params! {
+    /// Shaft friction and leakage losses.
+    pub struct LossParams {
+        leak_internal: "losses.leak_internal", "m3/(s.Pa)", G_LOSS, "Cross-port laminar leakage coefficient"
+            .range(0.0, 1e-9);
+        leak_external: "losses.leak_external", "m3/(s.Pa)", G_LOSS, "Leakage coefficient of each port to the case drain"
+            .range(0.0, 1e-9);
+        compression_volume: "losses.compression_volume", "m3", G_LOSS, "Dead volume compressed per revolution (compressibility flow loss)"
+            .range(0.0, 1e-2);
+        friction_viscous: "losses.friction_viscous", "N.m.s/rad", G_LOSS, "Viscous shaft friction coefficient"
+            .range(0.0, 100.0);
+        friction_coulomb: "losses.friction_coulomb", "N.m", G_LOSS, "Constant Coulomb shaft friction torque"
+            .range(0.0, 1e4);
+        friction_pressure: "losses.friction_pressure", "1", G_LOSS, "Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)"
+            .range(0.0, 0.5);
+        speed_smoothing: "losses.speed_smoothing", "rad/s", G_LOSS, "Speed over which the Coulomb shaft friction fades in around standstill"
+            .range(1e-3, 100.0)
+            .default(1.0, Provenance::Assumed, "numerical smoothing");
+    }
+}
+
+declare_params! {
+    /// Tuning factors of the swivel torques.
+    pub struct ScaleParams {
+        setting_piston: "scale.setting_piston", "1", G_SCALE, "Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)"
+            .range(0.5, 1.5)
+            .tunable()
+            .default(1.0, Provenance::Assumed, "no scaling");
+        servo_spring: "scale.servo_spring", "1", G_SCALE, "Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)"
+            .range(0.5, 1.5)
+            .tunable()
+            .default(1.0, Provenance::Assumed, "no scaling");
+        pumping_group: "scale.pumping_group", "1", G_SCALE, "Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)"
+            .range(0.5, 1.5)
+            .tunable()
+            .default(1.0, Provenance::Assumed, "no scaling");
+        pulsation: "scale.pulsation", "1", G_SCALE, "Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)"
+            .range(0.5, 1.5)
+            .tunable()
+            .default(1.0, Provenance::Assumed, "no scaling");
+    }
+}
+
+/// Prefix of a setting piston's parameter names, e.g. "setting_piston_A.".
+pub(crate) fn piston_prefix(name: &str) -> String {
+    format!("setting_piston_{name}.")
+}
+
+/// Prefix of a setting chamber's parameter names, e.g. "chamber_A.".
+pub(crate) fn chamber_prefix(name: &str) -> String {
+    format!("chamber_{name}.")
+}
+
 /// Parameter specifications of a module choice, in registry order.
 pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
-    let p = ParamSpec::new;
-    let mut v = vec![
-        p(
-            "swivel.beta_max",
-            "rad",
-            G_LIMITS,
-            "Maximum swivel angle (end stop)",
-        )
-        .range(-45.0 * DEG, 45.0 * DEG),
-        p(
-            "swivel.beta_min",
-            "rad",
-            G_LIMITS,
-            "Minimum swivel angle (end stop)",
-        )
-        .range(-45.0 * DEG, 45.0 * DEG),
-        p(
-            "swivel.beta_start",
-            "rad",
-            G_LIMITS,
-            "Swivel angle at the start time",
-        )
-        .range(-45.0 * DEG, 45.0 * DEG),
-        p(
-            "swivel.velocity_start",
-            "rad/s",
-            G_LIMITS,
-            "Swivel velocity at the start time",
-        )
-        .range(-100.0, 100.0)
-        .display("deg/s"),
-        p(
-            "swivel.J",
-            "kg.m2",
-            G_SWIVEL,
-            "Inertia of the swash plate (or yoke) about the swivel axis",
-        )
-        .range(1e-7, 10.0),
-        p(
-            "friction.viscous",
-            "N.m.s/rad",
-            G_SWIVEL,
-            "Viscous friction coefficient of the swivel bearing",
-        )
-        .range(0.0, 1e4)
-        .tunable(),
-        p(
-            "friction.coulomb",
-            "N.m",
-            G_SWIVEL,
-            "Coulomb friction torque of the swivel bearing",
-        )
-        .range(0.0, 1e5)
-        .tunable(),
-        p(
-            "friction.stiction",
-            "N.m",
-            G_SWIVEL,
-            "Stiction (breakaway) torque of the swivel bearing",
-        )
-        .range(0.0, 1e5)
-        .tunable(),
-        p(
-            "friction.stick_band",
-            "rad/s",
-            G_SWIVEL,
-            "Karnopp stick band: below this speed a decelerating swivel sticks",
-        )
-        .range(0.0, 1.0)
-        .display("deg/s")
-        .tunable(),
-    ];
-    let pistons = choice.pistons();
-    for (name, kind) in &pistons {
-        let prefix = format!("setting_piston_{name}.");
+    let mut v = SwivelParams::specs("");
+    for (name, kind) in &choice.pistons() {
+        let prefix = piston_prefix(name);
         v.extend(modules::setting_mechanism_specs(kind, &prefix));
         v.extend(modules::setting_piston_specs(&prefix, *name == "A"));
     }
     for c in CH.iter().take(choice.chambers()) {
-        v.extend([
-            p(
-                &format!("chamber_{c}.dead_volume"),
-                "m3",
-                G_CHAMBER,
-                "Setting chamber volume at zero piston travel",
-            )
-            .range(1e-8, 1e-2),
-            p(
-                &format!("chamber_{c}.leak_conductance"),
-                "m3/(s.Pa)",
-                G_CHAMBER,
-                "Laminar clearance leakage from the chamber to the case",
-            )
-            .range(0.0, 1e-8),
-            p(
-                &format!("chamber_{c}.lubrication_d"),
-                "m",
-                G_CHAMBER,
-                "Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges' Cd; 0: none)",
-            )
-            .range(0.0, 5e-3)
-            .default(0.0, Provenance::Assumed, "no lubrication orifice (the thesis's appendix A varies it)"),
-            p(
-                &format!("chamber_{c}.p_start"),
-                "Pa",
-                G_CHAMBER,
-                "Chamber pressure at the start time (valve mode)",
-            )
-            .range(0.0, 1e8),
-        ]);
+        v.extend(ChamberParams::specs(&chamber_prefix(c)));
     }
-    v.extend([
-        p(
-            "chamber.bulk_modulus",
-            "Pa",
-            G_CHAMBER,
-            "Bulk modulus of the oil in the setting chambers",
-        )
-        .range(1e7, 1e10),
-        p(
-            "chamber.p_knee",
-            "Pa",
-            G_CHAMBER,
-            "Pressure below which the effective bulk modulus falls (air release, cavitation)",
-        )
-        .range(1e3, 1e6)
-        .default(1e5, Provenance::Assumed, "1 bar"),
-        p(
-            "chamber.Cd",
-            "1",
-            G_CHAMBER,
-            "Discharge coefficient of the metering edges",
-        )
-        .range(0.1, 1.0),
-        p("chamber.rho", "kg/m3", G_CHAMBER, "Oil density").range(500.0, 1500.0),
-        p(
-            "chamber.dp_transition",
-            "Pa",
-            G_CHAMBER,
-            "Pressure drop of the laminar-turbulent transition of the metering edges",
-        )
-        .range(1.0, 1e6),
-    ]);
+    v.extend(OilParams::specs(""));
     v.extend(modules::spring_specs(choice.of("servo_spring")));
     v.extend(modules::group_specs(choice.of("pumping_group")));
-    v.extend([
-        p("machine.displacement_catalogue", "m3", G_OTHER, "Catalogue maximum displacement per revolution").range(1e-7, 1e-2),
-        p("machine.pressure_rated", "Pa", G_OTHER, "Rated (continuous) pressure; above it a warning is logged").range(1e5, 1e9),
-        p("machine.speed_rated", "rad/s", G_OTHER, "Rated maximum shaft speed; above it a warning is logged").range(1.0, 2e3),
-        p("machine.speed_min", "rad/s", G_OTHER, "Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged")
-            .range(-2e3, 2e3)
-            .default(0.0, Provenance::Assumed, "unidirectional: reverse rotation is not rated"),
-        p("losses.leak_internal", "m3/(s.Pa)", G_LOSS, "Cross-port laminar leakage coefficient").range(0.0, 1e-9),
-        p("losses.leak_external", "m3/(s.Pa)", G_LOSS, "Leakage coefficient of each port to the case drain").range(0.0, 1e-9),
-        p("losses.compression_volume", "m3", G_LOSS, "Dead volume compressed per revolution (compressibility flow loss)").range(0.0, 1e-2),
-        p("losses.friction_viscous", "N.m.s/rad", G_LOSS, "Viscous shaft friction coefficient").range(0.0, 100.0),
-        p("losses.friction_coulomb", "N.m", G_LOSS, "Constant Coulomb shaft friction torque").range(0.0, 1e4),
-        p("losses.friction_pressure", "1", G_LOSS, "Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)").range(0.0, 0.5),
-        p("losses.speed_smoothing", "rad/s", G_LOSS, "Speed over which the Coulomb shaft friction fades in around standstill")
-            .range(1e-3, 100.0)
-            .default(1.0, Provenance::Assumed, "numerical smoothing"),
-    ]);
-    for (n, d) in [
-        ("setting_piston", "setting piston forces"),
-        ("servo_spring", "servo spring force"),
-        ("pumping_group", "pumping-group inertial torque"),
-        ("pulsation", "pressure-pulsation torque"),
-    ] {
-        v.push(
-            p(
-                &format!("scale.{n}"),
-                "1",
-                G_SCALE,
-                &format!("Scaling factor of the {d} (tuning; the thesis allows +/-3 %)"),
-            )
-            .range(0.5, 1.5)
-            .tunable()
-            .default(1.0, Provenance::Assumed, "no scaling"),
-        );
-    }
+    v.extend(RatingParams::specs(""));
+    v.extend(LossParams::specs(""));
+    v.extend(ScaleParams::specs(""));
     v
 }
 
-/// (name, SI unit, display unit, description, inputs with direct feed-through)
-pub(crate) type OutputSpec = (
-    String,
-    &'static str,
-    Option<&'static str>,
-    String,
-    Vec<String>,
-);
-
-pub(crate) fn ins(names: &[&str]) -> Vec<String> {
-    names.iter().map(|s| s.to_string()).collect()
-}
-
-/// Output specifications in the order `MachineModel::output_values` fills them.
-pub(crate) fn output_specs(choice: &Choice) -> Vec<OutputSpec> {
-    let o = |n: &str, un: &'static str, d: &str, deps: Vec<String>| {
-        (n.to_string(), un, None, d.to_string(), deps)
-    };
-    let mut all_p: Vec<String> = ins(&["shaft_speed", "p_A", "p_B", "p_case"]);
-    for c in CH.iter().take(choice.chambers()) {
-        all_p.push(format!("chamber_{c}.p_measured"));
-    }
-    let mut v = vec![
-        o(
-            "swivel_angle",
-            "rad",
-            "Swivel angle (swash plate or yoke)",
-            vec![],
-        ),
-        (
-            "swivel_velocity".into(),
-            "rad/s",
-            Some("deg/s"),
-            "Swivel angular velocity".into(),
-            vec![],
-        ),
-        o(
-            "displacement_fraction",
-            "1",
-            "Displacement over maximum displacement (negative over centre)",
-            vec![],
-        ),
-        o(
-            "displacement",
-            "m3",
-            "Geometric displacement per revolution at the current swivel angle",
-            vec![],
-        ),
-        o(
-            "Q_A",
-            "m3/s",
-            "Flow into the machine at port A",
-            ins(&["shaft_speed", "p_A", "p_B", "p_case"]),
-        ),
-        o(
-            "Q_B",
-            "m3/s",
-            "Flow into the machine at port B",
-            ins(&["shaft_speed", "p_A", "p_B", "p_case"]),
-        ),
-        o(
-            "Q_case",
-            "m3/s",
-            "Flow into the machine at the case drain (negative: leakage out)",
-            ins(&["p_A", "p_B", "p_case"]),
-        ),
-        o(
-            "shaft_torque",
-            "N.m",
-            "Torque applied by the shaft to the machine (positive: pump input)",
-            ins(&["shaft_speed", "p_A", "p_B"]),
-        ),
-    ];
-    for (name, _) in choice.pistons() {
-        let mut deps = ins(&["p_B", "p_case"]);
-        if name == "A" || choice.chambers() == 2 {
-            deps.push(format!("chamber_{name}.p_measured"));
-        }
-        v.extend([
-            o(
-                &format!("setting_piston_{name}.position"),
-                "m",
-                "Setting piston travel from its position at the max swivel angle (LVDT signal)",
-                vec![],
-            ),
-            o(
-                &format!("setting_piston_{name}.velocity"),
-                "m/s",
-                "Setting piston velocity",
-                vec![],
-            ),
-            o(
-                &format!("setting_piston_{name}.force"),
-                "N",
-                "Net pressure force on the setting piston (scaled)",
-                deps.clone(),
-            ),
-            o(
-                &format!("setting_piston_{name}.torque"),
-                "N.m",
-                "Torque of the setting piston on the swivel",
-                deps,
-            ),
-        ]);
-    }
-    for c in CH.iter().take(choice.chambers()) {
-        let m = format!("chamber_{c}.p_measured");
-        v.extend([
-            o(
-                &format!("chamber_{c}.pressure"),
-                "Pa",
-                "Setting chamber pressure (absolute)",
-                vec![m.clone()],
-            ),
-            o(
-                &format!("chamber_{c}.Q_leak"),
-                "m3/s",
-                "Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)",
-                vec![m, "p_case".into()],
-            ),
-        ]);
-    }
-    let mut vdeps = ins(&[
-        "valve.p_supply",
-        "valve.p_tank",
-        "valve.area_PA",
-        "valve.area_AT",
-    ]);
-    if choice.chambers() == 2 {
-        vdeps.extend(ins(&["valve.area_PB", "valve.area_BT"]));
-    }
-    v.extend([
-        o("valve.Q_supply", "m3/s", "Flow drawn from the control supply through the P edges (valve mode)", vdeps.clone()),
-        o("valve.Q_tank", "m3/s", "Flow returned to tank through the T edges (valve mode)", vdeps),
-        o("torque.setting_piston", "N.m", "Torque of the setting pistons on the swivel", all_p.clone()),
-        o("torque.servo_spring", "N.m", "Torque of the servo spring on the swivel", vec![]),
-        o("torque.pumping_group", "N.m", "Inertial torque of the pumping pistons on the swivel", ins(&["shaft_speed"])),
-        o("torque.pulsation", "N.m", "Pressure-pulsation torque of the pumping pistons on the swivel", ins(&["p_A", "p_B"])),
-        o("torque.active", "N.m", "Sum of the active torques (setting pistons, spring, pumping group, pulsation)", all_p.clone()),
-        o("torque.friction", "N.m", "Friction torque of the swivel bearing (stick reaction while stuck)", all_p.clone()),
-        o("torque.stop_reaction", "N.m", "Reaction torque of the end stops", all_p.clone()),
-        o("torque.resultant", "N.m", "Resultant torque on the swivel (active + friction + stop)", all_p.clone()),
-        o("torque.Mx", "N.m", "Moment of the setting piston forces about the x axis (loads the swivel bearing; information)", all_p.clone()),
-        o("torque.Mz", "N.m", "Moment of the setting piston forces about the z axis (information)", all_p),
-        o("swivel_inertia_effective", "kg.m2", "Swivel inertia with the reflected piston masses", vec![]),
-        ("shaft_angle".into(), "rad", None, "Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)".into(), vec![]),
-        o("power.loss", "W", "Power lost in the machine: friction and leakage (>= 0)", ins(&["shaft_speed", "p_A", "p_B", "p_case"])),
-        o("power.loss_friction", "W", "Shaft friction loss", ins(&["shaft_speed", "p_A", "p_B"])),
-        o("power.loss_leakage", "W", "Internal and external leakage loss", ins(&["shaft_speed", "p_A", "p_B", "p_case"])),
-        o("power.shaft", "W", "Mechanical power into the machine at the shaft", ins(&["shaft_speed", "p_A", "p_B"])),
-    ]);
-    v
-}
-
+/// The real inputs of a module choice.
 pub(crate) fn input_specs(choice: &Choice) -> Vec<VarSpec> {
     let bar = 1e5;
+    let pressure = (0.0, 1e9);
+    let area = (0.0, 1e-2);
+    let rpm = std::f64::consts::TAU / 60.0;
     let mut v = vec![
-        VarSpec::real_input(
+        VarSpec::input(
             "shaft_speed",
-            u("rad/s"),
-            1500.0 * std::f64::consts::TAU / 60.0,
-        )
-        .describe("Shaft speed")
-        .range(Some(-2e3), Some(2e3)),
-        VarSpec::real_input("p_A", u("Pa"), bar)
-            .describe("Pressure at port A (absolute)")
-            .range(Some(0.0), Some(1e9)),
-        VarSpec::real_input("p_B", u("Pa"), bar)
-            .describe("Pressure at port B (absolute)")
-            .range(Some(0.0), Some(1e9)),
-        VarSpec::real_input("p_case", u("Pa"), bar)
-            .describe("Case drain pressure (absolute)")
-            .range(Some(0.0), Some(1e9)),
+            "rad/s",
+            1500.0 * rpm,
+            (-2e3, 2e3),
+            "Shaft speed",
+        ),
+        VarSpec::input("p_A", "Pa", bar, pressure, "Pressure at port A (absolute)"),
+        VarSpec::input("p_B", "Pa", bar, pressure, "Pressure at port B (absolute)"),
+        VarSpec::input(
+            "p_case",
+            "Pa",
+            bar,
+            pressure,
+            "Case drain pressure (absolute)",
+        ),
     ];
-    for c in CH.iter().take(choice.chambers()) {
-        v.push(
-            VarSpec::real_input(&format!("chamber_{c}.p_measured"), u("Pa"), bar)
-                .describe(&format!("Setting chamber {c} pressure (absolute), used in control_mode = measured_pressure"))
-                .range(Some(0.0), Some(1e9)),
-        );
-    }
-    for c in CH.iter().take(choice.chambers()) {
-        v.push(
-            VarSpec::real_input(&format!("valve.area_P{c}"), u("m2"), 0.0)
-                .describe(&format!("Open area of the P->{c} metering edge into setting chamber {c}, used in control_mode = valve"))
-                .range(Some(0.0), Some(1e-2)),
-        );
-        v.push(
-            VarSpec::real_input(&format!("valve.area_{c}T"), u("m2"), 0.0)
-                .describe(&format!("Open area of the {c}->T metering edge from setting chamber {c}, used in control_mode = valve"))
-                .range(Some(0.0), Some(1e-2)),
-        );
+    let chambers = || CH.iter().take(choice.chambers());
+    v.extend(chambers().map(|c| {
+        VarSpec::input(
+            &format!("chamber_{c}.p_measured"),
+            "Pa",
+            bar,
+            pressure,
+            &format!(
+                "Setting chamber {c} pressure (absolute), used in control_mode = measured_pressure"
+            ),
+        )
+    }));
+    for c in chambers() {
+        v.push(VarSpec::input(
+            &format!("valve.area_P{c}"),
+            "m2",
+            0.0,
+            area,
+            &format!("Open area of the P->{c} metering edge into setting chamber {c}, used in control_mode = valve"),
+        ));
+        v.push(VarSpec::input(
+            &format!("valve.area_{c}T"),
+            "m2",
+            0.0,
+            area,
+            &format!("Open area of the {c}->T metering edge from setting chamber {c}, used in control_mode = valve"),
+        ));
     }
     v.extend([
-        VarSpec::real_input("valve.p_supply", u("Pa"), bar)
-            .describe(
-                "Control supply pressure at the P edges (absolute), used in control_mode = valve",
-            )
-            .range(Some(0.0), Some(1e9)),
-        VarSpec::real_input("valve.p_tank", u("Pa"), bar)
-            .describe("Tank pressure at the T edges (absolute), used in control_mode = valve")
-            .range(Some(0.0), Some(1e9)),
+        VarSpec::input(
+            "valve.p_supply",
+            "Pa",
+            bar,
+            pressure,
+            "Control supply pressure at the P edges (absolute), used in control_mode = valve",
+        ),
+        VarSpec::input(
+            "valve.p_tank",
+            "Pa",
+            bar,
+            pressure,
+            "Tank pressure at the T edges (absolute), used in control_mode = valve",
+        ),
     ]);
     v
+}
+
+/// Everything an output's value is computed from, evaluated once per
+/// communication point.
+pub(crate) struct OutputCtx<'a> {
+    pub(crate) m: &'a Machine,
+    pub(crate) inp: Inputs,
+    /// The state: swivel angle, velocity, shaft angle, chamber pressures.
+    pub(crate) y: State,
+    /// Swivel velocity, zero unless the swivel moves freely [rad/s].
+    pub(crate) dbeta: f64,
+    pub(crate) f: Forces,
+    /// Friction and end-stop reaction torques on the swivel [N.m].
+    pub(crate) t_fric: f64,
+    pub(crate) t_stop: f64,
+    pub(crate) pr: PortResult,
+    /// Displacement at the current swivel angle [m3].
+    pub(crate) disp: f64,
+}
+
+impl<'a> OutputCtx<'a> {
+    pub(crate) fn new(m: &'a Machine, inp: Inputs, y: State, mode: SwivelMode) -> OutputCtx<'a> {
+        let dbeta = if matches!(mode, SwivelMode::Free { .. }) {
+            y[IV]
+        } else {
+            0.0
+        };
+        let f = m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(&y));
+        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &m.friction);
+        let pr = m.ports(&inp, y[IB]);
+        let disp = m.group.displacement(y[IB]);
+        OutputCtx {
+            m,
+            inp,
+            y,
+            dbeta,
+            f,
+            t_fric,
+            t_stop,
+            pr,
+            disp,
+        }
+    }
+}
+
+/// The inputs an output depends on directly (ModelStructure).
+#[derive(Debug, Clone, Copy)]
+enum Deps {
+    /// Exactly these.
+    Inputs(&'static [&'static str]),
+    /// Shaft speed, port and case pressures and the measured pressure of
+    /// each chamber present.
+    AllPressures,
+    /// The valve-mode inputs of the chambers present.
+    Valve,
+    /// p_B, p_case and the measured pressure of the piston's own chamber.
+    Piston,
+    /// The chamber's measured pressure (and p_case with `true`).
+    Chamber(bool),
+}
+
+const NONE: Deps = Deps::Inputs(&[]);
+const SPEED_PORTS: Deps = Deps::Inputs(&["shaft_speed", "p_A", "p_B"]);
+const SPEED_PORTS_CASE: Deps = Deps::Inputs(&["shaft_speed", "p_A", "p_B", "p_case"]);
+
+/// One machine output: its name (after "setting_piston_X." or
+/// "chamber_X." for the outputs of each piston or chamber), SI unit,
+/// display unit (`None`: the unit's default), description, the inputs it
+/// depends on directly, and its value (given the piston's or chamber's
+/// index).
+pub(crate) struct Output {
+    name: &'static str,
+    unit: &'static str,
+    display: Option<&'static str>,
+    description: &'static str,
+    deps: Deps,
+    value: fn(&OutputCtx, usize) -> f64,
+}
+
+const fn out(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    deps: Deps,
+    value: fn(&OutputCtx, usize) -> f64,
+) -> Output {
+    Output {
+        name,
+        unit,
+        display: None,
+        description,
+        deps,
+        value,
+    }
+}
+
+/// Outputs of the machine, before those of its pistons.
+const MACHINE_FIRST: &[Output] = &[
+    out(
+        "swivel_angle",
+        "rad",
+        "Swivel angle (swash plate or yoke)",
+        NONE,
+        |c, _| c.y[IB],
+    ),
+    Output {
+        display: Some("deg/s"),
+        ..out(
+            "swivel_velocity",
+            "rad/s",
+            "Swivel angular velocity",
+            NONE,
+            |c, _| c.dbeta,
+        )
+    },
+    out(
+        "displacement_fraction",
+        "1",
+        "Displacement over maximum displacement (negative over centre)",
+        NONE,
+        |c, _| c.disp / c.m.v_max,
+    ),
+    out(
+        "displacement",
+        "m3",
+        "Geometric displacement per revolution at the current swivel angle",
+        NONE,
+        |c, _| c.disp,
+    ),
+    out(
+        "Q_A",
+        "m3/s",
+        "Flow into the machine at port A",
+        SPEED_PORTS_CASE,
+        |c, _| c.pr.q_a,
+    ),
+    out(
+        "Q_B",
+        "m3/s",
+        "Flow into the machine at port B",
+        SPEED_PORTS_CASE,
+        |c, _| c.pr.q_b,
+    ),
+    out(
+        "Q_case",
+        "m3/s",
+        "Flow into the machine at the case drain (negative: leakage out)",
+        Deps::Inputs(&["p_A", "p_B", "p_case"]),
+        |c, _| c.pr.q_case,
+    ),
+    out(
+        "shaft_torque",
+        "N.m",
+        "Torque applied by the shaft to the machine (positive: pump input)",
+        SPEED_PORTS,
+        |c, _| c.pr.torque,
+    ),
+];
+
+/// Outputs of each setting piston (after "setting_piston_X.").
+const PISTON: &[Output] = &[
+    out(
+        "position",
+        "m",
+        "Setting piston travel from its position at the max swivel angle (LVDT signal)",
+        NONE,
+        |c, i| c.f.pistons[i].x,
+    ),
+    out(
+        "velocity",
+        "m/s",
+        "Setting piston velocity",
+        NONE,
+        |c, i| c.f.pistons[i].dx * c.dbeta,
+    ),
+    out(
+        "force",
+        "N",
+        "Net pressure force on the setting piston (scaled)",
+        Deps::Piston,
+        |c, i| c.f.pistons[i].force,
+    ),
+    out(
+        "torque",
+        "N.m",
+        "Torque of the setting piston on the swivel",
+        Deps::Piston,
+        |c, i| c.f.pistons[i].torque,
+    ),
+];
+
+/// Outputs of each setting chamber (after "chamber_X.").
+const CHAMBER: &[Output] = &[
+    out(
+        "pressure",
+        "Pa",
+        "Setting chamber pressure (absolute)",
+        Deps::Chamber(false),
+        |c, i| c.f.p_ch[i],
+    ),
+    out(
+        "Q_leak",
+        "m3/s",
+        "Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)",
+        Deps::Chamber(true),
+        |c, i| c.f.q_leak[i],
+    ),
+];
+
+/// Outputs of the machine, after those of its chambers.
+const MACHINE_LAST: &[Output] = &[
+    out(
+        "valve.Q_supply",
+        "m3/s",
+        "Flow drawn from the control supply through the P edges (valve mode)",
+        Deps::Valve,
+        |c, _| c.f.q_sup,
+    ),
+    out(
+        "valve.Q_tank",
+        "m3/s",
+        "Flow returned to tank through the T edges (valve mode)",
+        Deps::Valve,
+        |c, _| c.f.q_tank,
+    ),
+    out(
+        "torque.setting_piston",
+        "N.m",
+        "Torque of the setting pistons on the swivel",
+        Deps::AllPressures,
+        |c, _| c.f.t_setting,
+    ),
+    out(
+        "torque.servo_spring",
+        "N.m",
+        "Torque of the servo spring on the swivel",
+        NONE,
+        |c, _| c.f.t_spring,
+    ),
+    out(
+        "torque.pumping_group",
+        "N.m",
+        "Inertial torque of the pumping pistons on the swivel",
+        Deps::Inputs(&["shaft_speed"]),
+        |c, _| c.f.t_group,
+    ),
+    out(
+        "torque.pulsation",
+        "N.m",
+        "Pressure-pulsation torque of the pumping pistons on the swivel",
+        Deps::Inputs(&["p_A", "p_B"]),
+        |c, _| c.f.t_pulsation,
+    ),
+    out(
+        "torque.active",
+        "N.m",
+        "Sum of the active torques (setting pistons, spring, pumping group, pulsation)",
+        Deps::AllPressures,
+        |c, _| c.f.active(),
+    ),
+    out(
+        "torque.friction",
+        "N.m",
+        "Friction torque of the swivel bearing (stick reaction while stuck)",
+        Deps::AllPressures,
+        |c, _| c.t_fric,
+    ),
+    out(
+        "torque.stop_reaction",
+        "N.m",
+        "Reaction torque of the end stops",
+        Deps::AllPressures,
+        |c, _| c.t_stop,
+    ),
+    out(
+        "torque.resultant",
+        "N.m",
+        "Resultant torque on the swivel (active + friction + stop)",
+        Deps::AllPressures,
+        |c, _| c.f.active() + c.t_fric + c.t_stop,
+    ),
+    out(
+        "torque.Mx",
+        "N.m",
+        "Moment of the setting piston forces about the x axis (loads the swivel bearing; information)",
+        Deps::AllPressures,
+        |c, _| c.f.mx,
+    ),
+    out(
+        "torque.Mz",
+        "N.m",
+        "Moment of the setting piston forces about the z axis (information)",
+        Deps::AllPressures,
+        |c, _| c.f.mz,
+    ),
+    out(
+        "swivel_inertia_effective",
+        "kg.m2",
+        "Swivel inertia with the reflected piston masses",
+        NONE,
+        |c, _| c.f.j_eff,
+    ),
+    out(
+        "shaft_angle",
+        "rad",
+        "Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)",
+        NONE,
+        |c, _| c.y[IPHI].rem_euclid(std::f64::consts::TAU),
+    ),
+    out(
+        "power.loss",
+        "W",
+        "Power lost in the machine: friction and leakage (>= 0)",
+        SPEED_PORTS_CASE,
+        |c, _| c.pr.loss_total(),
+    ),
+    out("power.loss_friction", "W", "Shaft friction loss", SPEED_PORTS, |c, _| {
+        c.pr.loss_friction
+    }),
+    out(
+        "power.loss_leakage",
+        "W",
+        "Internal and external leakage loss",
+        SPEED_PORTS_CASE,
+        |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external,
+    ),
+    out(
+        "power.shaft",
+        "W",
+        "Mechanical power into the machine at the shaft",
+        SPEED_PORTS,
+        |c, _| c.pr.torque * c.inp.w,
+    ),
+];
+
+/// Where an output list stands: once, per setting piston, per chamber.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Per {
+    Machine,
+    Piston,
+    Chamber,
+}
+
+/// The real outputs in registry order.
+const SECTIONS: [(Per, &[Output]); 4] = [
+    (Per::Machine, MACHINE_FIRST),
+    (Per::Piston, PISTON),
+    (Per::Chamber, CHAMBER),
+    (Per::Machine, MACHINE_LAST),
+];
+
+/// Visit the real outputs in registry order, each with its list and its
+/// piston's or chamber's index: the one traversal behind both the
+/// registry's outputs and the values written.
+fn each_output(pistons: usize, chambers: usize, mut f: impl FnMut(Per, usize, &'static Output)) {
+    for (per, outputs) in SECTIONS {
+        let n = match per {
+            Per::Machine => 1,
+            Per::Piston => pistons,
+            Per::Chamber => chambers,
+        };
+        for i in 0..n {
+            for o in outputs {
+                f(per, i, o);
+            }
+        }
+    }
+}
+
+/// Registry name of an output of a module choice.
+fn output_name(choice: &Choice, per: Per, i: usize, o: &Output) -> String {
+    match per {
+        Per::Machine => o.name.to_string(),
+        Per::Piston => format!("{}{}", piston_prefix(choice.pistons()[i].0), o.name),
+        Per::Chamber => format!("{}{}", chamber_prefix(CH[i]), o.name),
+    }
+}
+
+/// The inputs an output depends on directly, for a module choice.
+fn output_deps(choice: &Choice, per: Per, i: usize, deps: Deps) -> Vec<String> {
+    let names = |n: &[&str]| n.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    let measured = |c: &str| format!("chamber_{c}.p_measured");
+    match deps {
+        Deps::Inputs(n) => names(n),
+        Deps::AllPressures => {
+            let mut v = names(&["shaft_speed", "p_A", "p_B", "p_case"]);
+            v.extend(CH.iter().take(choice.chambers()).map(|c| measured(c)));
+            v
+        }
+        Deps::Valve => {
+            let mut v = names(&[
+                "valve.p_supply",
+                "valve.p_tank",
+                "valve.area_PA",
+                "valve.area_AT",
+            ]);
+            if choice.chambers() == 2 {
+                v.extend(names(&["valve.area_PB", "valve.area_BT"]));
+            }
+            v
+        }
+        Deps::Piston => {
+            let name = choice.pistons()[i].0;
+            let mut v = names(&["p_B", "p_case"]);
+            if name == "A" || choice.chambers() == 2 {
+                v.push(measured(name));
+            }
+            v
+        }
+        Deps::Chamber(case) => {
+            debug_assert_eq!(per, Per::Chamber);
+            let mut v = vec![measured(CH[i])];
+            if case {
+                v.push("p_case".into());
+            }
+            v
+        }
+    }
+}
+
+/// The outputs of a module choice: the real ones in the order
+/// [`write_outputs`] writes them, then the integer modes.
+pub(crate) fn output_specs(choice: &Choice) -> Vec<VarSpec> {
+    let mut v = Vec::new();
+    each_output(choice.pistons().len(), choice.chambers(), |per, i, o| {
+        let deps = output_deps(choice, per, i, o.deps);
+        let deps: Vec<&str> = deps.iter().map(|s| s.as_str()).collect();
+        let mut s = VarSpec::real_output(&output_name(choice, per, i, o), u(o.unit))
+            .describe(o.description)
+            .depends(&deps);
+        if let Some(d) = o.display {
+            s.display_unit = Some(d);
+        }
+        v.push(s);
+    });
+    v.push(
+        VarSpec::integer_output("swivel_state")
+            .describe("Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop"),
+    );
+    v.push(
+        VarSpec::integer_output("operating_mode")
+            .describe("1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow"),
+    );
+    v
+}
+
+/// Names of the real outputs of a module choice, in the order
+/// [`write_outputs`] writes them.
+pub(crate) fn output_names(choice: &Choice) -> Vec<String> {
+    let mut v = Vec::new();
+    each_output(choice.pistons().len(), choice.chambers(), |per, i, o| {
+        v.push(output_name(choice, per, i, o));
+    });
+    v
+}
+
+/// Write the real outputs at `ctx` into `reals`, at the slots of
+/// [`output_names`] (no allocation: this runs every communication step).
+pub(crate) fn write_outputs(ctx: &OutputCtx, slots: &[usize], reals: &mut [f64]) {
+    let mut k = 0;
+    each_output(ctx.m.pistons.len(), ctx.m.chambers.len(), |_, i, o| {
+        if let Some(r) = slots.get(k).and_then(|&s| reals.get_mut(s)) {
+            *r = (o.value)(ctx, i);
+        }
+        k += 1;
+    });
 }
 
 /// Parameter specifications for a module choice given as slot -> choice
 /// names (for tools that write new description files).
 pub fn parameter_specs_for(
     modules: &std::collections::BTreeMap<String, String>,
-) -> Result<Vec<ParamSpec>, String> {
+) -> Result<Vec<ParamSpec>, DescriptionErrors> {
     let desc = Description {
         kind: "machine".into(),
         model_identifier: "X".into(),
@@ -542,6 +850,6 @@ pub fn parameter_specs_for(
     if errors.is_empty() {
         Ok(parameter_specs(&choice))
     } else {
-        Err(errors.join("\n"))
+        Err(DescriptionErrors(errors))
     }
 }

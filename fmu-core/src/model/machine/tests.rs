@@ -553,7 +553,9 @@ fn bad_machine_files_are_rejected_with_field_names() {
     // chain that cannot reach
     let bad = text.replace("\"value\": 60,\n      \"unit\": \"mm\",\n      \"provenance\": \"assumed\",\n      \"note\": \"no CAD data; representative value\"\n    },\n    \"setting_piston_A.mass\"", "\"value\": 5,\n      \"unit\": \"mm\",\n      \"provenance\": \"assumed\"\n    },\n    \"setting_piston_A.mass\"");
     assert_ne!(bad, text, "test edit did not apply");
-    let e = registry(&Description::parse(&bad).unwrap(), Some(&res)).unwrap_err();
+    let e = registry(&Description::parse(&bad).unwrap(), Some(&res))
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("setting piston A mechanism") && e.contains("cannot be assembled"),
         "{e}"
@@ -562,7 +564,7 @@ fn bad_machine_files_are_rejected_with_field_names() {
     let mut d2 = d.clone();
     d2.parameters.get_mut("swivel.beta_max").unwrap().value = serde_json::json!(80.0);
     d2.parameters.get_mut("chamber.rho").unwrap().unit = Some("psi".into());
-    let e = registry(&d2, Some(&res)).unwrap_err();
+    let e = registry(&d2, Some(&res)).unwrap_err().to_string();
     assert!(
         e.contains("parameters.swivel.beta_max") && e.contains("allowed"),
         "{e}"
@@ -578,7 +580,7 @@ fn bad_machine_files_are_rejected_with_field_names() {
         d.parameters["servo_spring.k"].clone(),
     );
     d3.modules.insert("pumping_group".into(), "radial".into());
-    let e = registry(&d3, Some(&res)).unwrap_err();
+    let e = registry(&d3, Some(&res)).unwrap_err().to_string();
     assert!(
         e.contains("servo_spring.kk") && e.contains("modules.pumping_group"),
         "{e}"
@@ -587,7 +589,7 @@ fn bad_machine_files_are_rejected_with_field_names() {
     let mut d4 = d.clone();
     d4.parameters.get_mut("servo_spring.x0prime").unwrap().value = serde_json::json!(1.0);
     d4.parameters.get_mut("swivel.beta_min").unwrap().value = serde_json::json!(-3.0);
-    let e = registry(&d4, Some(&res)).unwrap_err();
+    let e = registry(&d4, Some(&res)).unwrap_err().to_string();
     assert!(e.contains("spring length"), "{e}");
 }
 
