@@ -6,19 +6,34 @@ use crate::description::{BuildError, Description};
 use crate::registry::Registry;
 use crate::slave::SimModel;
 
+/// The model kinds a description's `kind` can name.
+enum Kind {
+    Machine,
+    TestLag,
+    Component,
+}
+
+fn kind_of(desc: &Description) -> Result<Kind, String> {
+    match desc.kind.as_str() {
+        "machine" => Ok(Kind::Machine),
+        "test_lag" => Ok(Kind::TestLag),
+        k if crate::components::KINDS.contains(&k) => Ok(Kind::Component),
+        other => Err(format!(
+            "field 'kind': '{other}' is not a model kind; allowed: machine, test_lag, or a component kind"
+        )),
+    }
+}
+
 /// The registry of the FMU a description builds (used by the packer and by
 /// the shared library, so both see the same variables).
 pub fn registry_for(
     desc: &Description,
     resource_dir: Option<&Path>,
 ) -> Result<Registry, BuildError> {
-    match desc.kind.as_str() {
-        "machine" => crate::fmu::machine::registry(desc, resource_dir),
-        "test_lag" => crate::test_lag::registry(desc),
-        k if crate::components::KINDS.contains(&k) => crate::components::registry(desc, resource_dir),
-        other => Err(BuildError::other(format!(
-            "field 'kind': '{other}' is not a model kind; allowed: machine, test_lag, or a component kind"
-        ))),
+    match kind_of(desc).map_err(BuildError::other)? {
+        Kind::Machine => crate::fmu::machine::registry(desc, resource_dir),
+        Kind::TestLag => crate::test_lag::registry(desc),
+        Kind::Component => crate::components::registry(desc, resource_dir),
     }
 }
 
@@ -27,17 +42,11 @@ pub fn instantiate(
     desc: &Description,
     resource_dir: Option<&Path>,
 ) -> Result<Box<dyn SimModel>, String> {
-    match desc.kind.as_str() {
-        "machine" => Ok(Box::new(crate::fmu::machine::MachineModel::new(
-            desc,
-            resource_dir,
-        )?)),
-        "test_lag" => Ok(Box::new(crate::test_lag::TestLag::new(desc)?)),
-        k if crate::components::KINDS.contains(&k) => crate::components::instantiate(desc, resource_dir),
-        other => Err(format!(
-            "field 'kind': '{other}' is not a model kind; allowed: machine, test_lag, or a component kind"
-        )),
-    }
+    Ok(match kind_of(desc)? {
+        Kind::Machine => Box::new(crate::fmu::machine::MachineModel::new(desc, resource_dir)?),
+        Kind::TestLag => Box::new(crate::test_lag::TestLag::new(desc)?),
+        Kind::Component => crate::components::instantiate(desc, resource_dir)?,
+    })
 }
 
 /// Model-specific documentation for the FMU's `documentation/index.html`:
@@ -47,14 +56,11 @@ pub fn documentation_html(
     desc: &Description,
     resource_dir: Option<&Path>,
 ) -> Result<String, String> {
-    match desc.kind.as_str() {
-        "machine" => crate::fmu::machine::documentation_html(desc, resource_dir),
-        "test_lag" => {
+    match kind_of(desc)? {
+        Kind::Machine => crate::fmu::machine::documentation_html(desc, resource_dir),
+        Kind::TestLag => {
             Ok("<h2>Equations</h2><p>tau dy/dt = u - y, solved exactly over each step.</p>".into())
         }
-        k if crate::components::KINDS.contains(&k) => crate::components::documentation_html(desc, resource_dir),
-        other => Err(format!(
-            "field 'kind': '{other}' is not a model kind; allowed: machine, test_lag, or a component kind"
-        )),
+        Kind::Component => crate::components::documentation_html(desc, resource_dir),
     }
 }

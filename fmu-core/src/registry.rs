@@ -347,6 +347,24 @@ impl std::fmt::Display for RegistryError {
 
 impl std::error::Error for RegistryError {}
 
+/// Real inputs, one `name, unit, start, (min, max), description;` per
+/// entry (start value and range in SI): a `Vec<VarSpec>`.
+macro_rules! real_inputs {
+    ($($name:expr, $unit:expr, $start:expr, $range:expr, $desc:expr;)*) => {
+        vec![$($crate::registry::VarSpec::input(&$name, $unit, $start, $range, &$desc)),*]
+    };
+}
+pub(crate) use real_inputs;
+
+/// Real outputs, one `name, unit, description, inputs it depends on
+/// directly;` per entry: a `Vec<VarSpec>`.
+macro_rules! real_outputs {
+    ($($name:expr, $unit:expr, $desc:expr, $deps:expr;)*) => {
+        vec![$($crate::registry::VarSpec::output(&$name, $unit, &$desc, $deps)),*]
+    };
+}
+pub(crate) use real_outputs;
+
 /// The registry of one FMU (one machine or controller description).
 #[derive(Debug, Clone, Serialize)]
 pub struct Registry {

@@ -8,10 +8,9 @@
 //! `dp/dt = Q_in / (dV_oil/dp + V_port / K_eff(p))`.
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::volume::Volume;
+use crate::components::volume::{flow_inputs, Volume};
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_outputs, VarSpec};
 
 const G: &str = "accumulator";
 
@@ -73,9 +72,7 @@ declare_params! {
         n: "accumulator.n", "1", G, "Polytropic exponent (1 isothermal, 1.4 adiabatic nitrogen)".range(1.0, 1.67);
         v_port: "accumulator.V_port", "m3", G, "Oil volume of the port and connection".range(1e-9, 1.0);
         k: "volume.bulk_modulus", "Pa", G, "Bulk modulus of the oil in the port".range(1e7, 1e10);
-        p_knee: "volume.p_knee", "Pa", G, "Pressure below which the effective bulk modulus falls"
-            .range(1e3, 1e6)
-            .default(1e5, Provenance::Assumed, "1 bar, as the machine's setting chambers");
+        p_knee: "volume.p_knee", "Pa", G, "Pressure below which the effective bulk modulus falls".range(1e3, 1e6).default(1e5, Provenance::Assumed, "1 bar, as the machine's setting chambers");
         p_start: "volume.p_start", "Pa", G, "Oil pressure at the start time (absolute)".range(0.0, 1e9);
     }
 }
@@ -88,34 +85,21 @@ impl Component for Accumulator {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        let mut v: Vec<VarSpec> = (1..=2)
-            .map(|k| {
-                VarSpec::real_input(&format!("Q_in_{k}"), u("m3/s"), 0.0)
-                    .describe(&format!(
-                        "Flow into the accumulator at port {k} (0 if unused)"
-                    ))
-                    .range(Some(-100.0), Some(100.0))
-            })
-            .collect();
-        v.extend((1..=OUTLETS).map(|k| {
-            VarSpec::real_input(&format!("Q_out_{k}"), u("m3/s"), 0.0)
-                .describe(&format!(
-                    "Flow out of the accumulator at outlet {k} (a neighbour's flow named positive into itself; 0 if unused)"
-                ))
-                .range(Some(-100.0), Some(100.0))
-        }));
-        v
+        flow_inputs(
+            "accumulator",
+            2,
+            OUTLETS,
+            "a neighbour's flow named positive into itself; ",
+        )
     }
 
     fn outputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("pressure", u("Pa")).describe("Oil pressure (absolute)"),
-            VarSpec::real_output("V_oil", u("m3")).describe("Oil volume in the accumulator"),
-            VarSpec::real_output("energy.stored", u("J"))
-                .describe("Energy in the gas (0 at the precharge) plus the compression energy of the port oil"),
-            VarSpec::real_output("power.in", u("W"))
-                .describe("Hydraulic power into the accumulator, p (Q_in_1 + Q_in_2 - sum of Q_out_k)")
-                .depends(&["Q_in_1", "Q_in_2", "Q_out_1", "Q_out_2", "Q_out_3", "Q_out_4"]),
+        real_outputs![
+            "pressure", "Pa", "Oil pressure (absolute)", &[];
+            "V_oil", "m3", "Oil volume in the accumulator", &[];
+            "energy.stored", "J", "Energy in the gas (0 at the precharge) plus the compression energy of the port oil", &[];
+            "power.in", "W", "Hydraulic power into the accumulator, p (Q_in_1 + Q_in_2 - sum of Q_out_k)",
+                &["Q_in_1", "Q_in_2", "Q_out_1", "Q_out_2", "Q_out_3", "Q_out_4"];
         ]
     }
 

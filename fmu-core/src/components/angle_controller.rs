@@ -9,8 +9,7 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G: &str = "swivel-angle controller";
 
@@ -18,19 +17,13 @@ declare_params! {
     /// A PID swivel-angle controller; its parameters as the description file
     /// gives them.
     pub struct AngleController {
-        kp: "control.kp", "1/rad", G, "Proportional gain: command (fraction of nominal) per rad of swivel-angle error"
-            .range(0.0, 1e4)
-            .tunable();
+        kp: "control.kp", "1/rad", G, "Proportional gain: command (fraction of nominal) per rad of swivel-angle error".range(0.0, 1e4).tunable();
         ti: "control.ti", "s", G, "Integral time (large: no integral action)".range(1e-4, 1e6).tunable();
         td: "control.td", "s", G, "Derivative time (on the measured angle; 0: none)".range(0.0, 10.0).tunable();
         tf: "control.tf", "s", G, "Time constant of the derivative's first-order filter".range(1e-5, 1.0);
         u_max: "command.max", "1", G, "Largest command magnitude (fraction of nominal)".range(0.0, 1.0);
-        direction: "control.direction", "1", G, "+1: a positive command increases the swivel angle; -1: it decreases it (valve and piston plumbing)"
-            .range(-1.0, 1.0)
-            .integer();
-        i_start: "control.integral_start", "1", G, "Integral part of the command at the start time"
-            .range(-1.0, 1.0)
-            .default(0.0, Provenance::Assumed, "no stored integral action at the start");
+        direction: "control.direction", "1", G, "+1: a positive command increases the swivel angle; -1: it decreases it (valve and piston plumbing)".range(-1.0, 1.0).integer();
+        i_start: "control.integral_start", "1", G, "Integral part of the command at the start time".range(-1.0, 1.0).default(0.0, Provenance::Assumed, "no stored integral action at the start");
     }
 }
 
@@ -52,30 +45,19 @@ impl Component for AngleController {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("angle_set", u("rad"), 0.0)
-                .describe("Swivel-angle set point")
-                .range(Some(-1.6), Some(1.6)),
-            VarSpec::real_input("angle", u("rad"), 0.0)
-                .describe("Measured swivel angle (the machine's swivel_angle)")
-                .range(Some(-1.6), Some(1.6)),
+        real_inputs![
+            "angle_set", "rad", 0.0, (-1.6, 1.6), "Swivel-angle set point";
+            "angle", "rad", 0.0, (-1.6, 1.6), "Measured swivel angle (the machine's swivel_angle)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let all = ["angle_set", "angle"];
-        vec![
-            VarSpec::real_output("command", u("1"))
-                .describe("Command to the valve (the D1FB's command), clamped to +-command.max")
-                .depends(&all),
-            VarSpec::real_output("error", u("rad"))
-                .describe("Swivel-angle error, angle_set - angle")
-                .depends(&all),
-            VarSpec::real_output("command.unsaturated", u("1"))
-                .describe("Command before the clamp (in the sense 'increase the angle')")
-                .depends(&all),
-            VarSpec::real_output("command.integral", u("1"))
-                .describe("Integral part of the command"),
+        let all = &["angle_set", "angle"];
+        real_outputs![
+            "command", "1", "Command to the valve (the D1FB's command), clamped to +-command.max", all;
+            "error", "rad", "Swivel-angle error, angle_set - angle", all;
+            "command.unsaturated", "1", "Command before the clamp (in the sense 'increase the angle')", all;
+            "command.integral", "1", "Integral part of the command", &[];
         ]
     }
 

@@ -24,8 +24,7 @@ use crate::components::framework::{Component, ParamValues};
 use crate::components::metering::{leak_area, orifice_factor, FluidParams, HoleShape};
 use crate::model::chamber::orifice_flow;
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G_CMD: &str = "command and spool dynamics";
 const G_METER: &str = "metering holes and nominal flow";
@@ -177,24 +176,16 @@ fn command_type(code: f64) -> Option<CommandType> {
 declare_params! {
     /// The D1FB's parameters as the description file gives them.
     pub struct D1fbParams {
-        command_type: "command.type", "1", G_CMD, "What the command input is: 1 = command signal to the onboard electronics (spool position loop, linear), 2 = solenoid current (open loop, deadband from the centring-spring preload)"
-            .range(1.0, 2.0)
-            .integer();
-        deadband: "command.deadband", "1", G_CMD, "Deadband of the solenoid-current type, fraction of the nominal command (unused by type 1)"
-            .range(0.0, 0.5);
+        command_type: "command.type", "1", G_CMD, "What the command input is: 1 = command signal to the onboard electronics (spool position loop, linear), 2 = solenoid current (open loop, deadband from the centring-spring preload)".range(1.0, 2.0).integer();
+        deadband: "command.deadband", "1", G_CMD, "Deadband of the solenoid-current type, fraction of the nominal command (unused by type 1)".range(0.0, 0.5);
         f_n: "spool.f_n", "Hz", G_CMD, "Natural frequency of the spool's response to its target position".range(1.0, 1e3);
         zeta: "spool.zeta", "1", G_CMD, "Damping ratio of the spool's response".range(0.05, 5.0);
-        x_start: "spool.x_start", "1", G_CMD, "Spool position at the start time, fraction of the stroke; outside -1..1: at rest at the target of the start command"
-            .range(-2.0, 2.0)
-            .default(-2.0, Provenance::Assumed, "start at rest at the target of the start command");
+        x_start: "spool.x_start", "1", G_CMD, "Spool position at the start time, fraction of the stroke; outside -1..1: at rest at the target of the start command".range(-2.0, 2.0).default(-2.0, Provenance::Assumed, "start at rest at the target of the start command");
         q_nom: "flow.Q_nom", "m3/s", G_METER, "Nominal flow of one fully open metering edge at flow.dp_nom".range(1e-6, 1e-1);
         dp_nom: "flow.dp_nom", "Pa", G_METER, "Pressure drop per metering edge at which the nominal flow is rated".range(1e4, 1e7);
-        hole_shape: "metering.hole_shape", "1", G_METER, "Shape of the metering holes in the bushing: 1 = circular, 2 = square"
-            .range(1.0, 2.0)
-            .integer();
+        hole_shape: "metering.hole_shape", "1", G_METER, "Shape of the metering holes in the bushing: 1 = circular, 2 = square".range(1.0, 2.0).integer();
         holes: "metering.holes", "1", G_METER, "Number of metering holes per edge".range(1.0, 16.0).integer();
-        overlap: "metering.overlap", "m", G_METER, "Overlap of each metering edge at the centre position (0: zero lap, negative: underlap)"
-            .range(-2e-3, 5e-3);
+        overlap: "metering.overlap", "m", G_METER, "Overlap of each metering edge at the centre position (0: zero lap, negative: underlap)".range(-2e-3, 5e-3);
         limit: FlowLimitParams();
         leak: "leak.conductance", "m3/(s.Pa)", G_FLUID, "Laminar leakage conductance over each land".range(0.0, 1e-9);
         fluid: FluidParams(G_FLUID);
@@ -240,54 +231,40 @@ impl Component for D1fb {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        let pr = |n: &str, d: &str| {
-            VarSpec::real_input(n, u("Pa"), 1e5)
-                .describe(d)
-                .range(Some(-1e5), Some(1e9))
-        };
-        vec![
-            VarSpec::real_input("command", u("1"), 0.0)
-                .describe("Command, fraction of the nominal command (command.type 1: signal, 2: solenoid current); +1 opens P->A and B->T")
-                .range(Some(-1.0), Some(1.0)),
-            pr("p_P", "Supply pressure at port P (absolute)"),
-            pr("p_T", "Tank pressure at port T (absolute)"),
-            pr("p_A", "Pressure at port A (absolute; the machine's chamber_A.pressure; below 0 taken as 0)"),
-            pr("p_B", "Pressure at port B (absolute; the machine's chamber_B.pressure; below 0 taken as 0)"),
+        let p = (-1e5, 1e9);
+        real_inputs![
+            "command", "1", 0.0, (-1.0, 1.0), "Command, fraction of the nominal command (command.type 1: signal, 2: solenoid current); +1 opens P->A and B->T";
+            "p_P", "Pa", 1e5, p, "Supply pressure at port P (absolute)";
+            "p_T", "Pa", 1e5, p, "Tank pressure at port T (absolute)";
+            "p_A", "Pa", 1e5, p, "Pressure at port A (absolute; the machine's chamber_A.pressure; below 0 taken as 0)";
+            "p_B", "Pa", 1e5, p, "Pressure at port B (absolute; the machine's chamber_B.pressure; below 0 taken as 0)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let pr = ["p_P", "p_T", "p_A", "p_B"];
-        let area = |n: &str, d: &str| VarSpec::real_output(n, u("m2")).describe(d).depends(&pr);
-        let flow = |n: &str, d: &str| VarSpec::real_output(n, u("m3/s")).describe(d).depends(&pr);
-        vec![
-            area("valve.area_PA", "Open area P->A (holes and flow limit in series, plus leakage); to the machine's valve.area_PA"),
-            area("valve.area_AT", "Open area A->T; to the machine's valve.area_AT"),
-            area("valve.area_PB", "Open area P->B; to the machine's valve.area_PB"),
-            area("valve.area_BT", "Open area B->T; to the machine's valve.area_BT"),
-            flow("Q_A", "Flow out of port A at the input pressures (P->A minus A->T); the machine computes the same from the areas"),
-            flow("Q_B", "Flow out of port B at the input pressures (P->B minus B->T)"),
-            flow("Q_P", "Flow into port P (P->A plus P->B)"),
-            flow("Q_T", "Flow out of port T (A->T plus B->T)"),
-            VarSpec::real_output("spool.position", u("m")).describe("Spool position from centre (positive: P->A, B->T open)"),
-            VarSpec::real_output("spool.velocity", u("m/s")).describe("Spool velocity"),
-            VarSpec::real_output("spool.target", u("m"))
-                .describe("Spool target position for the command")
-                .depends(&["command"]),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated at the four metering edges, sum of Q dp >= 0 (when a machine owns the chambers it computes the same flows: count the loss once)")
-                .depends(&pr),
+        let pr = &["p_P", "p_T", "p_A", "p_B"];
+        real_outputs![
+            "valve.area_PA", "m2", "Open area P->A (holes and flow limit in series, plus leakage); to the machine's valve.area_PA", pr;
+            "valve.area_AT", "m2", "Open area A->T; to the machine's valve.area_AT", pr;
+            "valve.area_PB", "m2", "Open area P->B; to the machine's valve.area_PB", pr;
+            "valve.area_BT", "m2", "Open area B->T; to the machine's valve.area_BT", pr;
+            "Q_A", "m3/s", "Flow out of port A at the input pressures (P->A minus A->T); the machine computes the same from the areas", pr;
+            "Q_B", "m3/s", "Flow out of port B at the input pressures (P->B minus B->T)", pr;
+            "Q_P", "m3/s", "Flow into port P (P->A plus P->B)", pr;
+            "Q_T", "m3/s", "Flow out of port T (A->T plus B->T)", pr;
+            "spool.position", "m", "Spool position from centre (positive: P->A, B->T open)", &[];
+            "spool.velocity", "m/s", "Spool velocity", &[];
+            "spool.target", "m", "Spool target position for the command", &["command"];
+            "power.loss", "W", "Power dissipated at the four metering edges, sum of Q dp >= 0 (when a machine owns the chambers it computes the same flows: count the loss once)", pr;
         ]
     }
 
     fn calculated_params() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("metering.area_full", u("m2"))
-                .describe("Area of the holes of one edge, fully open: Q_nom (dp_nom^2 + dp_t^2)^(1/4) / (Cd sqrt(2/rho) dp_nom)"),
-            VarSpec::real_output("metering.hole_size", u("m")).describe("Hole diameter (circular) or side (square)"),
-            VarSpec::real_output("spool.stroke", u("m")).describe("Spool travel at full command: overlap + hole size"),
-            VarSpec::real_output("command.opening_threshold", u("1"))
-                .describe("Command fraction from which an edge opens (overlap and deadband)"),
+        real_outputs![
+            "metering.area_full", "m2", "Area of the holes of one edge, fully open: Q_nom (dp_nom^2 + dp_t^2)^(1/4) / (Cd sqrt(2/rho) dp_nom)", &[];
+            "metering.hole_size", "m", "Hole diameter (circular) or side (square)", &[];
+            "spool.stroke", "m", "Spool travel at full command: overlap + hole size", &[];
+            "command.opening_threshold", "1", "Command fraction from which an edge opens (overlap and deadband)", &[];
         ]
     }
 

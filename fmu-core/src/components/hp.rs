@@ -20,8 +20,7 @@
 use crate::components::framework::{Component, ParamValues};
 use crate::components::metering::{leak_area, stop_contact, stop_energy, FluidParams, StopParams};
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G_CTRL: &str = "threshold and modulating range";
 const G_SPOOL: &str = "servo spool and feedback";
@@ -124,20 +123,15 @@ impl Hp {
 declare_params! {
     /// The HP control's parameters as the description file gives them.
     pub struct HpParams {
-        p_th: "control.p_threshold", "Pa", G_CTRL, "Threshold pilot pressure (over case): below it the motor stays at maximum displacement"
-            .range(1e5, 1e8);
-        p_range: "control.p_range", "Pa", G_CTRL, "Modulating pressure range: the pilot pressure rise over which the displacement falls from maximum to minimum"
-            .range(1e5, 1e8);
+        p_th: "control.p_threshold", "Pa", G_CTRL, "Threshold pilot pressure (over case): below it the motor stays at maximum displacement".range(1e5, 1e8);
+        p_range: "control.p_range", "Pa", G_CTRL, "Modulating pressure range: the pilot pressure rise over which the displacement falls from maximum to minimum".range(1e5, 1e8);
         pilot_d: "pilot.d", "m", G_SPOOL, "Diameter of the pilot piston under the X5 pressure".range(1e-3, 0.05);
         ratio: "feedback.ratio", "1", G_SPOOL, "Feedback lever ratio: spring travel per setting piston travel".range(1e-3, 10.0);
-        piston_stroke: "feedback.piston_stroke", "m", G_SPOOL, "Setting piston travel from maximum to minimum displacement (the machine's setting_piston_A.stroke)"
-            .range(1e-3, 0.5);
+        piston_stroke: "feedback.piston_stroke", "m", G_SPOOL, "Setting piston travel from maximum to minimum displacement (the machine's setting_piston_A.stroke)".range(1e-3, 0.5);
         mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool, pilot piston and a third of the spring".range(1e-4, 10.0);
         damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool".range(0.0, 1e5).tunable();
         stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the metering null to either stop".range(1e-5, 0.02);
-        x_start: "spool.x_start", "m", G_SPOOL, "Spool travel at the start time; below -1 m: at rest in equilibrium with the start inputs"
-            .range(-2.0, 0.02)
-            .default(-2.0, Provenance::Assumed, "start at rest in equilibrium");
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool travel at the start time; below -1 m: at rest in equilibrium with the start inputs".range(-2.0, 0.02).default(-2.0, Provenance::Assumed, "start at rest in equilibrium");
         w_pa: "metering.w_PA", "m", G_METER, "Area gradient of the P->A edge".range(1e-5, 1.0);
         w_at: "metering.w_AT", "m", G_METER, "Area gradient of the A->T edge".range(1e-5, 1.0);
         overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the null (0: zero lap, negative: underlap)".range(-1e-3, 1e-3);
@@ -156,55 +150,38 @@ impl Component for Hp {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        let pr = |n: &str, start: f64, d: &str| {
-            VarSpec::real_input(n, u("Pa"), start)
-                .describe(d)
-                .range(Some(-1e5), Some(1e9))
-        };
-        vec![
-            pr("p_pilot", 1e5, "Pilot pressure at port X5 (absolute)"),
-            pr("p_supply", 1e5, "Servo supply pressure at P (absolute; the motor's high pressure)"),
-            pr("p_tank", 1e5, "Case (tank) pressure at T, also behind the pilot piston (absolute)"),
-            pr("p_A", 1e5, "Setting chamber pressure (the machine's chamber_A.pressure), for the leakage; below 0 taken as 0"),
-            VarSpec::real_input("x_piston", u("m"), 0.0)
-                .describe("Setting piston travel from its max-displacement position (the machine's setting_piston_A.position)")
-                .range(Some(-1.0), Some(1.0)),
+        let p = (-1e5, 1e9);
+        real_inputs![
+            "p_pilot", "Pa", 1e5, p, "Pilot pressure at port X5 (absolute)";
+            "p_supply", "Pa", 1e5, p, "Servo supply pressure at P (absolute; the motor's high pressure)";
+            "p_tank", "Pa", 1e5, p, "Case (tank) pressure at T, also behind the pilot piston (absolute)";
+            "p_A", "Pa", 1e5, p, "Setting chamber pressure (the machine's chamber_A.pressure), for the leakage; below 0 taken as 0";
+            "x_piston", "m", 0.0, (-1.0, 1.0), "Setting piston travel from its max-displacement position (the machine's setting_piston_A.position)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let pr = ["p_supply", "p_tank", "p_A"];
-        vec![
-            VarSpec::real_output("valve.area_PA", u("m2"))
-                .describe("Open area P->A into the destroking setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA")
-                .depends(&pr),
-            VarSpec::real_output("valve.area_AT", u("m2"))
-                .describe("Open area A->T from the setting chamber; to the machine's valve.area_AT")
-                .depends(&pr),
-            VarSpec::real_output("spool.position", u("m")).describe("Spool travel from the metering null (positive: P->A open)"),
-            VarSpec::real_output("spool.velocity", u("m/s")).describe("Spool velocity"),
-            VarSpec::real_output("force.pilot", u("N"))
-                .describe("Pilot force (p_pilot - p_tank) A_x")
-                .depends(&["p_pilot", "p_tank"]),
-            VarSpec::real_output("force.feedback", u("N"))
-                .describe("Feedback spring force max(0, F_pre + k_fb (y + r x_piston))")
-                .depends(&["x_piston"]),
-            VarSpec::real_output("control.piston_target", u("m"))
-                .describe("Setting piston travel of the static characteristic at the pilot pressure, clamp((p_pilot - p_tank - p_th)/dp_mod, 0, 1) s_p")
-                .depends(&["p_pilot", "p_tank"]),
-            VarSpec::real_output("power.loss", u("W")).describe("Power dissipated by the spool damping and the stop contact"),
-            VarSpec::real_output("energy.stored", u("J"))
-                .describe("Kinetic energy of the spool plus the energy of the feedback spring and the stop contact")
-                .depends(&["x_piston"]),
+        let pr = &["p_supply", "p_tank", "p_A"];
+        let pilot = &["p_pilot", "p_tank"];
+        real_outputs![
+            "valve.area_PA", "m2", "Open area P->A into the destroking setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA", pr;
+            "valve.area_AT", "m2", "Open area A->T from the setting chamber; to the machine's valve.area_AT", pr;
+            "spool.position", "m", "Spool travel from the metering null (positive: P->A open)", &[];
+            "spool.velocity", "m/s", "Spool velocity", &[];
+            "force.pilot", "N", "Pilot force (p_pilot - p_tank) A_x", pilot;
+            "force.feedback", "N", "Feedback spring force max(0, F_pre + k_fb (y + r x_piston))", &["x_piston"];
+            "control.piston_target", "m", "Setting piston travel of the static characteristic at the pilot pressure, clamp((p_pilot - p_tank - p_th)/dp_mod, 0, 1) s_p", pilot;
+            "power.loss", "W", "Power dissipated by the spool damping and the stop contact", &[];
+            "energy.stored", "J", "Kinetic energy of the spool plus the energy of the feedback spring and the stop contact", &["x_piston"];
         ]
     }
 
     fn calculated_params() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("pilot.area", u("m2")).describe("Pilot piston area A_x = pi d^2 / 4"),
-            VarSpec::real_output("feedback.preload", u("N")).describe("Feedback spring preload at null and max displacement, F_pre = p_th A_x"),
-            VarSpec::real_output("feedback.k", u("N/m")).describe("Feedback spring rate, k_fb = dp_mod A_x / (r s_p)"),
-            VarSpec::real_output("control.p_end", u("Pa")).describe("Pilot pressure (over case) at which minimum displacement is reached, p_th + dp_mod"),
+        real_outputs![
+            "pilot.area", "m2", "Pilot piston area A_x = pi d^2 / 4", &[];
+            "feedback.preload", "N", "Feedback spring preload at null and max displacement, F_pre = p_th A_x", &[];
+            "feedback.k", "N/m", "Feedback spring rate, k_fb = dp_mod A_x / (r s_p)", &[];
+            "control.p_end", "Pa", "Pilot pressure (over case) at which minimum displacement is reached, p_th + dp_mod", &[];
         ]
     }
 

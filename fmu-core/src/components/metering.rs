@@ -101,12 +101,9 @@ declare_params! {
     /// `chamber.Cd`, `chamber.rho` and `chamber.dp_transition` (the machine
     /// computes the flows from the areas a controller sends).
     pub struct FluidParams(group: &'static str) {
-        cd: "fluid.Cd", "1", group, "Discharge coefficient of the metering edges (the machine's chamber.Cd)"
-            .range(0.1, 1.0);
-        rho: "fluid.rho", "kg/m3", group, "Oil density (the machine's chamber.rho)"
-            .range(500.0, 1500.0);
-        dp_t: "fluid.dp_transition", "Pa", group, "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)"
-            .range(1.0, 1e6);
+        cd: "fluid.Cd", "1", group, "Discharge coefficient of the metering edges (the machine's chamber.Cd)".range(0.1, 1.0);
+        rho: "fluid.rho", "kg/m3", group, "Oil density (the machine's chamber.rho)".range(500.0, 1500.0);
+        dp_t: "fluid.dp_transition", "Pa", group, "Laminar-turbulent transition of the edges (the machine's chamber.dp_transition)".range(1.0, 1e6);
     }
 }
 
@@ -114,12 +111,8 @@ declare_params! {
     /// A spool's end-stop contact, with the default damping [N.s/m] and its
     /// note.
     pub struct StopParams(group: &'static str, default_damping: f64, damping_note: &'static str) {
-        stiffness: "stop.stiffness", "N/m", group, "Contact stiffness of the spool end stops"
-            .range(1e4, 1e10)
-            .default(1e8, Provenance::Assumed, "stiff steel contact; penetration below 0.1 mm at 10 kN");
-        damping: "stop.damping", "N.s/m", group, "Contact damping of the spool end stops"
-            .range(0.0, 1e6)
-            .default(default_damping, Provenance::Assumed, damping_note);
+        stiffness: "stop.stiffness", "N/m", group, "Contact stiffness of the spool end stops".range(1e4, 1e10).default(1e8, Provenance::Assumed, "stiff steel contact; penetration below 0.1 mm at 10 kN");
+        damping: "stop.damping", "N.s/m", group, "Contact damping of the spool end stops".range(0.0, 1e6).default(default_damping, Provenance::Assumed, damping_note);
     }
 }
 

@@ -26,9 +26,8 @@
 use crate::components::framework::{Component, ParamValues};
 use crate::components::metering::{leak_area, stop_contact, stop_energy, FluidParams, StopParams};
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 use crate::sim::NEVENT;
-use crate::units::u;
 
 const G_SPOOL: &str = "spool";
 const G_SPRING: &str = "springs and differential pressure";
@@ -191,31 +190,20 @@ declare_params! {
     pub struct MmcParams {
         d: "spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)".range(1e-3, 0.1);
         mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses".range(1e-4, 10.0);
-        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)"
-            .range(0.0, 1e5)
-            .tunable();
+        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)".range(0.0, 1e5).tunable();
         stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop".range(1e-4, 0.05);
-        x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs"
-            .range(-1e-3, 0.05)
-            .default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs".range(-1e-3, 0.05).default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
         k1: "spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)".range(1.0, 1e8);
         f1: "spring1.preload", "N", G_SPRING, "Force of the small spring at the neutral stop".range(0.0, 1e5);
         k2: "spring2.k", "N/m", G_SPRING, "Rate of the larger spring, reached at the control position".range(0.0, 1e9);
-        dp: "control.dp", "Pa", G_SPRING, "Differential pressure across the spool at the control position (sets the control position)"
-            .range(1e5, 1e7);
+        dp: "control.dp", "Pa", G_SPRING, "Differential pressure across the spool at the control position (sets the control position)".range(1e5, 1e7);
         w_pa: "metering.w_PA", "m", G_METER, "Area gradient of the P->A edge (open area per spool travel)".range(1e-5, 1.0);
         w_at: "metering.w_AT", "m", G_METER, "Area gradient of the A->T edge".range(1e-5, 1.0);
-        overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the control position (negative: underlap, 0: zero lap)"
-            .range(-1e-3, 1e-3);
+        overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the control position (negative: underlap, 0: zero lap)".range(-1e-3, 1e-3);
         area_max: "metering.area_max", "m2", G_METER, "Largest open area of an edge (port bore)".range(1e-8, 1e-2);
-        leak: "leak.conductance", "m3/(s.Pa)", G_LEAK, "Laminar leakage conductance over each land (P->A and A->T), pi d c^3 / (12 mu L)"
-            .range(0.0, 1e-9);
-        jet_angle: "flow_force.jet_angle", "rad", G_LEAK, "Jet angle of the steady flow force at the metering edges"
-            .range(0.0, std::f64::consts::FRAC_PI_2);
-        flow_force_scale: "flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)"
-            .range(0.0, 3.0)
-            .tunable()
-            .default(1.0, Provenance::Assumed, "no scaling");
+        leak: "leak.conductance", "m3/(s.Pa)", G_LEAK, "Laminar leakage conductance over each land (P->A and A->T), pi d c^3 / (12 mu L)".range(0.0, 1e-9);
+        jet_angle: "flow_force.jet_angle", "rad", G_LEAK, "Jet angle of the steady flow force at the metering edges".range(0.0, std::f64::consts::FRAC_PI_2);
+        flow_force_scale: "flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)".range(0.0, 3.0).tunable().default(1.0, Provenance::Assumed, "no scaling");
         fluid: FluidParams(G_FLUID);
         stop: StopParams(G_STOP, 3e3, "about critical for the default mass and stiffness");
     }
@@ -229,66 +217,42 @@ impl Component for Mmc {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("p_sys", u("Pa"), 1e5)
-                .describe("System pressure at the pump outlet (absolute), on the measuring face and at port P")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_ref", u("Pa"), 200e5)
-                .describe("Pressure setting (absolute): the system pressure at which the spool reaches the control position")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_tank", u("Pa"), 1e5)
-                .describe("Tank pressure at port T (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_A", u("Pa"), 1e5)
-                .describe("Setting chamber pressure at port A (the machine's chamber_A.pressure), for the flow forces and the leakage; \
-                           values below 0 (a machine's emptied chamber can report a few Pa below zero) are taken as 0")
-                .range(Some(-1e5), Some(1e9)),
+        let p = (0.0, 1e9);
+        real_inputs![
+            "p_sys", "Pa", 1e5, p, "System pressure at the pump outlet (absolute), on the measuring face and at port P";
+            "p_ref", "Pa", 200e5, p, "Pressure setting (absolute): the system pressure at which the spool reaches the control position";
+            "p_tank", "Pa", 1e5, p, "Tank pressure at port T (absolute)";
+            "p_A", "Pa", 1e5, (-1e5, 1e9), "Setting chamber pressure at port A (the machine's chamber_A.pressure), for the flow forces and the leakage; \
+                values below 0 (a machine's emptied chamber can report a few Pa below zero) are taken as 0";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let pr = ["p_sys", "p_A", "p_tank"];
-        let all = ["p_sys", "p_ref", "p_tank", "p_A"];
-        vec![
-            VarSpec::real_output("valve.area_PA", u("m2"))
-                .describe("Open area P->A into the setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA")
-                .depends(&pr),
-            VarSpec::real_output("valve.area_AT", u("m2"))
-                .describe("Open area A->T from the setting chamber (metering plus leakage equivalent); to the machine's valve.area_AT")
-                .depends(&pr),
-            VarSpec::real_output("spool.position", u("m")).describe("Spool travel from the neutral stop"),
-            VarSpec::real_output("spool.velocity", u("m/s")).describe("Spool velocity"),
-            VarSpec::real_output("spool.opening_PA", u("m"))
-                .describe("Opening of the P->A edge (negative: A->T side, overlap subtracted)"),
-            VarSpec::real_output("p_spring", u("Pa"))
-                .describe("Spring-chamber pressure, min(p_sys, max(p_ref - dp, p_tank))")
-                .depends(&["p_sys", "p_ref", "p_tank"]),
-            VarSpec::real_output("force.hydraulic", u("N"))
-                .describe("Pressure force on the spool, (p_sys - p_spring) A_s")
-                .depends(&["p_sys", "p_ref", "p_tank"]),
-            VarSpec::real_output("force.spring", u("N")).describe("Force of the two springs (negative: towards neutral)"),
-            VarSpec::real_output("force.flow", u("N"))
-                .describe("Steady flow force of the metering edges")
-                .depends(&pr),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated by the spool damping and the stop contact"),
-            VarSpec::real_output("energy.stored", u("J"))
-                .describe("Kinetic energy of the spool plus the energy of the springs and the stop contact"),
-            VarSpec::real_output("power.hydraulic", u("W"))
-                .describe("Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v")
-                .depends(&all),
+        let pr = &["p_sys", "p_A", "p_tank"];
+        let spring = &["p_sys", "p_ref", "p_tank"];
+        real_outputs![
+            "valve.area_PA", "m2", "Open area P->A into the setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA", pr;
+            "valve.area_AT", "m2", "Open area A->T from the setting chamber (metering plus leakage equivalent); to the machine's valve.area_AT", pr;
+            "spool.position", "m", "Spool travel from the neutral stop", &[];
+            "spool.velocity", "m/s", "Spool velocity", &[];
+            "spool.opening_PA", "m", "Opening of the P->A edge (negative: A->T side, overlap subtracted)", &[];
+            "p_spring", "Pa", "Spring-chamber pressure, min(p_sys, max(p_ref - dp, p_tank))", spring;
+            "force.hydraulic", "N", "Pressure force on the spool, (p_sys - p_spring) A_s", spring;
+            "force.spring", "N", "Force of the two springs (negative: towards neutral)", &[];
+            "force.flow", "N", "Steady flow force of the metering edges", pr;
+            "power.loss", "W", "Power dissipated by the spool damping and the stop contact", &[];
+            "energy.stored", "J", "Kinetic energy of the spool plus the energy of the springs and the stop contact", &[];
+            "power.hydraulic", "W", "Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v",
+                &["p_sys", "p_ref", "p_tank", "p_A"];
         ]
     }
 
     fn calculated_params() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("spool.area", u("m2")).describe("Measuring area A_s = pi d^2 / 4"),
-            VarSpec::real_output("spool.x_control", u("m"))
-                .describe("Control position: travel to the second spring, x_c = (dp A_s - F1) / k1"),
-            VarSpec::real_output("control.regulation_offset", u("Pa"))
-                .describe("Static offset of the regulated pressure above p_ref at the opening point of P->A, (k1 + k2) u / A_s"),
-            VarSpec::real_output("control.p_band", u("Pa"))
-                .describe("Pressure rise from the opening point of P->A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s"),
+        real_outputs![
+            "spool.area", "m2", "Measuring area A_s = pi d^2 / 4", &[];
+            "spool.x_control", "m", "Control position: travel to the second spring, x_c = (dp A_s - F1) / k1", &[];
+            "control.regulation_offset", "Pa", "Static offset of the regulated pressure above p_ref at the opening point of P->A, (k1 + k2) u / A_s", &[];
+            "control.p_band", "Pa", "Pressure rise from the opening point of P->A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s", &[];
         ]
     }
 

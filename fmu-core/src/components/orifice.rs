@@ -5,8 +5,7 @@
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::orifice_flow;
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G: &str = "orifice";
 
@@ -16,9 +15,7 @@ declare_params! {
     pub struct Orifice {
         cd: "orifice.Cd", "1", G, "Discharge coefficient".range(0.1, 1.0);
         rho: "fluid.rho", "kg/m3", G, "Oil density".range(500.0, 1500.0);
-        dp_t: "orifice.dp_transition", "Pa", G, "Pressure drop of the laminar-turbulent transition (the flow is linear in dp below it)"
-            .range(1.0, 1e6)
-            .default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
+        dp_t: "orifice.dp_transition", "Pa", G, "Pressure drop of the laminar-turbulent transition (the flow is linear in dp below it)".range(1.0, 1e6).default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
     }
 }
 
@@ -37,30 +34,18 @@ impl Component for Orifice {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("p_1", u("Pa"), 1e5)
-                .describe("Pressure at port 1 (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_2", u("Pa"), 1e5)
-                .describe("Pressure at port 2 (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("area", u("m2"), 0.0)
-                .describe(
-                    "Open area (the start value is the fixed area when the input is not connected)",
-                )
-                .range(Some(0.0), Some(1.0)),
+        real_inputs![
+            "p_1", "Pa", 1e5, (0.0, 1e9), "Pressure at port 1 (absolute)";
+            "p_2", "Pa", 1e5, (0.0, 1e9), "Pressure at port 2 (absolute)";
+            "area", "m2", 0.0, (0.0, 1.0), "Open area (the start value is the fixed area when the input is not connected)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let all = ["p_1", "p_2", "area"];
-        vec![
-            VarSpec::real_output("Q", u("m3/s"))
-                .describe("Flow through the orifice from port 1 to port 2 (into it at port 1, out of it at port 2)")
-                .depends(&all),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated in the orifice, Q (p_1 - p_2) >= 0")
-                .depends(&all),
+        let all = &["p_1", "p_2", "area"];
+        real_outputs![
+            "Q", "m3/s", "Flow through the orifice from port 1 to port 2 (into it at port 1, out of it at port 2)", all;
+            "power.loss", "W", "Power dissipated in the orifice, Q (p_1 - p_2) >= 0", all;
         ]
     }
 

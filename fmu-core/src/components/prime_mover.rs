@@ -5,8 +5,7 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::params::{declare_params, ParamSpec};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G: &str = "prime mover";
 
@@ -26,26 +25,18 @@ impl Component for PrimeMover {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("speed_set", u("rad/s"), 1500.0 * std::f64::consts::TAU / 60.0)
-                .describe("Set speed")
-                .range(Some(-1e4), Some(1e4)),
-            VarSpec::real_input("torque_load", u("N.m"), 0.0)
-                .describe("Torque the driven shaft demands (a machine's shaft_torque: the torque the shaft applies to the machine)")
-                .range(Some(-1e7), Some(1e7)),
+        let rpm = std::f64::consts::TAU / 60.0;
+        real_inputs![
+            "speed_set", "rad/s", 1500.0 * rpm, (-1e4, 1e4), "Set speed";
+            "torque_load", "N.m", 0.0, (-1e7, 1e7), "Torque the driven shaft demands (a machine's shaft_torque: the torque the shaft applies to the machine)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("speed", u("rad/s"))
-                .describe("Shaft speed (to the machine's shaft_speed)"),
-            VarSpec::real_output("power.shaft", u("W"))
-                .describe("Mechanical power delivered to the driven shaft, torque_load * w")
-                .depends(&["torque_load"]),
-            VarSpec::real_output("energy.delivered", u("J")).describe(
-                "Mechanical energy delivered since the start time (integral of power.shaft)",
-            ),
+        real_outputs![
+            "speed", "rad/s", "Shaft speed (to the machine's shaft_speed)", &[];
+            "power.shaft", "W", "Mechanical power delivered to the driven shaft, torque_load * w", &["torque_load"];
+            "energy.delivered", "J", "Mechanical energy delivered since the start time (integral of power.shaft)", &[];
         ]
     }
 

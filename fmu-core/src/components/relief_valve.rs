@@ -5,8 +5,7 @@
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::orifice_flow;
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G: &str = "relief valve";
 
@@ -14,18 +13,13 @@ declare_params! {
     /// A direct-acting relief valve; its parameters as the description file
     /// gives them.
     pub struct ReliefValve {
-        p_crack: "relief.p_crack", "Pa", G, "Cracking pressure difference (inlet over outlet)"
-            .range(1e4, 1e9)
-            .tunable();
-        dp_full: "relief.dp_full", "Pa", G, "Pressure rise above cracking to full opening (pressure override)"
-            .range(1e3, 1e8);
+        p_crack: "relief.p_crack", "Pa", G, "Cracking pressure difference (inlet over outlet)".range(1e4, 1e9).tunable();
+        dp_full: "relief.dp_full", "Pa", G, "Pressure rise above cracking to full opening (pressure override)".range(1e3, 1e8);
         area_max: "relief.area_max", "m2", G, "Open area at full opening".range(1e-9, 1e-1);
         tau: "relief.tau", "s", G, "Time constant of the poppet opening".range(1e-5, 1.0);
         cd: "relief.Cd", "1", G, "Discharge coefficient".range(0.1, 1.0);
         rho: "fluid.rho", "kg/m3", G, "Oil density".range(500.0, 1500.0);
-        dp_t: "relief.dp_transition", "Pa", G, "Laminar-turbulent transition of the orifice law"
-            .range(1.0, 1e6)
-            .default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
+        dp_t: "relief.dp_transition", "Pa", G, "Laminar-turbulent transition of the orifice law".range(1.0, 1e6).default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
     }
 }
 
@@ -54,26 +48,18 @@ impl Component for ReliefValve {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("p_1", u("Pa"), 1e5)
-                .describe("Inlet pressure (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_2", u("Pa"), 1e5)
-                .describe("Outlet (tank) pressure (absolute)")
-                .range(Some(0.0), Some(1e9)),
+        real_inputs![
+            "p_1", "Pa", 1e5, (0.0, 1e9), "Inlet pressure (absolute)";
+            "p_2", "Pa", 1e5, (0.0, 1e9), "Outlet (tank) pressure (absolute)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("Q", u("m3/s"))
-                .describe("Flow from the inlet (port 1) to the outlet (port 2)")
-                .depends(&["p_1", "p_2"]),
-            VarSpec::real_output("opening", u("1"))
-                .describe("Poppet opening, 0 closed .. 1 fully open"),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated, Q (p_1 - p_2) >= 0")
-                .depends(&["p_1", "p_2"]),
+        let ports = &["p_1", "p_2"];
+        real_outputs![
+            "Q", "m3/s", "Flow from the inlet (port 1) to the outlet (port 2)", ports;
+            "opening", "1", "Poppet opening, 0 closed .. 1 fully open", &[];
+            "power.loss", "W", "Power dissipated, Q (p_1 - p_2) >= 0", ports;
         ]
     }
 

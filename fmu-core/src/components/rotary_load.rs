@@ -5,8 +5,7 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G: &str = "rotary load";
 
@@ -17,9 +16,7 @@ declare_params! {
         j: "load.J", "kg.m2", G, "Moment of inertia of the flywheel and shaft".range(1e-6, 1e5);
         c_visc: "load.friction_viscous", "N.m.s/rad", G, "Viscous friction coefficient of the bearings".range(0.0, 1e4);
         t_coulomb: "load.friction_coulomb", "N.m", G, "Coulomb friction torque of the bearings".range(0.0, 1e5);
-        w_smooth: "load.speed_smoothing", "rad/s", G, "Speed over which the Coulomb friction fades in around standstill"
-            .range(1e-4, 100.0)
-            .default(1.0, Provenance::Assumed, "numerical smoothing, as the machine's shaft friction");
+        w_smooth: "load.speed_smoothing", "rad/s", G, "Speed over which the Coulomb friction fades in around standstill".range(1e-4, 100.0).default(1.0, Provenance::Assumed, "numerical smoothing, as the machine's shaft friction");
         w_start: "load.speed_start", "rad/s", G, "Speed at the start time".range(-1e4, 1e4);
     }
 }
@@ -39,28 +36,19 @@ impl Component for RotaryLoad {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("torque_drive", u("N.m"), 0.0)
-                .describe("Torque applied to the flywheel by the driving shaft, positive in the direction of positive speed (the negated shaft_torque of a machine)")
-                .range(Some(-1e7), Some(1e7)),
-            VarSpec::real_input("torque_load", u("N.m"), 0.0)
-                .describe("External load torque on the flywheel, positive opposing positive speed")
-                .range(Some(-1e7), Some(1e7)),
+        real_inputs![
+            "torque_drive", "N.m", 0.0, (-1e7, 1e7), "Torque applied to the flywheel by the driving shaft, positive in the direction of positive speed (the negated shaft_torque of a machine)";
+            "torque_load", "N.m", 0.0, (-1e7, 1e7), "External load torque on the flywheel, positive opposing positive speed";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("speed", u("rad/s")).describe("Shaft speed"),
-            VarSpec::real_output("energy.stored", u("J")).describe("Kinetic energy J w^2 / 2"),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated by the bearing friction (>= 0)"),
-            VarSpec::real_output("power.in", u("W"))
-                .describe("Power delivered by the driving shaft, torque_drive * w")
-                .depends(&["torque_drive"]),
-            VarSpec::real_output("power.load", u("W"))
-                .describe("Power taken by the external load, torque_load * w")
-                .depends(&["torque_load"]),
+        real_outputs![
+            "speed", "rad/s", "Shaft speed", &[];
+            "energy.stored", "J", "Kinetic energy J w^2 / 2", &[];
+            "power.loss", "W", "Power dissipated by the bearing friction (>= 0)", &[];
+            "power.in", "W", "Power delivered by the driving shaft, torque_drive * w", &["torque_drive"];
+            "power.load", "W", "Power taken by the external load, torque_load * w", &["torque_load"];
         ]
     }
 

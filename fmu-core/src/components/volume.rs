@@ -10,8 +10,7 @@
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::effective_bulk_modulus;
 use crate::params::{declare_params, ParamSpec, Provenance};
-use crate::registry::VarSpec;
-use crate::units::u;
+use crate::registry::{real_outputs, VarSpec};
 
 /// Number of flow ports (unused ports stay at their start value 0).
 pub const PORTS: usize = 4;
@@ -22,14 +21,9 @@ declare_params! {
     /// A pressure node; its parameters as the description file gives them.
     pub struct Volume {
         v: "volume.V", "m3", G, "Oil volume of the node (line, hose, cavity)".range(1e-9, 10.0);
-        k: "volume.bulk_modulus", "Pa", G, "Bulk modulus of the oil (with the hose or pipe compliance folded in)"
-            .range(1e7, 1e10);
-        p_knee: "volume.p_knee", "Pa", G, "Pressure below which the effective bulk modulus falls (air release, cavitation)"
-            .range(1e3, 1e6)
-            .default(1e5, Provenance::Assumed, "1 bar, as the machine's setting chambers");
-        p_start: "volume.p_start", "Pa", G, "Pressure at the start time (absolute)"
-            .range(0.0, 1e9)
-            .default(1e5, Provenance::Assumed, "atmospheric: the circuit starts unloaded");
+        k: "volume.bulk_modulus", "Pa", G, "Bulk modulus of the oil (with the hose or pipe compliance folded in)".range(1e7, 1e10);
+        p_knee: "volume.p_knee", "Pa", G, "Pressure below which the effective bulk modulus falls (air release, cavitation)".range(1e3, 1e6).default(1e5, Provenance::Assumed, "1 bar, as the machine's setting chambers");
+        p_start: "volume.p_start", "Pa", G, "Pressure at the start time (absolute)".range(0.0, 1e9).default(1e5, Provenance::Assumed, "atmospheric: the circuit starts unloaded");
     }
 }
 
@@ -85,42 +79,24 @@ impl Component for Volume {
     }
 
     fn inputs() -> Vec<VarSpec> {
-        let ins = (1..=PORTS).map(|k| {
-            VarSpec::real_input(&format!("Q_in_{k}"), u("m3/s"), 0.0)
-                .describe(&format!("Flow into the volume at port {k} (0 if unused)"))
-                .range(Some(-100.0), Some(100.0))
-        });
         // Flows out of the volume: a neighbour's flow named positive into
         // itself (a machine's Q_B, an orifice's Q from port 1) connects
         // without a sign change, which masters without connection gains
         // (and SSP without transformations) need.
-        let outs = (1..=PORTS).map(|k| {
-            VarSpec::real_input(&format!("Q_out_{k}"), u("m3/s"), 0.0)
-                .describe(&format!(
-                    "Flow out of the volume at outlet {k} (0 if unused)"
-                ))
-                .range(Some(-100.0), Some(100.0))
-        });
-        ins.chain(outs).collect()
+        flow_inputs("volume", PORTS, PORTS, "")
     }
 
     fn outputs() -> Vec<VarSpec> {
         let all: Vec<String> = (1..=PORTS)
             .flat_map(|k| [format!("Q_in_{k}"), format!("Q_out_{k}")])
             .collect();
-        let all: Vec<&str> = all.iter().map(|s| s.as_str()).collect();
-        vec![
-            VarSpec::real_output("pressure", u("Pa")).describe("Pressure of the node (absolute)"),
-            VarSpec::real_output("energy.stored", u("J"))
-                .describe("Compression energy stored in the oil (0 at zero absolute pressure)"),
-            VarSpec::real_output("bulk_modulus_effective", u("Pa"))
-                .describe("Effective bulk modulus at the current pressure"),
-            VarSpec::real_output("Q_net", u("m3/s"))
-                .describe("Net flow into the volume: sum of Q_in_k minus sum of Q_out_k")
-                .depends(&all),
-            VarSpec::real_output("power.in", u("W"))
-                .describe("Hydraulic power into the volume, p * Q_net (= d energy.stored / dt)")
-                .depends(&all),
+        let all: &[&str] = &all.iter().map(|s| s.as_str()).collect::<Vec<_>>();
+        real_outputs![
+            "pressure", "Pa", "Pressure of the node (absolute)", &[];
+            "energy.stored", "J", "Compression energy stored in the oil (0 at zero absolute pressure)", &[];
+            "bulk_modulus_effective", "Pa", "Effective bulk modulus at the current pressure", &[];
+            "Q_net", "m3/s", "Net flow into the volume: sum of Q_in_k minus sum of Q_out_k", all;
+            "power.in", "W", "Hydraulic power into the volume, p * Q_net (= d energy.stored / dt)", all;
         ]
     }
 
@@ -177,6 +153,29 @@ impl Component for Volume {
             vec![]
         }
     }
+}
+
+/// The flow inputs of a pressure node [m3/s]: `inflows` flows `Q_in_k`
+/// into the `node` at its ports, then `outflows` flows `Q_out_k` out of it
+/// at its outlets (`out_note` precedes "0 if unused" in their
+/// descriptions).
+pub fn flow_inputs(node: &str, inflows: usize, outflows: usize, out_note: &str) -> Vec<VarSpec> {
+    let flow = |name: String, description: String| {
+        VarSpec::input(&name, "m3/s", 0.0, (-100.0, 100.0), &description)
+    };
+    let ins = (1..=inflows).map(|k| {
+        flow(
+            format!("Q_in_{k}"),
+            format!("Flow into the {node} at port {k} (0 if unused)"),
+        )
+    });
+    let outs = (1..=outflows).map(|k| {
+        flow(
+            format!("Q_out_{k}"),
+            format!("Flow out of the {node} at outlet {k} ({out_note}0 if unused)"),
+        )
+    });
+    ins.chain(outs).collect()
 }
 
 /// Net inflow [m3/s]: inputs are the `PORTS` inflows, then the `PORTS`

@@ -182,18 +182,12 @@ pub use crate::params::Lookup;
 declare_params! {
     /// Parameters of the `chain_link` setting piston mechanism.
     pub struct ChainLinkParams {
-        rswash: "Rswash", "m", G_SPM, "Radius of the swash plate's circular cradle face about the swivel axis"
-            .range(1e-3, 1.0);
-        dess: "dess", "m", G_SPM, "Horizontal distance from the cradle face end point to the chain attachment point"
-            .range(-1.0, 1.0);
-        dl2s: "dl2s", "m", G_SPM, "Height of the chain attachment point above the swivel axis at zero swivel angle"
-            .range(-1.0, 1.0);
-        lact: "Lact", "m", G_SPM, "Height of the setting piston axis above the swivel axis"
-            .range(-1.0, 1.0);
+        rswash: "Rswash", "m", G_SPM, "Radius of the swash plate's circular cradle face about the swivel axis".range(1e-3, 1.0);
+        dess: "dess", "m", G_SPM, "Horizontal distance from the cradle face end point to the chain attachment point".range(-1.0, 1.0);
+        dl2s: "dl2s", "m", G_SPM, "Height of the chain attachment point above the swivel axis at zero swivel angle".range(-1.0, 1.0);
+        lact: "Lact", "m", G_SPM, "Height of the setting piston axis above the swivel axis".range(-1.0, 1.0);
         lchain: "lchain", "m", G_SPM, "Length of the chain link between its pins".range(1e-3, 1.0);
-        alpha: "alpha", "rad", G_SPM, "Inclination of the setting piston axis to the shaft axis (0: horizontal)"
-            .range(-60.0 * DEG, 60.0 * DEG)
-            .default(0.0, Provenance::Assumed, "horizontal setting piston");
+        alpha: "alpha", "rad", G_SPM, "Inclination of the setting piston axis to the shaft axis (0: horizontal)".range(-60.0 * DEG, 60.0 * DEG).default(0.0, Provenance::Assumed, "horizontal setting piston");
     }
 }
 
@@ -246,9 +240,7 @@ declare_params! {
         thetas: "thetas", "rad", G_SPM, "Inclination of the piston axis from the normal to the shaft axis (0: V14)".range(-1.39, 1.39).display("deg");
         lpin: "lpin", "m", G_SPM, "Pin length between its joint centres".range(1e-3, 1.0);
         lyoke: "lyoke", "m", G_SPM, "Yoke joint of the pin at zero angle, along the barrel axis from the swivel axis".range(-1.0, 1.0);
-        hyoke: "hyoke", "m", G_SPM, "Yoke joint of the pin at zero angle, off the barrel axis"
-            .range(-1.0, 1.0)
-            .default(0.0, Provenance::Assumed, "on the barrel axis");
+        hyoke: "hyoke", "m", G_SPM, "Yoke joint of the pin at zero angle, off the barrel axis".range(-1.0, 1.0).default(0.0, Provenance::Assumed, "on the barrel axis");
         branch: "branch", "1", G_SPM, "Assembly branch of the pin: +1 pulled along the piston axis, -1 pushed".range(-1.0, 1.0);
         travel: TravelParams();
     }
@@ -258,9 +250,7 @@ declare_params! {
     /// Where the travel of a ball-joint or pin-slider setting piston is
     /// counted from.
     pub struct TravelParams {
-        xmin: "xmin", "m", G_SPM, "Setting piston travel at its reference angle (most retracted)"
-            .range(-1.0, 1.0)
-            .default(0.0, Provenance::Assumed, "travel counted from the most retracted position");
+        xmin: "xmin", "m", G_SPM, "Setting piston travel at its reference angle (most retracted)".range(-1.0, 1.0).default(0.0, Provenance::Assumed, "travel counted from the most retracted position");
     }
 }
 
@@ -446,19 +436,15 @@ pub fn build_setting_mechanism(
 declare_params! {
     /// Parameters every setting piston has, whatever its mechanism.
     pub struct SettingPistonParams {
-        mass: "mass", "kg", G_SPD, "Mass of the setting piston and its link (lumped on the piston)"
-            .range(0.0, 100.0);
-        d_control: "d_control", "m", G_SPD, "Diameter of the piston face under its pressure (setting chamber or system pressure)"
-            .range(1e-3, 0.5);
+        mass: "mass", "kg", G_SPD, "Mass of the setting piston and its link (lumped on the piston)".range(0.0, 100.0);
+        d_control: "d_control", "m", G_SPD, "Diameter of the piston face under its pressure (setting chamber or system pressure)".range(1e-3, 0.5);
     }
 }
 
 declare_params! {
     /// The opposing face of setting piston A.
     pub struct PistonBiasParams {
-        d_bias: "d_bias", "m", G_SPD, "Diameter of an opposing face under system pressure (port B); 0: none"
-            .range(0.0, 0.5)
-            .default(0.0, Provenance::Assumed, "no opposing face");
+        d_bias: "d_bias", "m", G_SPD, "Diameter of an opposing face under system pressure (port B); 0: none".range(0.0, 0.5).default(0.0, Provenance::Assumed, "no opposing face");
     }
 }
 
@@ -650,12 +636,8 @@ declare_params! {
         rb: "Rb", "m", G_PG, "Pitch radius of the piston bores (barrel radius)".range(1e-3, 0.5);
         d_piston: "d_piston", "m", G_PG, "Piston diameter".range(1e-3, 0.2);
         mp: "mp", "kg", G_PG, "Mass of one piston with its slipper".range(0.0, 10.0);
-        offset_axial: "offset_axial", "m", G_PG, "Swivel axis distance from the slipper plane along the shaft (0: ideal)"
-            .range(-0.2, 0.2)
-            .default(0.0, Provenance::Assumed, "ideal axis");
-        offset_radial: "offset_radial", "m", G_PG, "Swivel axis distance from the shaft axis (0: ideal)"
-            .range(-0.2, 0.2)
-            .default(0.0, Provenance::Assumed, "ideal axis");
+        offset_axial: "offset_axial", "m", G_PG, "Swivel axis distance from the slipper plane along the shaft (0: ideal)".range(-0.2, 0.2).default(0.0, Provenance::Assumed, "ideal axis");
+        offset_radial: "offset_radial", "m", G_PG, "Swivel axis distance from the shaft axis (0: ideal)".range(-0.2, 0.2).default(0.0, Provenance::Assumed, "ideal axis");
     }
 }
 

@@ -144,30 +144,15 @@ pub(crate) fn union_specs(base: &Choice) -> Vec<ParamSpec> {
 declare_params! {
     /// Swivel limits, start, inertia and bearing friction.
     pub struct SwivelParams {
-        beta_max: "swivel.beta_max", "rad", G_LIMITS, "Maximum swivel angle (end stop)"
-            .range(-45.0 * DEG, 45.0 * DEG);
-        beta_min: "swivel.beta_min", "rad", G_LIMITS, "Minimum swivel angle (end stop)"
-            .range(-45.0 * DEG, 45.0 * DEG);
-        beta_start: "swivel.beta_start", "rad", G_LIMITS, "Swivel angle at the start time"
-            .range(-45.0 * DEG, 45.0 * DEG);
-        velocity_start: "swivel.velocity_start", "rad/s", G_LIMITS, "Swivel velocity at the start time"
-            .range(-100.0, 100.0)
-            .display("deg/s");
-        j: "swivel.J", "kg.m2", G_SWIVEL, "Inertia of the swash plate (or yoke) about the swivel axis"
-            .range(1e-7, 10.0);
-        viscous: "friction.viscous", "N.m.s/rad", G_SWIVEL, "Viscous friction coefficient of the swivel bearing"
-            .range(0.0, 1e4)
-            .tunable();
-        coulomb: "friction.coulomb", "N.m", G_SWIVEL, "Coulomb friction torque of the swivel bearing"
-            .range(0.0, 1e5)
-            .tunable();
-        stiction: "friction.stiction", "N.m", G_SWIVEL, "Stiction (breakaway) torque of the swivel bearing"
-            .range(0.0, 1e5)
-            .tunable();
-        stick_band: "friction.stick_band", "rad/s", G_SWIVEL, "Karnopp stick band: below this speed a decelerating swivel sticks"
-            .range(0.0, 1.0)
-            .display("deg/s")
-            .tunable();
+        beta_max: "swivel.beta_max", "rad", G_LIMITS, "Maximum swivel angle (end stop)".range(-45.0 * DEG, 45.0 * DEG);
+        beta_min: "swivel.beta_min", "rad", G_LIMITS, "Minimum swivel angle (end stop)".range(-45.0 * DEG, 45.0 * DEG);
+        beta_start: "swivel.beta_start", "rad", G_LIMITS, "Swivel angle at the start time".range(-45.0 * DEG, 45.0 * DEG);
+        velocity_start: "swivel.velocity_start", "rad/s", G_LIMITS, "Swivel velocity at the start time".range(-100.0, 100.0).display("deg/s");
+        j: "swivel.J", "kg.m2", G_SWIVEL, "Inertia of the swash plate (or yoke) about the swivel axis".range(1e-7, 10.0);
+        viscous: "friction.viscous", "N.m.s/rad", G_SWIVEL, "Viscous friction coefficient of the swivel bearing".range(0.0, 1e4).tunable();
+        coulomb: "friction.coulomb", "N.m", G_SWIVEL, "Coulomb friction torque of the swivel bearing".range(0.0, 1e5).tunable();
+        stiction: "friction.stiction", "N.m", G_SWIVEL, "Stiction (breakaway) torque of the swivel bearing".range(0.0, 1e5).tunable();
+        stick_band: "friction.stick_band", "rad/s", G_SWIVEL, "Karnopp stick band: below this speed a decelerating swivel sticks".range(0.0, 1.0).display("deg/s").tunable();
     }
 }
 
@@ -175,88 +160,54 @@ declare_params! {
     /// A setting chamber's own parameters (names after "chamber_A." or
     /// "chamber_B.").
     pub struct ChamberParams {
-        dead_volume: "dead_volume", "m3", G_CHAMBER, "Setting chamber volume at zero piston travel"
-            .range(1e-8, 1e-2);
-        leak_conductance: "leak_conductance", "m3/(s.Pa)", G_CHAMBER, "Laminar clearance leakage from the chamber to the case"
-            .range(0.0, 1e-8);
-        lubrication_d: "lubrication_d", "m", G_CHAMBER, "Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges' Cd; 0: none)"
-            .range(0.0, 5e-3)
-            .default(0.0, Provenance::Assumed, "no lubrication orifice (the thesis's appendix A varies it)");
-        p_start: "p_start", "Pa", G_CHAMBER, "Chamber pressure at the start time (valve mode)"
-            .range(0.0, 1e8);
+        dead_volume: "dead_volume", "m3", G_CHAMBER, "Setting chamber volume at zero piston travel".range(1e-8, 1e-2);
+        leak_conductance: "leak_conductance", "m3/(s.Pa)", G_CHAMBER, "Laminar clearance leakage from the chamber to the case".range(0.0, 1e-8);
+        lubrication_d: "lubrication_d", "m", G_CHAMBER, "Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges' Cd; 0: none)".range(0.0, 5e-3).default(0.0, Provenance::Assumed, "no lubrication orifice (the thesis's appendix A varies it)");
+        p_start: "p_start", "Pa", G_CHAMBER, "Chamber pressure at the start time (valve mode)".range(0.0, 1e8);
     }
 }
 
 declare_params! {
     /// The oil of the setting chambers and the law of their metering edges.
     pub struct OilParams {
-        bulk_modulus: "chamber.bulk_modulus", "Pa", G_CHAMBER, "Bulk modulus of the oil in the setting chambers"
-            .range(1e7, 1e10);
-        p_knee: "chamber.p_knee", "Pa", G_CHAMBER, "Pressure below which the effective bulk modulus falls (air release, cavitation)"
-            .range(1e3, 1e6)
-            .default(1e5, Provenance::Assumed, "1 bar");
+        bulk_modulus: "chamber.bulk_modulus", "Pa", G_CHAMBER, "Bulk modulus of the oil in the setting chambers".range(1e7, 1e10);
+        p_knee: "chamber.p_knee", "Pa", G_CHAMBER, "Pressure below which the effective bulk modulus falls (air release, cavitation)".range(1e3, 1e6).default(1e5, Provenance::Assumed, "1 bar");
         cd: "chamber.Cd", "1", G_CHAMBER, "Discharge coefficient of the metering edges".range(0.1, 1.0);
         rho: "chamber.rho", "kg/m3", G_CHAMBER, "Oil density".range(500.0, 1500.0);
-        dp_t: "chamber.dp_transition", "Pa", G_CHAMBER, "Pressure drop of the laminar-turbulent transition of the metering edges"
-            .range(1.0, 1e6);
+        dp_t: "chamber.dp_transition", "Pa", G_CHAMBER, "Pressure drop of the laminar-turbulent transition of the metering edges".range(1.0, 1e6);
     }
 }
 
 declare_params! {
     /// Catalogue data: displacement and the rated ranges (warnings).
     pub struct RatingParams {
-        displacement_catalogue: "machine.displacement_catalogue", "m3", G_OTHER, "Catalogue maximum displacement per revolution"
-            .range(1e-7, 1e-2);
-        pressure_rated: "machine.pressure_rated", "Pa", G_OTHER, "Rated (continuous) pressure; above it a warning is logged"
-            .range(1e5, 1e9);
-        speed_rated: "machine.speed_rated", "rad/s", G_OTHER, "Rated maximum shaft speed; above it a warning is logged"
-            .range(1.0, 2e3);
-        speed_min: "machine.speed_min", "rad/s", G_OTHER, "Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged"
-            .range(-2e3, 2e3)
-            .default(0.0, Provenance::Assumed, "unidirectional: reverse rotation is not rated");
+        displacement_catalogue: "machine.displacement_catalogue", "m3", G_OTHER, "Catalogue maximum displacement per revolution".range(1e-7, 1e-2);
+        pressure_rated: "machine.pressure_rated", "Pa", G_OTHER, "Rated (continuous) pressure; above it a warning is logged".range(1e5, 1e9);
+        speed_rated: "machine.speed_rated", "rad/s", G_OTHER, "Rated maximum shaft speed; above it a warning is logged".range(1.0, 2e3);
+        speed_min: "machine.speed_min", "rad/s", G_OTHER, "Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged".range(-2e3, 2e3).default(0.0, Provenance::Assumed, "unidirectional: reverse rotation is not rated");
     }
 }
 
 declare_params! {
     /// Shaft friction and leakage losses.
     pub struct LossParams {
-        leak_internal: "losses.leak_internal", "m3/(s.Pa)", G_LOSS, "Cross-port laminar leakage coefficient"
-            .range(0.0, 1e-9);
-        leak_external: "losses.leak_external", "m3/(s.Pa)", G_LOSS, "Leakage coefficient of each port to the case drain"
-            .range(0.0, 1e-9);
-        compression_volume: "losses.compression_volume", "m3", G_LOSS, "Dead volume compressed per revolution (compressibility flow loss)"
-            .range(0.0, 1e-2);
-        friction_viscous: "losses.friction_viscous", "N.m.s/rad", G_LOSS, "Viscous shaft friction coefficient"
-            .range(0.0, 100.0);
-        friction_coulomb: "losses.friction_coulomb", "N.m", G_LOSS, "Constant Coulomb shaft friction torque"
-            .range(0.0, 1e4);
-        friction_pressure: "losses.friction_pressure", "1", G_LOSS, "Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)"
-            .range(0.0, 0.5);
-        speed_smoothing: "losses.speed_smoothing", "rad/s", G_LOSS, "Speed over which the Coulomb shaft friction fades in around standstill"
-            .range(1e-3, 100.0)
-            .default(1.0, Provenance::Assumed, "numerical smoothing");
+        leak_internal: "losses.leak_internal", "m3/(s.Pa)", G_LOSS, "Cross-port laminar leakage coefficient".range(0.0, 1e-9);
+        leak_external: "losses.leak_external", "m3/(s.Pa)", G_LOSS, "Leakage coefficient of each port to the case drain".range(0.0, 1e-9);
+        compression_volume: "losses.compression_volume", "m3", G_LOSS, "Dead volume compressed per revolution (compressibility flow loss)".range(0.0, 1e-2);
+        friction_viscous: "losses.friction_viscous", "N.m.s/rad", G_LOSS, "Viscous shaft friction coefficient".range(0.0, 100.0);
+        friction_coulomb: "losses.friction_coulomb", "N.m", G_LOSS, "Constant Coulomb shaft friction torque".range(0.0, 1e4);
+        friction_pressure: "losses.friction_pressure", "1", G_LOSS, "Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)".range(0.0, 0.5);
+        speed_smoothing: "losses.speed_smoothing", "rad/s", G_LOSS, "Speed over which the Coulomb shaft friction fades in around standstill".range(1e-3, 100.0).default(1.0, Provenance::Assumed, "numerical smoothing");
     }
 }
 
 declare_params! {
     /// Tuning factors of the swivel torques.
     pub struct ScaleParams {
-        setting_piston: "scale.setting_piston", "1", G_SCALE, "Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)"
-            .range(0.5, 1.5)
-            .tunable()
-            .default(1.0, Provenance::Assumed, "no scaling");
-        servo_spring: "scale.servo_spring", "1", G_SCALE, "Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)"
-            .range(0.5, 1.5)
-            .tunable()
-            .default(1.0, Provenance::Assumed, "no scaling");
-        pumping_group: "scale.pumping_group", "1", G_SCALE, "Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)"
-            .range(0.5, 1.5)
-            .tunable()
-            .default(1.0, Provenance::Assumed, "no scaling");
-        pulsation: "scale.pulsation", "1", G_SCALE, "Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)"
-            .range(0.5, 1.5)
-            .tunable()
-            .default(1.0, Provenance::Assumed, "no scaling");
+        setting_piston: "scale.setting_piston", "1", G_SCALE, "Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)".range(0.5, 1.5).tunable().default(1.0, Provenance::Assumed, "no scaling");
+        servo_spring: "scale.servo_spring", "1", G_SCALE, "Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)".range(0.5, 1.5).tunable().default(1.0, Provenance::Assumed, "no scaling");
+        pumping_group: "scale.pumping_group", "1", G_SCALE, "Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)".range(0.5, 1.5).tunable().default(1.0, Provenance::Assumed, "no scaling");
+        pulsation: "scale.pulsation", "1", G_SCALE, "Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)".range(0.5, 1.5).tunable().default(1.0, Provenance::Assumed, "no scaling");
     }
 }
 
@@ -438,260 +389,75 @@ pub(crate) struct Output {
     value: fn(&OutputCtx, usize) -> f64,
 }
 
-const fn out(
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    deps: Deps,
-    value: fn(&OutputCtx, usize) -> f64,
-) -> Output {
-    Output {
-        name,
-        unit,
-        display: None,
-        description,
-        deps,
-        value,
+/// `Some` of the one element, `None` for none.
+const fn one_of(d: &[&'static str]) -> Option<&'static str> {
+    match d {
+        [x] => Some(x),
+        _ => None,
     }
 }
 
+/// A list of [`Output`]s, one `name, unit [in display unit], description,
+/// deps => value;` per entry.
+macro_rules! outputs {
+    ($($name:literal, $unit:literal $(in $display:literal)?, $desc:literal, $deps:expr => $value:expr;)*) => {
+        &[$(Output {
+            name: $name,
+            unit: $unit,
+            display: one_of(&[$($display)?]),
+            description: $desc,
+            deps: $deps,
+            value: $value,
+        }),*]
+    };
+}
+
 /// Outputs of the machine, before those of its pistons.
-const MACHINE_FIRST: &[Output] = &[
-    out(
-        "swivel_angle",
-        "rad",
-        "Swivel angle (swash plate or yoke)",
-        NONE,
-        |c, _| c.y[IB],
-    ),
-    Output {
-        display: Some("deg/s"),
-        ..out(
-            "swivel_velocity",
-            "rad/s",
-            "Swivel angular velocity",
-            NONE,
-            |c, _| c.dbeta,
-        )
-    },
-    out(
-        "displacement_fraction",
-        "1",
-        "Displacement over maximum displacement (negative over centre)",
-        NONE,
-        |c, _| c.disp / c.m.v_max,
-    ),
-    out(
-        "displacement",
-        "m3",
-        "Geometric displacement per revolution at the current swivel angle",
-        NONE,
-        |c, _| c.disp,
-    ),
-    out(
-        "Q_A",
-        "m3/s",
-        "Flow into the machine at port A",
-        SPEED_PORTS_CASE,
-        |c, _| c.pr.q_a,
-    ),
-    out(
-        "Q_B",
-        "m3/s",
-        "Flow into the machine at port B",
-        SPEED_PORTS_CASE,
-        |c, _| c.pr.q_b,
-    ),
-    out(
-        "Q_case",
-        "m3/s",
-        "Flow into the machine at the case drain (negative: leakage out)",
-        Deps::Inputs(&["p_A", "p_B", "p_case"]),
-        |c, _| c.pr.q_case,
-    ),
-    out(
-        "shaft_torque",
-        "N.m",
-        "Torque applied by the shaft to the machine (positive: pump input)",
-        SPEED_PORTS,
-        |c, _| c.pr.torque,
-    ),
+const MACHINE_FIRST: &[Output] = outputs![
+    "swivel_angle", "rad", "Swivel angle (swash plate or yoke)", NONE => |c, _| c.y[IB];
+    "swivel_velocity", "rad/s" in "deg/s", "Swivel angular velocity", NONE => |c, _| c.dbeta;
+    "displacement_fraction", "1", "Displacement over maximum displacement (negative over centre)", NONE => |c, _| c.disp / c.m.v_max;
+    "displacement", "m3", "Geometric displacement per revolution at the current swivel angle", NONE => |c, _| c.disp;
+    "Q_A", "m3/s", "Flow into the machine at port A", SPEED_PORTS_CASE => |c, _| c.pr.q_a;
+    "Q_B", "m3/s", "Flow into the machine at port B", SPEED_PORTS_CASE => |c, _| c.pr.q_b;
+    "Q_case", "m3/s", "Flow into the machine at the case drain (negative: leakage out)", Deps::Inputs(&["p_A", "p_B", "p_case"]) => |c, _| c.pr.q_case;
+    "shaft_torque", "N.m", "Torque applied by the shaft to the machine (positive: pump input)", SPEED_PORTS => |c, _| c.pr.torque;
 ];
 
 /// Outputs of each setting piston (after "setting_piston_X.").
-const PISTON: &[Output] = &[
-    out(
-        "position",
-        "m",
-        "Setting piston travel from its position at the max swivel angle (LVDT signal)",
-        NONE,
-        |c, i| c.f.pistons[i].x,
-    ),
-    out(
-        "velocity",
-        "m/s",
-        "Setting piston velocity",
-        NONE,
-        |c, i| c.f.pistons[i].dx * c.dbeta,
-    ),
-    out(
-        "force",
-        "N",
-        "Net pressure force on the setting piston (scaled)",
-        Deps::Piston,
-        |c, i| c.f.pistons[i].force,
-    ),
-    out(
-        "torque",
-        "N.m",
-        "Torque of the setting piston on the swivel",
-        Deps::Piston,
-        |c, i| c.f.pistons[i].torque,
-    ),
+const PISTON: &[Output] = outputs![
+    "position", "m", "Setting piston travel from its position at the max swivel angle (LVDT signal)", NONE => |c, i| c.f.pistons[i].x;
+    "velocity", "m/s", "Setting piston velocity", NONE => |c, i| c.f.pistons[i].dx * c.dbeta;
+    "force", "N", "Net pressure force on the setting piston (scaled)", Deps::Piston => |c, i| c.f.pistons[i].force;
+    "torque", "N.m", "Torque of the setting piston on the swivel", Deps::Piston => |c, i| c.f.pistons[i].torque;
 ];
 
 /// Outputs of each setting chamber (after "chamber_X.").
-const CHAMBER: &[Output] = &[
-    out(
-        "pressure",
-        "Pa",
-        "Setting chamber pressure (absolute)",
-        Deps::Chamber(false),
-        |c, i| c.f.p_ch[i],
-    ),
-    out(
-        "Q_leak",
-        "m3/s",
-        "Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)",
-        Deps::Chamber(true),
-        |c, i| c.f.q_leak[i],
-    ),
+const CHAMBER: &[Output] = outputs![
+    "pressure", "Pa", "Setting chamber pressure (absolute)", Deps::Chamber(false) => |c, i| c.f.p_ch[i];
+    "Q_leak", "m3/s", "Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)", Deps::Chamber(true) => |c, i| c.f.q_leak[i];
 ];
 
 /// Outputs of the machine, after those of its chambers.
-const MACHINE_LAST: &[Output] = &[
-    out(
-        "valve.Q_supply",
-        "m3/s",
-        "Flow drawn from the control supply through the P edges (valve mode)",
-        Deps::Valve,
-        |c, _| c.f.q_sup,
-    ),
-    out(
-        "valve.Q_tank",
-        "m3/s",
-        "Flow returned to tank through the T edges (valve mode)",
-        Deps::Valve,
-        |c, _| c.f.q_tank,
-    ),
-    out(
-        "torque.setting_piston",
-        "N.m",
-        "Torque of the setting pistons on the swivel",
-        Deps::AllPressures,
-        |c, _| c.f.t_setting,
-    ),
-    out(
-        "torque.servo_spring",
-        "N.m",
-        "Torque of the servo spring on the swivel",
-        NONE,
-        |c, _| c.f.t_spring,
-    ),
-    out(
-        "torque.pumping_group",
-        "N.m",
-        "Inertial torque of the pumping pistons on the swivel",
-        Deps::Inputs(&["shaft_speed"]),
-        |c, _| c.f.t_group,
-    ),
-    out(
-        "torque.pulsation",
-        "N.m",
-        "Pressure-pulsation torque of the pumping pistons on the swivel",
-        Deps::Inputs(&["p_A", "p_B"]),
-        |c, _| c.f.t_pulsation,
-    ),
-    out(
-        "torque.active",
-        "N.m",
-        "Sum of the active torques (setting pistons, spring, pumping group, pulsation)",
-        Deps::AllPressures,
-        |c, _| c.f.active(),
-    ),
-    out(
-        "torque.friction",
-        "N.m",
-        "Friction torque of the swivel bearing (stick reaction while stuck)",
-        Deps::AllPressures,
-        |c, _| c.t_fric,
-    ),
-    out(
-        "torque.stop_reaction",
-        "N.m",
-        "Reaction torque of the end stops",
-        Deps::AllPressures,
-        |c, _| c.t_stop,
-    ),
-    out(
-        "torque.resultant",
-        "N.m",
-        "Resultant torque on the swivel (active + friction + stop)",
-        Deps::AllPressures,
-        |c, _| c.f.active() + c.t_fric + c.t_stop,
-    ),
-    out(
-        "torque.Mx",
-        "N.m",
-        "Moment of the setting piston forces about the x axis (loads the swivel bearing; information)",
-        Deps::AllPressures,
-        |c, _| c.f.mx,
-    ),
-    out(
-        "torque.Mz",
-        "N.m",
-        "Moment of the setting piston forces about the z axis (information)",
-        Deps::AllPressures,
-        |c, _| c.f.mz,
-    ),
-    out(
-        "swivel_inertia_effective",
-        "kg.m2",
-        "Swivel inertia with the reflected piston masses",
-        NONE,
-        |c, _| c.f.j_eff,
-    ),
-    out(
-        "shaft_angle",
-        "rad",
-        "Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)",
-        NONE,
-        |c, _| c.y[IPHI].rem_euclid(std::f64::consts::TAU),
-    ),
-    out(
-        "power.loss",
-        "W",
-        "Power lost in the machine: friction and leakage (>= 0)",
-        SPEED_PORTS_CASE,
-        |c, _| c.pr.loss_total(),
-    ),
-    out("power.loss_friction", "W", "Shaft friction loss", SPEED_PORTS, |c, _| {
-        c.pr.loss_friction
-    }),
-    out(
-        "power.loss_leakage",
-        "W",
-        "Internal and external leakage loss",
-        SPEED_PORTS_CASE,
-        |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external,
-    ),
-    out(
-        "power.shaft",
-        "W",
-        "Mechanical power into the machine at the shaft",
-        SPEED_PORTS,
-        |c, _| c.pr.torque * c.inp.w,
-    ),
+const MACHINE_LAST: &[Output] = outputs![
+    "valve.Q_supply", "m3/s", "Flow drawn from the control supply through the P edges (valve mode)", Deps::Valve => |c, _| c.f.q_sup;
+    "valve.Q_tank", "m3/s", "Flow returned to tank through the T edges (valve mode)", Deps::Valve => |c, _| c.f.q_tank;
+    "torque.setting_piston", "N.m", "Torque of the setting pistons on the swivel", Deps::AllPressures => |c, _| c.f.t_setting;
+    "torque.servo_spring", "N.m", "Torque of the servo spring on the swivel", NONE => |c, _| c.f.t_spring;
+    "torque.pumping_group", "N.m", "Inertial torque of the pumping pistons on the swivel", Deps::Inputs(&["shaft_speed"]) => |c, _| c.f.t_group;
+    "torque.pulsation", "N.m", "Pressure-pulsation torque of the pumping pistons on the swivel", Deps::Inputs(&["p_A", "p_B"]) => |c, _| c.f.t_pulsation;
+    "torque.active", "N.m", "Sum of the active torques (setting pistons, spring, pumping group, pulsation)", Deps::AllPressures => |c, _| c.f.active();
+    "torque.friction", "N.m", "Friction torque of the swivel bearing (stick reaction while stuck)", Deps::AllPressures => |c, _| c.t_fric;
+    "torque.stop_reaction", "N.m", "Reaction torque of the end stops", Deps::AllPressures => |c, _| c.t_stop;
+    "torque.resultant", "N.m", "Resultant torque on the swivel (active + friction + stop)", Deps::AllPressures => |c, _| c.f.active() + c.t_fric + c.t_stop;
+    "torque.Mx", "N.m", "Moment of the setting piston forces about the x axis (loads the swivel bearing; information)", Deps::AllPressures => |c, _| c.f.mx;
+    "torque.Mz", "N.m", "Moment of the setting piston forces about the z axis (information)", Deps::AllPressures => |c, _| c.f.mz;
+    "swivel_inertia_effective", "kg.m2", "Swivel inertia with the reflected piston masses", NONE => |c, _| c.f.j_eff;
+    "shaft_angle", "rad", "Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)", NONE => |c, _| c.y[IPHI].rem_euclid(std::f64::consts::TAU);
+    "power.loss", "W", "Power lost in the machine: friction and leakage (>= 0)", SPEED_PORTS_CASE => |c, _| c.pr.loss_total();
+    "power.loss_friction", "W", "Shaft friction loss", SPEED_PORTS => |c, _| c.pr.loss_friction;
+    "power.loss_leakage", "W", "Internal and external leakage loss", SPEED_PORTS_CASE => |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external;
+    "power.shaft", "W", "Mechanical power into the machine at the shaft", SPEED_PORTS => |c, _| c.pr.torque * c.inp.w;
 ];
 
 /// Where an output list stands: once, per setting piston, per chamber.
