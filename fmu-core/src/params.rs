@@ -206,7 +206,7 @@ macro_rules! declare_params {
         [$prefix:ident $l:ident $v:ident] [$($fields:tt)*] [$($specs:tt)*] [$($reads:tt)*]
     ) => {
         $(#[$meta])*
-        #[derive(Debug, Clone, Copy, PartialEq)]
+        #[derive(Debug, Clone, PartialEq)]
         $vis struct $name {
             $($fields)*
         }

@@ -280,13 +280,16 @@ impl PistonSite<'_> {
     }
 }
 
+/// Builds a setting piston mechanism from the parameter values.
+pub type BuildMechanism = fn(g: &dyn Lookup, at: &PistonSite) -> Result<Arc<dyn Mechanism>, String>;
+
 /// A setting piston mechanism module: its choice name in the slots
 /// `setting_piston_A` / `setting_piston_B`, its parameters and its builder.
 pub struct SettingModule {
     pub choice: &'static str,
     /// Parameter specifications, names prefixed with the piston's prefix.
     pub specs: fn(prefix: &str) -> Vec<ParamSpec>,
-    pub build: fn(g: &dyn Lookup, at: &PistonSite) -> Result<Arc<dyn Mechanism>, String>,
+    pub build: BuildMechanism,
 }
 
 /// Every setting piston mechanism (the choices of [`SETTING_MECHANISMS`]
