@@ -2,11 +2,11 @@
 
 use std::path::Path;
 
-use crate::description::Description;
+use crate::description::{BuildError, Description};
 use crate::registry::Registry;
 use crate::slave::SimModel;
 
-/// The model kinds a description's `kind` field names.
+/// The model kinds a description's `kind` can name.
 enum Kind {
     Machine,
     TestLag,
@@ -26,8 +26,11 @@ fn kind_of(desc: &Description) -> Result<Kind, String> {
 
 /// The registry of the FMU a description builds (used by the packer and by
 /// the shared library, so both see the same variables).
-pub fn registry_for(desc: &Description, resource_dir: Option<&Path>) -> Result<Registry, String> {
-    match kind_of(desc)? {
+pub fn registry_for(
+    desc: &Description,
+    resource_dir: Option<&Path>,
+) -> Result<Registry, BuildError> {
+    match kind_of(desc).map_err(BuildError::other)? {
         Kind::Machine => crate::fmu::machine::registry(desc, resource_dir),
         Kind::TestLag => crate::test_lag::registry(desc),
         Kind::Component => crate::components::registry(desc, resource_dir),
@@ -39,14 +42,11 @@ pub fn instantiate(
     desc: &Description,
     resource_dir: Option<&Path>,
 ) -> Result<Box<dyn SimModel>, String> {
-    match kind_of(desc)? {
-        Kind::Machine => Ok(Box::new(crate::fmu::machine::MachineModel::new(
-            desc,
-            resource_dir,
-        )?)),
-        Kind::TestLag => Ok(Box::new(crate::test_lag::TestLag::new(desc)?)),
-        Kind::Component => crate::components::instantiate(desc, resource_dir),
-    }
+    Ok(match kind_of(desc)? {
+        Kind::Machine => Box::new(crate::fmu::machine::MachineModel::new(desc, resource_dir)?),
+        Kind::TestLag => Box::new(crate::test_lag::TestLag::new(desc)?),
+        Kind::Component => crate::components::instantiate(desc, resource_dir)?,
+    })
 }
 
 /// Model-specific documentation for the FMU's `documentation/index.html`:

@@ -24,13 +24,10 @@
 //! equivalent area of the laminar clearance leakage over the lands.
 
 use crate::components::framework::{Component, ParamValues};
-use crate::components::metering::{
-    fluid_params, leak_area, stop_contact, stop_energy, stop_params,
-};
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
+use crate::components::metering::{leak_area, stop_contact, stop_energy, FluidParams, StopParams};
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 use crate::sim::NEVENT;
-use crate::units::u;
 
 const G_SPOOL: &str = "spool";
 const G_SPRING: &str = "springs and differential pressure";
@@ -188,110 +185,74 @@ impl Mmc {
     }
 }
 
+declare_params! {
+    /// The MMC's parameters as the description file gives them.
+    pub struct MmcParams {
+        d: "spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)".range(1e-3, 0.1);
+        mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses".range(1e-4, 10.0);
+        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)".range(0.0, 1e5).tunable();
+        stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop".range(1e-4, 0.05);
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs".range(-1e-3, 0.05).default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
+        k1: "spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)".range(1.0, 1e8);
+        f1: "spring1.preload", "N", G_SPRING, "Force of the small spring at the neutral stop".range(0.0, 1e5);
+        k2: "spring2.k", "N/m", G_SPRING, "Rate of the larger spring, reached at the control position".range(0.0, 1e9);
+        dp: "control.dp", "Pa", G_SPRING, "Differential pressure across the spool at the control position (sets the control position)".range(1e5, 1e7);
+        w_pa: "metering.w_PA", "m", G_METER, "Area gradient of the P->A edge (open area per spool travel)".range(1e-5, 1.0);
+        w_at: "metering.w_AT", "m", G_METER, "Area gradient of the A->T edge".range(1e-5, 1.0);
+        overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the control position (negative: underlap, 0: zero lap)".range(-1e-3, 1e-3);
+        area_max: "metering.area_max", "m2", G_METER, "Largest open area of an edge (port bore)".range(1e-8, 1e-2);
+        leak: "leak.conductance", "m3/(s.Pa)", G_LEAK, "Laminar leakage conductance over each land (P->A and A->T), pi d c^3 / (12 mu L)".range(0.0, 1e-9);
+        jet_angle: "flow_force.jet_angle", "rad", G_LEAK, "Jet angle of the steady flow force at the metering edges".range(0.0, std::f64::consts::FRAC_PI_2);
+        flow_force_scale: "flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)".range(0.0, 3.0).tunable().default(1.0, Provenance::Assumed, "no scaling");
+        fluid: FluidParams(G_FLUID);
+        stop: StopParams(G_STOP, 3e3, "about critical for the default mass and stiffness");
+    }
+}
+
 impl Component for Mmc {
     const KIND: &'static str = "controller_mmc";
 
     fn params() -> Vec<ParamSpec> {
-        let p = ParamSpec::new;
-        let mut v = vec![
-            p("spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)").range(1e-3, 0.1),
-            p("spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses").range(1e-4, 10.0),
-            p("spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)")
-                .range(0.0, 1e5)
-                .tunable(),
-            p("spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop").range(1e-4, 0.05),
-            p("spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs")
-                .range(-1e-3, 0.05)
-                .default(-1e-3, Provenance::Assumed, "start at rest in equilibrium"),
-            p("spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)").range(1.0, 1e8),
-            p("spring1.preload", "N", G_SPRING, "Force of the small spring at the neutral stop").range(0.0, 1e5),
-            p("spring2.k", "N/m", G_SPRING, "Rate of the larger spring, reached at the control position").range(0.0, 1e9),
-            p("control.dp", "Pa", G_SPRING, "Differential pressure across the spool at the control position (sets the control position)")
-                .range(1e5, 1e7),
-            p("metering.w_PA", "m", G_METER, "Area gradient of the P->A edge (open area per spool travel)").range(1e-5, 1.0),
-            p("metering.w_AT", "m", G_METER, "Area gradient of the A->T edge").range(1e-5, 1.0),
-            p("metering.overlap", "m", G_METER, "Overlap of each edge at the control position (negative: underlap, 0: zero lap)")
-                .range(-1e-3, 1e-3),
-            p("metering.area_max", "m2", G_METER, "Largest open area of an edge (port bore)").range(1e-8, 1e-2),
-            p("leak.conductance", "m3/(s.Pa)", G_LEAK, "Laminar leakage conductance over each land (P->A and A->T), pi d c^3 / (12 mu L)")
-                .range(0.0, 1e-9),
-            p("flow_force.jet_angle", "rad", G_LEAK, "Jet angle of the steady flow force at the metering edges")
-                .range(0.0, std::f64::consts::FRAC_PI_2),
-            p("flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)")
-                .range(0.0, 3.0)
-                .tunable()
-                .default(1.0, Provenance::Assumed, "no scaling"),
-        ];
-        v.extend(fluid_params(G_FLUID));
-        v.extend(stop_params(
-            G_STOP,
-            3e3,
-            "about critical for the default mass and stiffness",
-        ));
-        v
+        MmcParams::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("p_sys", u("Pa"), 1e5)
-                .describe("System pressure at the pump outlet (absolute), on the measuring face and at port P")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_ref", u("Pa"), 200e5)
-                .describe("Pressure setting (absolute): the system pressure at which the spool reaches the control position")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_tank", u("Pa"), 1e5)
-                .describe("Tank pressure at port T (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_A", u("Pa"), 1e5)
-                .describe("Setting chamber pressure at port A (the machine's chamber_A.pressure), for the flow forces and the leakage; \
-                           values below 0 (a machine's emptied chamber can report a few Pa below zero) are taken as 0")
-                .range(Some(-1e5), Some(1e9)),
+        let p = (0.0, 1e9);
+        real_inputs![
+            "p_sys", "Pa", 1e5, p, "System pressure at the pump outlet (absolute), on the measuring face and at port P";
+            "p_ref", "Pa", 200e5, p, "Pressure setting (absolute): the system pressure at which the spool reaches the control position";
+            "p_tank", "Pa", 1e5, p, "Tank pressure at port T (absolute)";
+            "p_A", "Pa", 1e5, (-1e5, 1e9), "Setting chamber pressure at port A (the machine's chamber_A.pressure), for the flow forces and the leakage; \
+                values below 0 (a machine's emptied chamber can report a few Pa below zero) are taken as 0";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let pr = ["p_sys", "p_A", "p_tank"];
-        let all = ["p_sys", "p_ref", "p_tank", "p_A"];
-        vec![
-            VarSpec::real_output("valve.area_PA", u("m2"))
-                .describe("Open area P->A into the setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA")
-                .depends(&pr),
-            VarSpec::real_output("valve.area_AT", u("m2"))
-                .describe("Open area A->T from the setting chamber (metering plus leakage equivalent); to the machine's valve.area_AT")
-                .depends(&pr),
-            VarSpec::real_output("spool.position", u("m")).describe("Spool travel from the neutral stop"),
-            VarSpec::real_output("spool.velocity", u("m/s")).describe("Spool velocity"),
-            VarSpec::real_output("spool.opening_PA", u("m"))
-                .describe("Opening of the P->A edge (negative: A->T side, overlap subtracted)"),
-            VarSpec::real_output("p_spring", u("Pa"))
-                .describe("Spring-chamber pressure, min(p_sys, max(p_ref - dp, p_tank))")
-                .depends(&["p_sys", "p_ref", "p_tank"]),
-            VarSpec::real_output("force.hydraulic", u("N"))
-                .describe("Pressure force on the spool, (p_sys - p_spring) A_s")
-                .depends(&["p_sys", "p_ref", "p_tank"]),
-            VarSpec::real_output("force.spring", u("N")).describe("Force of the two springs (negative: towards neutral)"),
-            VarSpec::real_output("force.flow", u("N"))
-                .describe("Steady flow force of the metering edges")
-                .depends(&pr),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated by the spool damping and the stop contact"),
-            VarSpec::real_output("energy.stored", u("J"))
-                .describe("Kinetic energy of the spool plus the energy of the springs and the stop contact"),
-            VarSpec::real_output("power.hydraulic", u("W"))
-                .describe("Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v")
-                .depends(&all),
+        let pr = &["p_sys", "p_A", "p_tank"];
+        let spring = &["p_sys", "p_ref", "p_tank"];
+        real_outputs![
+            "valve.area_PA", "m2", "Open area P->A into the setting chamber (metering plus leakage equivalent); to the machine's valve.area_PA", pr;
+            "valve.area_AT", "m2", "Open area A->T from the setting chamber (metering plus leakage equivalent); to the machine's valve.area_AT", pr;
+            "spool.position", "m", "Spool travel from the neutral stop", &[];
+            "spool.velocity", "m/s", "Spool velocity", &[];
+            "spool.opening_PA", "m", "Opening of the P->A edge (negative: A->T side, overlap subtracted)", &[];
+            "p_spring", "Pa", "Spring-chamber pressure, min(p_sys, max(p_ref - dp, p_tank))", spring;
+            "force.hydraulic", "N", "Pressure force on the spool, (p_sys - p_spring) A_s", spring;
+            "force.spring", "N", "Force of the two springs (negative: towards neutral)", &[];
+            "force.flow", "N", "Steady flow force of the metering edges", pr;
+            "power.loss", "W", "Power dissipated by the spool damping and the stop contact", &[];
+            "energy.stored", "J", "Kinetic energy of the spool plus the energy of the springs and the stop contact", &[];
+            "power.hydraulic", "W", "Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v",
+                &["p_sys", "p_ref", "p_tank", "p_A"];
         ]
     }
 
     fn calculated_params() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_output("spool.area", u("m2")).describe("Measuring area A_s = pi d^2 / 4"),
-            VarSpec::real_output("spool.x_control", u("m"))
-                .describe("Control position: travel to the second spring, x_c = (dp A_s - F1) / k1"),
-            VarSpec::real_output("control.regulation_offset", u("Pa"))
-                .describe("Static offset of the regulated pressure above p_ref at the opening point of P->A, (k1 + k2) u / A_s"),
-            VarSpec::real_output("control.p_band", u("Pa"))
-                .describe("Pressure rise from the opening point of P->A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s"),
+        real_outputs![
+            "spool.area", "m2", "Measuring area A_s = pi d^2 / 4", &[];
+            "spool.x_control", "m", "Control position: travel to the second spring, x_c = (dp A_s - F1) / k1", &[];
+            "control.regulation_offset", "Pa", "Static offset of the regulated pressure above p_ref at the opening point of P->A, (k1 + k2) u / A_s", &[];
+            "control.p_band", "Pa", "Pressure rise from the opening point of P->A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s", &[];
         ]
     }
 
@@ -328,42 +289,39 @@ impl Component for Mmc {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let d = p.get("spool.d");
-        let a_s = std::f64::consts::PI * d * d / 4.0;
-        let k1 = p.get("spring1.k");
-        let f1 = p.get("spring1.preload");
-        let dp = p.get("control.dp");
+        let q = MmcParams::read(p, "");
+        let a_s = std::f64::consts::PI * q.d * q.d / 4.0;
+        let (k1, f1, dp) = (q.k1, q.f1, q.dp);
         let x_c = (dp * a_s - f1) / k1;
-        let stroke = p.get("spool.stroke");
-        let overlap = p.get("metering.overlap");
-        let x0 = p.get("spool.x_start");
+        let (stroke, overlap) = (q.stroke, q.overlap);
         let m = Mmc {
             a_s,
-            mass: p.get("spool.mass"),
-            damping: p.get("spool.damping"),
+            mass: q.mass,
+            damping: q.damping,
             stroke,
             k1,
             f1,
-            k2: p.get("spring2.k"),
+            k2: q.k2,
             dp,
             x_c,
-            w_pa: p.get("metering.w_PA"),
-            w_at: p.get("metering.w_AT"),
+            w_pa: q.w_pa,
+            w_at: q.w_at,
             overlap,
-            area_max: p.get("metering.area_max"),
-            leak: p.get("leak.conductance"),
-            cos_jet: p.get("flow_force.jet_angle").cos(),
-            flow_force_scale: p.get("flow_force.scale"),
-            cd: p.get("fluid.Cd"),
-            rho: p.get("fluid.rho"),
-            dp_t: p.get("fluid.dp_transition"),
-            k_stop: p.get("stop.stiffness"),
-            c_stop: p.get("stop.damping"),
-            x_start: if x0 >= 0.0 { Some(x0) } else { None },
+            area_max: q.area_max,
+            leak: q.leak,
+            cos_jet: q.jet_angle.cos(),
+            flow_force_scale: q.flow_force_scale,
+            cd: q.fluid.cd,
+            rho: q.fluid.rho,
+            dp_t: q.fluid.dp_t,
+            k_stop: q.stop.stiffness,
+            c_stop: q.stop.damping,
+            x_start: if q.x_start >= 0.0 {
+                Some(q.x_start)
+            } else {
+                None
+            },
         };
-        if !x0.is_finite() || !m.mass.is_finite() || !m.c_stop.is_finite() || !m.k2.is_finite() {
-            return Err("internal: MMC parameter missing".into());
-        }
         if x_c <= 0.0 {
             return Err(format!(
                 "control position x_c = (control.dp * A_s - spring1.preload) / spring1.k = {:.4} mm must be positive: \

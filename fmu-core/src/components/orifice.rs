@@ -4,17 +4,19 @@
 
 use crate::components::framework::{Component, ParamValues};
 use crate::model::chamber::orifice_flow;
-use crate::params::ParamSpec;
-use crate::registry::{Provenance, VarSpec};
-use crate::units::u;
+use crate::params::{declare_params, ParamSpec, Provenance};
+use crate::registry::{real_inputs, real_outputs, VarSpec};
 
 const G: &str = "orifice";
 
-#[derive(Debug, Clone)]
-pub struct Orifice {
-    pub cd: f64,
-    pub rho: f64,
-    pub dp_t: f64,
+declare_params! {
+    /// A sharp-edged orifice; its parameters as the description file gives
+    /// them.
+    pub struct Orifice {
+        cd: "orifice.Cd", "1", G, "Discharge coefficient".range(0.1, 1.0);
+        rho: "fluid.rho", "kg/m3", G, "Oil density".range(500.0, 1500.0);
+        dp_t: "orifice.dp_transition", "Pa", G, "Pressure drop of the laminar-turbulent transition (the flow is linear in dp below it)".range(1.0, 1e6).default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges");
+    }
 }
 
 impl Orifice {
@@ -28,45 +30,22 @@ impl Component for Orifice {
     const KIND: &'static str = "orifice";
 
     fn params() -> Vec<ParamSpec> {
-        vec![
-            ParamSpec::new("orifice.Cd", "1", G, "Discharge coefficient").range(0.1, 1.0),
-            ParamSpec::new("fluid.rho", "kg/m3", G, "Oil density").range(500.0, 1500.0),
-            ParamSpec::new(
-                "orifice.dp_transition",
-                "Pa",
-                G,
-                "Pressure drop of the laminar-turbulent transition (the flow is linear in dp below it)",
-            )
-            .range(1.0, 1e6)
-            .default(0.2e5, Provenance::Assumed, "0.2 bar, as the machine's metering edges"),
-        ]
+        Orifice::specs("")
     }
 
     fn inputs() -> Vec<VarSpec> {
-        vec![
-            VarSpec::real_input("p_1", u("Pa"), 1e5)
-                .describe("Pressure at port 1 (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("p_2", u("Pa"), 1e5)
-                .describe("Pressure at port 2 (absolute)")
-                .range(Some(0.0), Some(1e9)),
-            VarSpec::real_input("area", u("m2"), 0.0)
-                .describe(
-                    "Open area (the start value is the fixed area when the input is not connected)",
-                )
-                .range(Some(0.0), Some(1.0)),
+        real_inputs![
+            "p_1", "Pa", 1e5, (0.0, 1e9), "Pressure at port 1 (absolute)";
+            "p_2", "Pa", 1e5, (0.0, 1e9), "Pressure at port 2 (absolute)";
+            "area", "m2", 0.0, (0.0, 1.0), "Open area (the start value is the fixed area when the input is not connected)";
         ]
     }
 
     fn outputs() -> Vec<VarSpec> {
-        let all = ["p_1", "p_2", "area"];
-        vec![
-            VarSpec::real_output("Q", u("m3/s"))
-                .describe("Flow through the orifice from port 1 to port 2 (into it at port 1, out of it at port 2)")
-                .depends(&all),
-            VarSpec::real_output("power.loss", u("W"))
-                .describe("Power dissipated in the orifice, Q (p_1 - p_2) >= 0")
-                .depends(&all),
+        let all = &["p_1", "p_2", "area"];
+        real_outputs![
+            "Q", "m3/s", "Flow through the orifice from port 1 to port 2 (into it at port 1, out of it at port 2)", all;
+            "power.loss", "W", "Power dissipated in the orifice, Q (p_1 - p_2) >= 0", all;
         ]
     }
 
@@ -83,15 +62,7 @@ impl Component for Orifice {
     }
 
     fn build(p: &ParamValues) -> Result<Self, String> {
-        let o = Orifice {
-            cd: p.get("orifice.Cd"),
-            rho: p.get("fluid.rho"),
-            dp_t: p.get("orifice.dp_transition"),
-        };
-        if ![o.cd, o.rho, o.dp_t].iter().all(|x| x.is_finite()) {
-            return Err("internal: orifice parameter missing".into());
-        }
-        Ok(o)
+        Ok(Orifice::read(p, ""))
     }
 
     fn init(&self, _u: &[f64], _x: &mut [f64]) {}
