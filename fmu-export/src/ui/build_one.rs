@@ -1,0 +1,140 @@
+//! `fmu-export build-one`: an FMU of a library machine with changed
+//! parameters, packed from a temporary copy (the library is never written).
+
+use std::collections::BTreeSet;
+use std::fs;
+use std::path::PathBuf;
+
+use super::args::parse_opts;
+use super::library::{indent, load, machines_dir, resolve, shown_path, workspace_root};
+use super::set::{entry_for_set, entry_text, parse_set};
+use super::write::{check_identifier, description_json, registry_order, TempDir};
+use super::{failed, usage, UiError, BUILD_ONE_HELP, DEFAULT_LIB, R, SET_NOTE};
+
+pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
+    let o = parse_opts(
+        args,
+        &["--machines", "--out", "--lib", "--set", "--id"],
+        &[],
+    )?;
+    if o.help {
+        say_raw!("{BUILD_ONE_HELP}");
+        return Ok(());
+    }
+    let machine = o.machine("build-one")?;
+    let Some(out) = o.single("--out")?.map(PathBuf::from) else {
+        return usage("build-one needs --out <DIR>, the folder to write the FMU to");
+    };
+    let explicit_id = o.single("--id")?;
+    if let Some(id) = explicit_id {
+        check_identifier(id, "--id")?;
+    }
+    let mut sets = Vec::new();
+    for s in o.all("--set") {
+        sets.push(parse_set(s).map_err(UiError::Usage)?);
+    }
+    let mut seen = BTreeSet::new();
+    for s in &sets {
+        if !seen.insert(s.name.as_str()) {
+            return usage(format!("parameter '{}' is set twice", s.name));
+        }
+    }
+    let dir = machines_dir(&o)?;
+    let path = resolve(machine, &dir)?;
+    let m = load(&path)?;
+    let lib = match o.single("--lib")? {
+        Some(l) => PathBuf::from(l),
+        None => workspace_root().join(DEFAULT_LIB),
+    };
+    if !lib.is_file() {
+        return failed(format!(
+            "shared library {} not found; build it with cargo build --release -p fmu-core (or give --lib <LIB.so>)",
+            lib.display()
+        ));
+    }
+
+    let src_id = m.desc.model_identifier.clone();
+    let mut desc = m.desc.clone();
+    let mut changes = Vec::new();
+    let mut problems = Vec::new();
+    for s in &sets {
+        match entry_for_set(&m, s) {
+            Ok((entry, _)) => {
+                let before = desc
+                    .parameters
+                    .get(&s.name)
+                    .map_or_else(|| "model default".to_string(), entry_text);
+                changes.push(format!("{}: {before} -> {}", s.name, entry_text(&entry)));
+                desc.parameters.insert(s.name.clone(), entry);
+            }
+            Err(e) => problems.push(e),
+        }
+    }
+    if !problems.is_empty() {
+        return failed(problems.join("\nerror: "));
+    }
+    let id = explicit_id.map_or_else(|| format!("{src_id}_custom"), str::to_string);
+    desc.model_identifier = id.clone();
+    let base_title = if m.desc.title.is_empty() {
+        src_id.clone()
+    } else {
+        m.desc.title.clone()
+    };
+    desc.title = format!("{base_title} (custom)");
+    let note = if changes.is_empty() {
+        format!("Custom build of {src_id} without changes (fmu-export build-one).")
+    } else {
+        format!(
+            "Custom build of {src_id} (fmu-export build-one): {}.",
+            changes.join("; ")
+        )
+    };
+    desc.description = if m.desc.description.is_empty() {
+        note
+    } else {
+        format!("{} {note}", m.desc.description)
+    };
+    let (mo, po) = registry_order(&m.registry);
+    let text = description_json(&desc, &m.raw, &mo, &po);
+
+    // The "current model" sheet: a copy with its resources, in a temporary folder.
+    let tmp = TempDir::new("build-one").map_err(UiError::Failed)?;
+    let tmp_desc = tmp.0.join(format!("{id}.json"));
+    let tmp_res = tmp.0.join("resources");
+    for r in &desc.resources {
+        let src = m.res_dir.join(r);
+        let dst = tmp_res.join(r);
+        if let Some(parent) = dst.parent() {
+            fs::create_dir_all(parent).map_err(|e| UiError::Failed(e.to_string()))?;
+        }
+        if let Err(e) = fs::copy(&src, &dst) {
+            return failed(format!(
+                "{}: resource '{}': {e}",
+                shown_path(&m.path),
+                src.display()
+            ));
+        }
+    }
+    fs::write(&tmp_desc, &text)
+        .map_err(|e| UiError::Failed(format!("cannot write {}: {e}", tmp_desc.display())))?;
+    let tmp_prefix = format!("{}: ", tmp_desc.display());
+    let prepared = fmu_export::prepare(&tmp_desc).map_err(|e| {
+        UiError::Failed(format!(
+            "{src_id} with the changes does not build:\n{}",
+            indent(&e.replace(&tmp_prefix, ""))
+        ))
+    })?;
+    let lib_bytes = fmu_export::read_library(&lib).map_err(UiError::Failed)?;
+    let dest = fmu_export::write_fmu(&prepared, &lib_bytes, &out).map_err(UiError::Failed)?;
+
+    say!("{src_id} -> {id}");
+    if changes.is_empty() {
+        say!("  no parameter changed (give --set NAME=VALUE[UNIT])");
+    }
+    for c in &changes {
+        say!("  {c}   (provenance assumed: {SET_NOTE})");
+    }
+    say!("packed {}", shown_path(&dest));
+    say!("the library file {} is unchanged", shown_path(&m.path));
+    Ok(())
+}

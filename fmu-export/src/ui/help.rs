@@ -1,0 +1,123 @@
+//! The help texts of the parameter library's commands (`fmu-export <COMMAND> --help`).
+
+pub const LIST_HELP: &str = "\
+fmu-export list: the machines in the parameter library
+
+USAGE:
+    fmu-export list [--machines <DIR>]
+
+Prints one row per description file in the library folder, sorted by series and
+size: series, size, model identifier (what the other commands take), the
+catalogue displacement when the file gives one, and the file. A file that does
+not build is listed with the first problem found in it.
+
+OPTIONS:
+    --machines <DIR>   The library folder (default: <workspace>/machines).
+    -h, --help         Print this help.
+";
+
+pub const SHOW_HELP: &str = "\
+fmu-export show: a machine's parameter sheet
+
+USAGE:
+    fmu-export show <MACHINE> [--group <G>] [--units file|display|si] [--machines <DIR>]
+
+Prints the module choices (with the alternatives each slot allows), then every
+parameter grouped into the sections of the thesis's parameter sheet, in model
+order: name, value, unit, allowed range, provenance (thesis, catalogue,
+derived, assumed) with its note, and description. A parameter the file does
+not give is marked 'default' (the model's own value). The sheet ends with a
+count of the values by provenance, so you see how much is assumed.
+
+ARGUMENTS:
+    <MACHINE>          A model identifier from `fmu-export list` (e.g. PVplus_360),
+                       or the path of a description file (*.json).
+
+OPTIONS:
+    --group <G>        Only the sections whose name contains G (case-insensitive),
+                       e.g. --group spring.
+    --units <U>        Unit of the values and ranges:
+                         file     the unit the description file writes (default;
+                                  the display unit for values the file omits),
+                         display  the display unit the FMU proposes (bar, deg, mm, ...),
+                         si       SI units (Pa, rad, m, ...), as inside the FMU.
+    --machines <DIR>   The library folder (default: <workspace>/machines).
+    -h, --help         Print this help.
+";
+
+pub const BUILD_ONE_HELP: &str = "\
+fmu-export build-one: build an FMU of a library machine with changed parameters
+
+USAGE:
+    fmu-export build-one <MACHINE> --out <DIR> [--set <NAME>=<VALUE>[UNIT]]...
+                         [--id <IDENTIFIER>] [--lib <LIB.so>] [--machines <DIR>]
+
+Copies the machine's description with your changes into a temporary folder (the
+thesis's 'current model' sheet) and packs it into <DIR>/<IDENTIFIER>.fmu. The
+library file is never modified. Each changed value gets provenance 'assumed' with
+the note 'set on the command line'; the FMU's documentation shows it.
+
+ARGUMENTS:
+    <MACHINE>          A model identifier from `fmu-export list` (e.g. PVplus_360),
+                       or the path of a description file (*.json).
+
+OPTIONS:
+    --out <DIR>        Folder the FMU is written to; created if missing.
+    --set <N>=<V>[U]   Change parameter N to value V in unit U; repeat for more.
+                       Examples: --set swivel.beta_max=18deg
+                                 --set machine.pressure_rated=320bar
+                                 --set friction.coulomb=12
+                       Without a unit the value is in the unit the description file
+                       writes for that parameter (SI if the file omits it). The unit
+                       must be the parameter's SI unit or one of its display units;
+                       the value must lie in the parameter's range. `fmu-export show`
+                       lists the names, units and ranges.
+    --id <IDENTIFIER>  Model identifier of the new FMU (letters, digits, '_'); default
+                       <MACHINE's identifier>_custom, so the library's own FMU name is
+                       used only when you ask for it here.
+    --lib <LIB.so>     The shared library built from fmu-core (default:
+                       <workspace>/target/release/libaxial_piston_fmu.so; build it with
+                       cargo build --release -p fmu-core).
+    --machines <DIR>   The library folder (default: <workspace>/machines).
+    -h, --help         Print this help.
+";
+
+pub const TRANSFORM_HELP: &str = "\
+fmu-export transform: a new machine from a library machine with other modules
+
+USAGE:
+    fmu-export transform <MACHINE> --modules <SLOT>=<CHOICE>[,<SLOT>=<CHOICE>]... --out <FILE>
+                         [--id <IDENTIFIER>] [--title <T>] [--series <S>] [--size <S>]
+                         [--force] [--machines <DIR>]
+
+Writes a description file for a new machine: <MACHINE>'s description with the
+module choices switched. Parameters the new modules no longer use are dropped;
+those they keep are kept. Parameters the new modules need are copied from another
+library machine that has them (provenance 'assumed', note 'copied from <machine>
+as a starting point'); any that no library machine has are written with value
+null and listed: fill them in, the file does not build until then.
+`fmu-export show <MACHINE>` lists the slots and the choices each allows.
+
+ARGUMENTS:
+    <MACHINE>          A model identifier from `fmu-export list` (e.g. PVplus_360),
+                       or the path of a description file (*.json).
+
+OPTIONS:
+    --modules <LIST>   Module choices to switch, e.g. --modules servo_spring=none or
+                       --modules servo_spring=none,pulsation=off; may be repeated.
+    --out <FILE>       The description file to write. An existing file is not
+                       replaced unless --force is given; <MACHINE>'s own file never.
+    --id <IDENTIFIER>  Model identifier of the new machine; default: the file name
+                       of <FILE> without .json if it is a valid identifier, else
+                       <MACHINE's identifier>_transformed.
+    --title <T>        Title of the new machine (default: derived from <MACHINE>'s).
+    --series <S>       Series of the new machine (default: none).
+    --size <S>         Size of the new machine (default: none).
+    --force            Replace <FILE> if it exists.
+    --machines <DIR>   The library folder, also searched for parameter values
+                       (default: <workspace>/machines).
+    -h, --help         Print this help.
+
+Extra resources (the pulsation table) stay listed as in <MACHINE>; they are
+looked up in the folder resources/ beside <FILE>.
+";

@@ -1,0 +1,115 @@
+//! The parameter library's command-line interface (the thesis's Excel user
+//! interface, section 5.2): `list`, `show`, `build-one`, `transform`.
+//!
+//! Everything here is driven by the variable registry that
+//! `axial_piston_fmu::models::registry_for` builds from a description file and
+//! by the description files themselves: no parameter name, group or module
+//! slot is written into this file, so new series, slots and renamed
+//! parameters appear here without a change.
+//!
+//! The library files are never written: `build-one` packs a modified copy
+//! from a temporary folder (the thesis's "current model" sheet) and
+//! `transform` writes a new file and refuses to overwrite its source.
+//!
+//! One file per command (`list`, `show`, `build_one`, `transform` with its
+//! pure [`transform::plan`]), beside the pieces they share: option parsing
+//! (`args`), the library folder (`library`), name suggestions (`suggest`),
+//! values and units (`values`), column tables (`table`), `--set` values
+//! (`set`) and writing description files (`write`).
+
+use std::process::ExitCode;
+
+/// Print a line to stdout; a closed pipe (`fmu-export show X | head`) ends
+/// the output quietly instead of panicking.
+macro_rules! say {
+    ($($t:tt)*) => { $crate::ui::emit(&format!("{}\n", format_args!($($t)*))) };
+}
+
+macro_rules! say_raw {
+    ($($t:tt)*) => { $crate::ui::emit(&format!($($t)*)) };
+}
+
+mod args;
+mod build_one;
+mod help;
+mod library;
+mod list;
+mod set;
+mod show;
+mod suggest;
+mod table;
+mod transform;
+mod values;
+mod write;
+
+use build_one::cmd_build_one;
+use help::{BUILD_ONE_HELP, LIST_HELP, SHOW_HELP, TRANSFORM_HELP};
+use list::cmd_list;
+use show::cmd_show;
+use transform::cmd_transform;
+
+fn emit(s: &str) {
+    use std::io::Write;
+    let mut so = std::io::stdout().lock();
+    let _ = so.write_all(s.as_bytes());
+}
+
+/// The subcommands this module handles.
+pub const COMMANDS: &[&str] = &["list", "show", "build-one", "transform"];
+
+/// Default shared library, relative to the workspace.
+const DEFAULT_LIB: &str = "target/release/libaxial_piston_fmu.so";
+
+/// Note written on a value given with `--set`.
+pub const SET_NOTE: &str = "set on the command line";
+
+/// Help text of a subcommand.
+pub fn help_of(cmd: &str) -> Option<&'static str> {
+    match cmd {
+        "list" => Some(LIST_HELP),
+        "show" => Some(SHOW_HELP),
+        "build-one" => Some(BUILD_ONE_HELP),
+        "transform" => Some(TRANSFORM_HELP),
+        _ => None,
+    }
+}
+
+/// A command's failure: a usage error (exit status 2) or a failure (1).
+#[derive(Debug)]
+pub enum UiError {
+    Usage(String),
+    Failed(String),
+}
+
+type R<T> = Result<T, UiError>;
+
+fn failed<T>(msg: impl Into<String>) -> R<T> {
+    Err(UiError::Failed(msg.into()))
+}
+
+fn usage<T>(msg: impl Into<String>) -> R<T> {
+    Err(UiError::Usage(msg.into()))
+}
+
+/// Run a subcommand of [`COMMANDS`] with its arguments; prints its output
+/// and any error, and returns the exit status.
+pub fn main(cmd: &str, args: &[String]) -> ExitCode {
+    let r = match cmd {
+        "list" => cmd_list(args),
+        "show" => cmd_show(args),
+        "build-one" => cmd_build_one(args),
+        "transform" => cmd_transform(args),
+        other => usage(format!("unknown command '{other}'")),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(UiError::Usage(e)) => {
+            eprintln!("error: {e}\n\nRun `fmu-export {cmd} --help` for usage.");
+            ExitCode::from(2)
+        }
+        Err(UiError::Failed(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
