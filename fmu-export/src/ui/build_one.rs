@@ -3,11 +3,13 @@
 
 use std::collections::BTreeSet;
 use std::fs;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use super::args::parse_opts;
-use super::library::{indent, load, machines_dir, resolve, shown_path, workspace_root};
-use super::set::{entry_for_set, entry_text, parse_set};
+use axial_piston_fmu::description::Description;
+
+use super::args::{parse_opts, Opts};
+use super::library::{indent, load, machines_dir, resolve, shown_path, workspace_root, Loaded};
+use super::set::{entry_for_set, entry_text, parse_set, SetArg};
 use super::write::{check_identifier, description_json, registry_order, TempDir};
 use super::{failed, usage, UiError, BUILD_ONE_HELP, DEFAULT_LIB, R, SET_NOTE};
 
@@ -29,16 +31,7 @@ pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
     if let Some(id) = explicit_id {
         check_identifier(id, "--id")?;
     }
-    let mut sets = Vec::new();
-    for s in o.all("--set") {
-        sets.push(parse_set(s).map_err(UiError::Usage)?);
-    }
-    let mut seen = BTreeSet::new();
-    for s in &sets {
-        if !seen.insert(s.name.as_str()) {
-            return usage(format!("parameter '{}' is set twice", s.name));
-        }
-    }
+    let sets = set_args(&o)?;
     let dir = machines_dir(&o)?;
     let path = resolve(machine, &dir)?;
     let m = load(&path)?;
@@ -54,11 +47,47 @@ pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
     }
 
     let src_id = m.desc.model_identifier.clone();
+    let id = explicit_id.map_or_else(|| format!("{src_id}_custom"), str::to_string);
+    let (desc, changes) = custom_description(&m, &sets, &id)?;
+    let dest = pack_copy(&m, &desc, &lib, &out)?;
+
+    say!("{src_id} -> {id}");
+    if changes.is_empty() {
+        say!("  no parameter changed (give --set NAME=VALUE[UNIT])");
+    }
+    for c in &changes {
+        say!("  {c}   (provenance assumed: {SET_NOTE})");
+    }
+    say!("packed {}", shown_path(&dest));
+    say!("the library file {} is unchanged", shown_path(&m.path));
+    Ok(())
+}
+
+/// The `--set` options, each parameter once.
+fn set_args(o: &Opts) -> R<Vec<SetArg>> {
+    let mut sets = Vec::new();
+    for s in o.all("--set") {
+        sets.push(parse_set(s).map_err(UiError::Usage)?);
+    }
+    let mut seen = BTreeSet::new();
+    for s in &sets {
+        if !seen.insert(s.name.as_str()) {
+            return usage(format!("parameter '{}' is set twice", s.name));
+        }
+    }
+    Ok(sets)
+}
+
+/// The machine's description with the `--set` values, identifier `id`, and
+/// a title and description that say what changed; with the changes as
+/// "name: before -> after" lines. Every wrong `--set` is reported at once.
+fn custom_description(m: &Loaded, sets: &[SetArg], id: &str) -> R<(Description, Vec<String>)> {
+    let src_id = &m.desc.model_identifier;
     let mut desc = m.desc.clone();
     let mut changes = Vec::new();
     let mut problems = Vec::new();
-    for s in &sets {
-        match entry_for_set(&m, s) {
+    for s in sets {
+        match entry_for_set(m, s) {
             Ok((entry, _)) => {
                 let before = desc
                     .parameters
@@ -73,8 +102,7 @@ pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
     if !problems.is_empty() {
         return failed(problems.join("\nerror: "));
     }
-    let id = explicit_id.map_or_else(|| format!("{src_id}_custom"), str::to_string);
-    desc.model_identifier = id.clone();
+    desc.model_identifier = id.to_string();
     let base_title = if m.desc.title.is_empty() {
         src_id.clone()
     } else {
@@ -94,12 +122,17 @@ pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
     } else {
         format!("{} {note}", m.desc.description)
     };
-    let (mo, po) = registry_order(&m.registry);
-    let text = description_json(&desc, &m.raw, &mo, &po);
+    Ok((desc, changes))
+}
 
-    // The "current model" sheet: a copy with its resources, in a temporary folder.
+/// Pack `desc` into `out` from the "current model" sheet: a copy of the
+/// description with its resources in a temporary folder. Returns the FMU.
+fn pack_copy(m: &Loaded, desc: &Description, lib: &Path, out: &Path) -> R<PathBuf> {
+    let src_id = &m.desc.model_identifier;
+    let (mo, po) = registry_order(&m.registry);
+    let text = description_json(desc, &m.raw, &mo, &po);
     let tmp = TempDir::new("build-one").map_err(UiError::Failed)?;
-    let tmp_desc = tmp.0.join(format!("{id}.json"));
+    let tmp_desc = tmp.0.join(format!("{}.json", desc.model_identifier));
     let tmp_res = tmp.0.join("resources");
     for r in &desc.resources {
         let src = m.res_dir.join(r);
@@ -124,17 +157,6 @@ pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
             indent(&e.replace(&tmp_prefix, ""))
         ))
     })?;
-    let lib_bytes = fmu_export::read_library(&lib).map_err(UiError::Failed)?;
-    let dest = fmu_export::write_fmu(&prepared, &lib_bytes, &out).map_err(UiError::Failed)?;
-
-    say!("{src_id} -> {id}");
-    if changes.is_empty() {
-        say!("  no parameter changed (give --set NAME=VALUE[UNIT])");
-    }
-    for c in &changes {
-        say!("  {c}   (provenance assumed: {SET_NOTE})");
-    }
-    say!("packed {}", shown_path(&dest));
-    say!("the library file {} is unchanged", shown_path(&m.path));
-    Ok(())
+    let lib_bytes = fmu_export::read_library(lib).map_err(UiError::Failed)?;
+    fmu_export::write_fmu(&prepared, &lib_bytes, out).map_err(UiError::Failed)
 }
