@@ -106,7 +106,9 @@ pub(super) fn cmd_transform(args: &[String]) -> R<()> {
         &naming,
     )
     .map_err(UiError::Failed)?;
-    (title?, series?, size?);
+    title?;
+    series?;
+    size?;
 
     write(&p, &src, &out)?;
     report(&p, &src_id, &id, &out);
