@@ -180,7 +180,7 @@ pub(super) fn load(path: &Path) -> R<Loaded> {
         Err(e) => failed(format!(
             "{} does not build:\n{}",
             shown_path(path),
-            indent(&e)
+            indent(&e.to_string())
         )),
     }
 }

@@ -38,6 +38,7 @@ pub(super) fn cmd_list(args: &[String]) -> R<()> {
                 let series = d.series.clone().unwrap_or_else(|| "-".into());
                 let size = d.size.clone().unwrap_or_else(|| "-".into());
                 let problem = reg.err().map(|e| {
+                    let e = e.to_string();
                     let n = e.lines().count();
                     let first = e.lines().next().unwrap_or("").to_string();
                     if n > 1 {

@@ -8,7 +8,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use axial_piston_fmu::description::{Description, ParamEntry};
+use axial_piston_fmu::description::{BuildError, Description, DescriptionError, ParamEntry};
 use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::{Provenance, Registry};
 use axial_piston_fmu::units;
@@ -120,66 +120,69 @@ pub(in crate::ui) struct Plan {
     pub(in crate::ui) param_order: Vec<String>,
 }
 
-/// What the model says about one line of a description's errors.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Problem {
-    /// A parameter the modules need is missing: (name, what the model says it is).
-    Missing(String, String),
-    /// A parameter in the file no module uses.
-    Unused(String),
-    /// A parameter's value is wrong: (name, message).
-    Value(String, String),
-    /// A module slot has no choice: (slot, message with the allowed choices).
-    SlotMissing(String, String),
-    Other(String),
+/// The registry of `desc`, or its problems one by one.
+fn check(desc: &Description, resources: Option<&Path>) -> Result<Registry, Vec<DescriptionError>> {
+    registry_for(desc, resources).map_err(|e| problems(&e))
 }
 
-fn quoted_after<'a>(line: &'a str, prefix: &str) -> Option<(&'a str, &'a str)> {
-    let i = line.find(prefix)? + prefix.len();
-    let rest = &line[i..];
-    let j = rest.find('\'')?;
-    Some((&rest[..j], &rest[j + 1..]))
+/// The problems of a build error. The machine build still returns its
+/// problems as one message (wrapped in a single `Other`); until it returns
+/// them typed, that message is split into its lines and each line read back
+/// into the variant whose `Display` gives it ([`from_line`]).
+fn problems(e: &BuildError) -> Vec<DescriptionError> {
+    e.problems()
+        .into_iter()
+        .flat_map(|p| match p {
+            DescriptionError::Other(text) => text.lines().map(from_line).collect(),
+            typed => vec![typed],
+        })
+        .collect()
 }
 
-/// Classify one error line of `registry_for` (the messages of
-/// `axial_piston_fmu::params::ParamReader` and the module-slot checks).
-pub fn classify(line: &str) -> Problem {
-    if let Some((name, rest)) = quoted_after(line, "field 'parameters.") {
-        if let Some(what) = rest.strip_prefix(" is missing") {
-            let what = what.trim();
-            let what = what.strip_prefix('(').unwrap_or(what);
+/// `(name, rest)` of a line `<prefix><name>'<rest>`.
+fn quoted<'a>(line: &'a str, prefix: &str) -> Option<(&'a str, &'a str)> {
+    line.strip_prefix(prefix)?.split_once('\'')
+}
+
+/// The problem a message line of the machine build states (the inverse of
+/// `DescriptionError`'s `Display`); transitional, see [`problems`].
+pub(super) fn from_line(line: &str) -> DescriptionError {
+    if let Some((name, rest)) = quoted(line, "field 'parameters.") {
+        let name = name.to_string();
+        if let Some(what) = rest.strip_prefix(" is missing (") {
             let what = what.strip_suffix(')').unwrap_or(what);
-            return Problem::Missing(name.into(), what.to_string());
+            let (description, unit) = what.rsplit_once(", unit ").unwrap_or((what, ""));
+            return DescriptionError::MissingParameter {
+                name,
+                description: description.into(),
+                unit: unit.into(),
+            };
         }
-        if rest.starts_with(" is not a parameter") {
-            return Problem::Unused(name.into());
+        if let Some(modules) = rest.strip_prefix(" is not a parameter of this model (modules: ") {
+            let modules = modules.strip_suffix(')').unwrap_or(modules).into();
+            return DescriptionError::UnknownParameter { name, modules };
         }
-        return Problem::Value(name.into(), line.into());
+        if let Some(problem) = rest.strip_prefix(": ") {
+            let problem = problem.into();
+            return DescriptionError::BadParameter { name, problem };
+        }
     }
-    if let Some((slot, rest)) = quoted_after(line, "field 'modules.") {
-        if rest.starts_with(" is missing") {
-            return Problem::SlotMissing(slot.into(), line.into());
-        }
-    }
-    Problem::Other(line.into())
-}
-
-/// The registry of `desc`, or what is wrong with it.
-fn check(desc: &Description, resources: Option<&Path>) -> Result<Registry, Vec<Problem>> {
-    registry_for(desc, resources).map_err(|e| e.lines().map(classify).collect())
-}
-
-/// (SI unit, description) from a missing-parameter message
-/// "Description text, unit m".
-pub(super) fn split_missing(what: &str) -> (Option<String>, String) {
-    match what.rsplit_once(", unit ") {
-        Some((d, u)) => (Some(u.trim().to_string()), d.trim().to_string()),
-        None => (None, what.trim().to_string()),
+    match quoted(line, "field 'modules.") {
+        Some((slot, rest)) if rest.starts_with(" is missing") => DescriptionError::MissingModule {
+            slot: slot.into(),
+            message: line.into(),
+        },
+        _ => DescriptionError::Other(line.into()),
     }
 }
 
-/// A parameter the new modules need: (name, SI unit, description).
-type Needed = (String, Option<String>, String);
+/// A parameter the new modules need, as the model states it.
+struct Needed {
+    name: String,
+    /// SI unit ("" if the model gives none).
+    unit: String,
+    description: String,
+}
 
 /// The plan for switching `changes` on the source machine (`src`, its
 /// registry `src_reg`; `resources`: the folder its resource files are read
@@ -204,21 +207,26 @@ pub(in crate::ui) fn plan(
     let mut needed: Vec<Needed> = Vec::new();
     for p in check(&cand, resources).err().unwrap_or_default() {
         match p {
-            Problem::Unused(n) => {
-                cand.parameters.remove(&n);
-                dropped.push(n);
+            DescriptionError::UnknownParameter { name, .. } => {
+                cand.parameters.remove(&name);
+                dropped.push(name);
             }
-            Problem::Missing(n, what) => {
-                let (unit, d) = split_missing(&what);
-                needed.push((n, unit, d));
-            }
-            Problem::SlotMissing(_, msg) => {
+            DescriptionError::MissingParameter {
+                name,
+                description,
+                unit,
+            } => needed.push(Needed {
+                name,
+                unit: unit.trim().to_string(),
+                description: description.trim().to_string(),
+            }),
+            DescriptionError::MissingModule { message, .. } => {
                 return Err(format!(
-                    "{msg}\n(the new modules need a choice for this slot: add it to --modules)"
+                    "{message}\n(the new modules need a choice for this slot: add it to --modules)"
                 ))
             }
             // Value problems are checked again once the file is complete.
-            Problem::Value(..) | Problem::Other(_) => {}
+            DescriptionError::BadParameter { .. } | DescriptionError::Other(_) => {}
         }
     }
     let kept = cand.parameters.keys().cloned().collect();
@@ -290,7 +298,12 @@ fn fill_in(
 ) -> (Vec<Copied>, Vec<Missing>) {
     let mut copied = Vec::new();
     let mut missing = Vec::new();
-    for (name, unit, what) in needed {
+    for Needed {
+        name,
+        unit,
+        description: what,
+    } in needed
+    {
         let donor = donors.iter().find_map(|d| {
             d.parameters
                 .get(name)
@@ -313,11 +326,11 @@ fn fill_in(
                 });
             }
             None => {
-                let shown = unit
-                    .as_deref()
-                    .and_then(units::lookup)
-                    .map(|u| u.default_display.unwrap_or(u.name).to_string())
-                    .or_else(|| unit.clone());
+                let shown = match units::lookup(unit) {
+                    Some(u) => Some(u.default_display.unwrap_or(u.name).to_string()),
+                    None if unit.is_empty() => None,
+                    None => Some(unit.clone()),
+                };
                 cand.parameters.insert(
                     name.clone(),
                     ParamEntry {
@@ -406,16 +419,21 @@ fn final_check(
     let mut remaining = Vec::new();
     for p in problems {
         match p {
-            Problem::Value(n, _) if filled.contains(n.as_str()) => {}
-            Problem::Value(_, m) | Problem::Other(m) => remaining.push(m),
-            Problem::Missing(n, w) => remaining.push(format!("{n} is missing ({w})")),
-            Problem::Unused(n) => remaining.push(format!("{n} is not used")),
-            Problem::SlotMissing(_, m) => remaining.push(m),
+            DescriptionError::BadParameter { name, .. } if filled.contains(name.as_str()) => {}
+            DescriptionError::MissingParameter {
+                name,
+                description,
+                unit,
+            } => remaining.push(format!("{name} is missing ({description}, unit {unit})")),
+            DescriptionError::UnknownParameter { name, .. } => {
+                remaining.push(format!("{name} is not used"))
+            }
+            other => remaining.push(other.to_string()),
         }
     }
     let (module_order, src_order) = registry_order(src_reg);
     let mut base: Vec<String> = src_order;
-    base.extend(needed.iter().map(|(n, _, _)| n.clone()));
+    base.extend(needed.iter().map(|n| n.name.clone()));
     (module_order, sheet_order(&base), remaining)
 }
 

@@ -4,33 +4,41 @@ use super::plan::*;
 
 #[test]
 fn error_lines_classified() {
+    // Each message line of the machine build reads back as the problem
+    // whose `Display` it is.
+    for e in [
+        DescriptionError::MissingParameter {
+            name: "a.b".into(),
+            description: "Spring rate".into(),
+            unit: "N/m".into(),
+        },
+        DescriptionError::UnknownParameter {
+            name: "x".into(),
+            modules: "a=b".into(),
+        },
+        DescriptionError::BadParameter {
+            name: "x".into(),
+            problem: "value null is not a number".into(),
+        },
+        DescriptionError::MissingModule {
+            slot: "s".into(),
+            message: "field 'modules.s' is missing; allowed: a, b".into(),
+        },
+        DescriptionError::Other("inconsistent machine".into()),
+    ] {
+        assert_eq!(from_line(&e.to_string()), e);
+    }
     assert_eq!(
-        classify("field 'parameters.a.b' is missing (Spring rate, unit N/m)"),
-        Problem::Missing("a.b".into(), "Spring rate, unit N/m".into())
+        from_line("field 'parameters.a.b' is missing (Spring rate, unit N/m)"),
+        DescriptionError::MissingParameter {
+            name: "a.b".into(),
+            description: "Spring rate".into(),
+            unit: "N/m".into(),
+        }
     );
-    assert_eq!(
-        split_missing("Spring rate, unit N/m"),
-        (Some("N/m".into()), "Spring rate".into())
-    );
-    assert_eq!(
-        classify("field 'parameters.x' is not a parameter of this model (modules: a=b)"),
-        Problem::Unused("x".into())
-    );
-    assert!(matches!(
-        classify("field 'parameters.x': value null is not a number"),
-        Problem::Value(n, _) if n == "x"
-    ));
-    assert!(matches!(
-        classify("field 'modules.s' is missing; allowed: a, b"),
-        Problem::SlotMissing(s, _) if s == "s"
-    ));
-    assert!(matches!(
-        classify("inconsistent machine"),
-        Problem::Other(_)
-    ));
 }
 
-use axial_piston_fmu::description::Description;
+use axial_piston_fmu::description::{Description, DescriptionError};
 use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::{Provenance, Registry, Start};
 use axial_piston_fmu::units;
