@@ -109,175 +109,24 @@ fn check(
         fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     let study: Study =
         serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut errors = Vec::new();
-    let reg_of = |inst: &str| -> Result<&Registry, String> {
-        let id = study.components.get(inst).ok_or_else(|| {
-            format!(
-                "no component instance '{inst}' (instances: {})",
-                study
-                    .components
-                    .keys()
-                    .cloned()
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        })?;
-        registries.get(id).ok_or_else(|| {
-            format!("component '{inst}': no FMU with model identifier '{id}' in the library")
-        })
+    let mut c = Checker {
+        path,
+        study: &study,
+        registries,
+        errors: Vec::new(),
+        links: Vec::new(),
+        fed: BTreeMap::new(),
     };
-    let mut links = Vec::new();
-    let mut fed: BTreeMap<String, String> = BTreeMap::new();
-    let mut feed = |dst: &str, src: &str, errors: &mut Vec<String>| {
-        if let Some(prev) = fed.insert(dst.to_string(), src.to_string()) {
-            errors.push(format!(
-                "input '{dst}' is fed twice ({prev} and {src}); SSP adds no signals: use a second input"
-            ));
-        }
-    };
-    let dst_ok = |r: &str, errors: &mut Vec<String>| -> Option<(String, String)> {
-        let (i, v) = match split(r, path, "connection end") {
-            Ok(x) => x,
-            Err(e) => {
-                errors.push(e);
-                return None;
-            }
-        };
-        match reg_of(i) {
-            Ok(reg) => match reg.by_name(v) {
-                Some(var)
-                    if var.causality == Causality::Input && var.var_type.store() == Store::Real =>
-                {
-                    Some((i.to_string(), v.to_string()))
-                }
-                Some(_) => {
-                    errors.push(format!("'{r}' is not a Real input"));
-                    None
-                }
-                None => {
-                    errors.push(format!(
-                        "'{r}': {} has no variable '{v}'",
-                        study.components[i]
-                    ));
-                    None
-                }
-            },
-            Err(e) => {
-                errors.push(format!("'{r}': {e}"));
-                None
-            }
-        }
-    };
-    for c in &study.connections {
-        let Some((a, b)) = c.split_once("->") else {
-            errors.push(format!(
-                "connection '{c}': expected 'instance.output -> instance.input'"
-            ));
-            continue;
-        };
-        let (a, b) = (a.trim(), b.trim());
-        let src = match split(a, path, "connection start") {
-            Ok((i, v)) => match reg_of(i) {
-                Ok(reg) => match reg.by_name(v) {
-                    Some(var)
-                        if var.causality == Causality::Output
-                            && var.var_type.store() == Store::Real =>
-                    {
-                        Some((Some(i.to_string()), v.to_string()))
-                    }
-                    Some(_) => {
-                        errors.push(format!("connection '{c}': '{a}' is not a Real output"));
-                        None
-                    }
-                    None => {
-                        errors.push(format!(
-                            "connection '{c}': {} has no variable '{v}'",
-                            study.components[i]
-                        ));
-                        None
-                    }
-                },
-                Err(e) => {
-                    errors.push(format!("connection '{c}': {e}"));
-                    None
-                }
-            },
-            Err(e) => {
-                errors.push(e);
-                None
-            }
-        };
-        let dst = dst_ok(b, &mut errors);
-        if let (Some(s), Some(d)) = (src, dst) {
-            feed(b, a, &mut errors);
-            links.push(Link { src: s, dst: d });
-        }
-    }
-    for (name, inp) in &study.inputs {
-        if axial_piston_fmu::units::lookup(&inp.unit).is_none() {
-            errors.push(format!("input '{name}': unknown unit '{}'", inp.unit));
-        }
-        for t in &inp.to {
-            if let Some(d) = dst_ok(t, &mut errors) {
-                feed(t, &format!("system input {name}"), &mut errors);
-                links.push(Link {
-                    src: (None, name.clone()),
-                    dst: d,
-                });
-            }
-        }
-        if inp.signal.windows(2).any(|w| w[1][0] < w[0][0]) {
-            errors.push(format!(
-                "input '{name}': the signal's times must not decrease"
-            ));
-        }
-    }
-    for (name, value) in &study.parameters {
-        let r = split(name, path, "parameter").and_then(|(i, v)| {
-            let reg = reg_of(i)?;
-            let var = reg
-                .by_name(v)
-                .ok_or_else(|| format!("{} has no variable '{v}'", study.components[i]))?;
-            if !matches!(var.causality, Causality::Parameter | Causality::Input) {
-                return Err(format!(
-                    "'{v}' is a {}: only parameters and input start values can be set",
-                    var.causality.as_str()
-                ));
-            }
-            if var.var_type.store() == Store::Integer && value.fract() != 0.0 {
-                return Err(format!("'{v}' is an integer; {value} is not"));
-            }
-            if !value.is_finite() {
-                return Err("the value must be finite".into());
-            }
-            Ok(())
-        });
-        if let Err(e) = r {
-            errors.push(format!("parameter '{name}': {e}"));
-        }
-    }
-    for r in &study.record {
-        let ok = split(r, path, "record").and_then(|(i, v)| {
-            let reg = reg_of(i)?;
-            match reg.by_name(v) {
-                Some(var)
-                    if var.causality == Causality::Output
-                        && var.var_type.store() == Store::Real =>
-                {
-                    Ok(())
-                }
-                Some(_) => Err(format!("'{r}' is not a Real output")),
-                None => Err(format!("{} has no variable '{v}'", study.components[i])),
-            }
-        });
-        if let Err(e) = ok {
-            errors.push(format!("record: {e}"));
-        }
-    }
+    c.connections();
+    c.inputs();
+    c.parameters();
+    c.records();
     let e = &study.default_experiment;
     if !(e.step_size > 0.0 && e.stop_time > e.start_time) {
-        errors.push("default_experiment: need step_size > 0 and stop_time > start_time".into());
+        c.errors
+            .push("default_experiment: need step_size > 0 and stop_time > start_time".into());
     }
+    let Checker { errors, links, .. } = c;
     if errors.is_empty() {
         Ok((study, links))
     } else {
@@ -289,34 +138,199 @@ fn check(
     }
 }
 
+/// The checks of one study: every error is collected (a user sees all the
+/// problems of a file at once), every good connection becomes a link.
+struct Checker<'a> {
+    path: &'a Path,
+    study: &'a Study,
+    registries: &'a BTreeMap<String, Registry>,
+    errors: Vec<String>,
+    links: Vec<Link>,
+    /// Input -> what feeds it: SSP adds no signals, so an input is fed once.
+    fed: BTreeMap<String, String>,
+}
+
+impl<'a> Checker<'a> {
+    /// The registry of a component instance.
+    fn reg_of(&self, inst: &str) -> Result<&'a Registry, String> {
+        let study = self.study;
+        let id = study.components.get(inst).ok_or_else(|| {
+            format!(
+                "no component instance '{inst}' (instances: {})",
+                study
+                    .components
+                    .keys()
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        })?;
+        self.registries.get(id).ok_or_else(|| {
+            format!("component '{inst}': no FMU with model identifier '{id}' in the library")
+        })
+    }
+
+    fn feed(&mut self, dst: &str, src: &str) {
+        if let Some(prev) = self.fed.insert(dst.to_string(), src.to_string()) {
+            self.errors.push(format!(
+                "input '{dst}' is fed twice ({prev} and {src}); SSP adds no signals: use a second input"
+            ));
+        }
+    }
+
+    /// A connection's end `r` (`instance.input`), if it is a Real input.
+    fn dst(&mut self, r: &str) -> Option<(String, String)> {
+        let (i, v) = match split(r, self.path, "connection end") {
+            Ok(x) => x,
+            Err(e) => {
+                self.errors.push(e);
+                return None;
+            }
+        };
+        let err = match self.reg_of(i) {
+            Ok(reg) => match reg.by_name(v) {
+                Some(var)
+                    if var.causality == Causality::Input && var.var_type.store() == Store::Real =>
+                {
+                    return Some((i.to_string(), v.to_string()));
+                }
+                Some(_) => format!("'{r}' is not a Real input"),
+                None => format!("'{r}': {} has no variable '{v}'", self.study.components[i]),
+            },
+            Err(e) => format!("'{r}': {e}"),
+        };
+        self.errors.push(err);
+        None
+    }
+
+    /// The start `a` (`instance.output`) of connection `c`, if it is a Real
+    /// output.
+    fn src(&mut self, c: &str, a: &str) -> Option<(Option<String>, String)> {
+        let (i, v) = match split(a, self.path, "connection start") {
+            Ok(x) => x,
+            Err(e) => {
+                self.errors.push(e);
+                return None;
+            }
+        };
+        let err = match self.reg_of(i) {
+            Ok(reg) => match reg.by_name(v) {
+                Some(var)
+                    if var.causality == Causality::Output
+                        && var.var_type.store() == Store::Real =>
+                {
+                    return Some((Some(i.to_string()), v.to_string()));
+                }
+                Some(_) => format!("connection '{c}': '{a}' is not a Real output"),
+                None => format!(
+                    "connection '{c}': {} has no variable '{v}'",
+                    self.study.components[i]
+                ),
+            },
+            Err(e) => format!("connection '{c}': {e}"),
+        };
+        self.errors.push(err);
+        None
+    }
+
+    fn connections(&mut self) {
+        for c in &self.study.connections {
+            let Some((a, b)) = c.split_once("->") else {
+                self.errors.push(format!(
+                    "connection '{c}': expected 'instance.output -> instance.input'"
+                ));
+                continue;
+            };
+            let (a, b) = (a.trim(), b.trim());
+            let src = self.src(c, a);
+            let dst = self.dst(b);
+            if let (Some(s), Some(d)) = (src, dst) {
+                self.feed(b, a);
+                self.links.push(Link { src: s, dst: d });
+            }
+        }
+    }
+
+    /// System inputs: a known unit, Real inputs fed, times not decreasing.
+    fn inputs(&mut self) {
+        for (name, inp) in &self.study.inputs {
+            if axial_piston_fmu::units::lookup(&inp.unit).is_none() {
+                self.errors
+                    .push(format!("input '{name}': unknown unit '{}'", inp.unit));
+            }
+            for t in &inp.to {
+                if let Some(d) = self.dst(t) {
+                    self.feed(t, &format!("system input {name}"));
+                    self.links.push(Link {
+                        src: (None, name.clone()),
+                        dst: d,
+                    });
+                }
+            }
+            if inp.signal.windows(2).any(|w| w[1][0] < w[0][0]) {
+                self.errors.push(format!(
+                    "input '{name}': the signal's times must not decrease"
+                ));
+            }
+        }
+    }
+
+    /// Parameter values: of parameters or inputs, whole for integers, finite.
+    fn parameters(&mut self) {
+        for (name, value) in &self.study.parameters {
+            let r = split(name, self.path, "parameter").and_then(|(i, v)| {
+                let reg = self.reg_of(i)?;
+                let var = reg
+                    .by_name(v)
+                    .ok_or_else(|| format!("{} has no variable '{v}'", self.study.components[i]))?;
+                if !matches!(var.causality, Causality::Parameter | Causality::Input) {
+                    return Err(format!(
+                        "'{v}' is a {}: only parameters and input start values can be set",
+                        var.causality.as_str()
+                    ));
+                }
+                if var.var_type.store() == Store::Integer && value.fract() != 0.0 {
+                    return Err(format!("'{v}' is an integer; {value} is not"));
+                }
+                if !value.is_finite() {
+                    return Err("the value must be finite".into());
+                }
+                Ok(())
+            });
+            if let Err(e) = r {
+                self.errors.push(format!("parameter '{name}': {e}"));
+            }
+        }
+    }
+
+    /// Recorded variables: Real outputs.
+    fn records(&mut self) {
+        for r in &self.study.record {
+            let ok = split(r, self.path, "record").and_then(|(i, v)| {
+                let reg = self.reg_of(i)?;
+                match reg.by_name(v) {
+                    Some(var)
+                        if var.causality == Causality::Output
+                            && var.var_type.store() == Store::Real =>
+                    {
+                        Ok(())
+                    }
+                    Some(_) => Err(format!("'{r}' is not a Real output")),
+                    None => Err(format!(
+                        "{} has no variable '{v}'",
+                        self.study.components[i]
+                    )),
+                }
+            });
+            if let Err(e) = ok {
+                self.errors.push(format!("record: {e}"));
+            }
+        }
+    }
+}
+
 /// `SystemStructure.ssd` of a checked study.
 fn ssd(study: &Study, links: &[Link], registries: &BTreeMap<String, Registry>) -> String {
-    let mut connectors: BTreeMap<&str, BTreeMap<&str, &str>> = BTreeMap::new();
-    for l in links {
-        if let (Some(i), v) = (&l.src.0, &l.src.1) {
-            connectors.entry(i).or_default().insert(v, "output");
-        }
-        connectors
-            .entry(&l.dst.0)
-            .or_default()
-            .insert(&l.dst.1, "input");
-    }
-    // recorded outputs are connectors too, so SSP masters report them
-    for r in &study.record {
-        if let Some((i, v)) = r.split_once('.') {
-            connectors.entry(i).or_default().insert(v, "output");
-        }
-    }
-    let unit_of = |inst: &str, var: &str| -> Option<&'static str> {
-        registries
-            .get(&study.components[inst])
-            .and_then(|r| r.by_name(var))
-            .and_then(|v| v.unit)
-    };
-    let real = |u: Option<&str>| match u {
-        Some(u) if u != "1" => format!("<ssc:Real unit=\"{}\"/>", esc(u)),
-        _ => "<ssc:Real/>".to_string(),
-    };
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
@@ -349,50 +363,10 @@ fn ssd(study: &Study, links: &[Link], registries: &BTreeMap<String, Registry>) -
         x.push_str("    </ssd:Connectors>\n");
     }
     if !study.parameters.is_empty() {
-        x.push_str("    <ssd:ParameterBindings>\n      <ssd:ParameterBinding>\n        <ssd:ParameterValues>\n");
-        x.push_str(&format!(
-            "          <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n            <ssv:Parameters>\n",
-            esc(&study.name)
-        ));
-        for (name, value) in &study.parameters {
-            let (i, v) = name.split_once('.').unwrap_or(("", ""));
-            let integer = registries
-                .get(&study.components[i])
-                .and_then(|r| r.by_name(v))
-                .is_some_and(|var| var.var_type.store() == Store::Integer);
-            let val = if integer {
-                format!("<ssv:Integer value=\"{}\"/>", *value as i64)
-            } else {
-                format!("<ssv:Real value=\"{}\"/>", fmt_real(*value))
-            };
-            x.push_str(&format!(
-                "              <ssv:Parameter name=\"{}\">{val}</ssv:Parameter>\n",
-                esc(name)
-            ));
-        }
-        x.push_str("            </ssv:Parameters>\n          </ssv:ParameterSet>\n        </ssd:ParameterValues>\n      </ssd:ParameterBinding>\n    </ssd:ParameterBindings>\n");
+        parameter_bindings(&mut x, study, registries);
     }
-    x.push_str("    <ssd:Elements>\n");
-    for (inst, id) in &study.components {
-        x.push_str(&format!(
-            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n",
-            esc(inst),
-            esc(id)
-        ));
-        if let Some(cs) = connectors.get(inst.as_str()) {
-            x.push_str("        <ssd:Connectors>\n");
-            for (v, kind) in cs {
-                x.push_str(&format!(
-                    "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>\n",
-                    esc(v),
-                    real(unit_of(inst, v))
-                ));
-            }
-            x.push_str("        </ssd:Connectors>\n");
-        }
-        x.push_str("      </ssd:Component>\n");
-    }
-    x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    elements(&mut x, study, links, registries);
+    x.push_str("    <ssd:Connections>\n");
     for l in links {
         let start = match &l.src.0 {
             Some(i) => format!(
@@ -417,6 +391,93 @@ fn ssd(study: &Study, links: &[Link], registries: &BTreeMap<String, Registry>) -
     ));
     x.push_str("</ssd:SystemStructureDescription>\n");
     x
+}
+
+/// `<ssc:Real>` with the unit, if it has one.
+fn real(u: Option<&str>) -> String {
+    match u {
+        Some(u) if u != "1" => format!("<ssc:Real unit=\"{}\"/>", esc(u)),
+        _ => "<ssc:Real/>".to_string(),
+    }
+}
+
+/// The study's parameter values as one inline parameter set.
+fn parameter_bindings(x: &mut String, study: &Study, registries: &BTreeMap<String, Registry>) {
+    x.push_str("    <ssd:ParameterBindings>\n      <ssd:ParameterBinding>\n        <ssd:ParameterValues>\n");
+    x.push_str(&format!(
+        "          <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n            <ssv:Parameters>\n",
+        esc(&study.name)
+    ));
+    for (name, value) in &study.parameters {
+        let (i, v) = name.split_once('.').unwrap_or(("", ""));
+        let integer = registries
+            .get(&study.components[i])
+            .and_then(|r| r.by_name(v))
+            .is_some_and(|var| var.var_type.store() == Store::Integer);
+        let val = if integer {
+            format!("<ssv:Integer value=\"{}\"/>", *value as i64)
+        } else {
+            format!("<ssv:Real value=\"{}\"/>", fmt_real(*value))
+        };
+        x.push_str(&format!(
+            "              <ssv:Parameter name=\"{}\">{val}</ssv:Parameter>\n",
+            esc(name)
+        ));
+    }
+    x.push_str("            </ssv:Parameters>\n          </ssv:ParameterSet>\n        </ssd:ParameterValues>\n      </ssd:ParameterBinding>\n    </ssd:ParameterBindings>\n");
+}
+
+/// The components with their connectors: the connected variables and the
+/// recorded outputs.
+fn elements(
+    x: &mut String,
+    study: &Study,
+    links: &[Link],
+    registries: &BTreeMap<String, Registry>,
+) {
+    let mut connectors: BTreeMap<&str, BTreeMap<&str, &str>> = BTreeMap::new();
+    for l in links {
+        if let (Some(i), v) = (&l.src.0, &l.src.1) {
+            connectors.entry(i).or_default().insert(v, "output");
+        }
+        connectors
+            .entry(&l.dst.0)
+            .or_default()
+            .insert(&l.dst.1, "input");
+    }
+    // recorded outputs are connectors too, so SSP masters report them
+    for r in &study.record {
+        if let Some((i, v)) = r.split_once('.') {
+            connectors.entry(i).or_default().insert(v, "output");
+        }
+    }
+    let unit_of = |inst: &str, var: &str| -> Option<&'static str> {
+        registries
+            .get(&study.components[inst])
+            .and_then(|r| r.by_name(var))
+            .and_then(|v| v.unit)
+    };
+    x.push_str("    <ssd:Elements>\n");
+    for (inst, id) in &study.components {
+        x.push_str(&format!(
+            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n",
+            esc(inst),
+            esc(id)
+        ));
+        if let Some(cs) = connectors.get(inst.as_str()) {
+            x.push_str("        <ssd:Connectors>\n");
+            for (v, kind) in cs {
+                x.push_str(&format!(
+                    "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>\n",
+                    esc(v),
+                    real(unit_of(inst, v))
+                ));
+            }
+            x.push_str("        </ssd:Connectors>\n");
+        }
+        x.push_str("      </ssd:Component>\n");
+    }
+    x.push_str("    </ssd:Elements>\n");
 }
 
 /// Check a study file and write `out_dir/<name>.ssp` with the FMUs from

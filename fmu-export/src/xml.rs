@@ -88,6 +88,14 @@ fn effective_initial(v: &Variable) -> Option<Initial> {
 
 /// The FMI 2.0 rules on one variable that importers (and `fmpy validate`) check.
 fn check_variable(v: &Variable, registry: &Registry) -> Result<(), String> {
+    check_kind(v)?;
+    check_start_and_range(v)?;
+    check_units(v)?;
+    check_enumeration_and_dependencies(v, registry)
+}
+
+/// Name, causality with variability, and whether a start value is needed.
+fn check_kind(v: &Variable) -> Result<(), String> {
     let err = |msg: String| Err(format!("variable '{}': {msg}", v.name));
     if v.name.is_empty() || v.name.chars().any(|c| c.is_control()) {
         return err("the name is empty or contains control characters".into());
@@ -136,7 +144,12 @@ fn check_variable(v: &Variable, registry: &Registry) -> Result<(), String> {
     if v.causality == C::CalculatedParameter && v.initial == Some(Initial::Exact) {
         return err("a calculatedParameter cannot have initial exact".into());
     }
-    // start value must match the type
+    Ok(())
+}
+
+/// The start value matches the type and lies in the range; the range is sane.
+fn check_start_and_range(v: &Variable) -> Result<(), String> {
+    let err = |msg: String| Err(format!("variable '{}': {msg}", v.name));
     match (&v.start, v.var_type) {
         (None, _) => {}
         (Some(Start::Real(x)), VarType::Real) => {
@@ -181,7 +194,13 @@ fn check_variable(v: &Variable, registry: &Registry) -> Result<(), String> {
     if v.min.is_some_and(f64::is_nan) || v.max.is_some_and(f64::is_nan) {
         return err("min or max is NaN".into());
     }
-    // units
+    Ok(())
+}
+
+/// A Real's unit and display unit are known and belong together; other
+/// types have none.
+fn check_units(v: &Variable) -> Result<(), String> {
+    let err = |msg: String| Err(format!("variable '{}': {msg}", v.name));
     match v.var_type {
         VarType::Real => {
             if let Some(u) = v.unit {
@@ -213,6 +232,13 @@ fn check_variable(v: &Variable, registry: &Registry) -> Result<(), String> {
             }
         }
     }
+    Ok(())
+}
+
+/// An enumeration's type and start item exist; only outputs declare
+/// dependencies, and those on inputs.
+fn check_enumeration_and_dependencies(v: &Variable, registry: &Registry) -> Result<(), String> {
+    let err = |msg: String| Err(format!("variable '{}': {msg}", v.name));
     if let VarType::Enumeration(i) = v.var_type {
         let et = registry.enum_types.get(i).ok_or_else(|| {
             format!(
@@ -230,11 +256,11 @@ fn check_variable(v: &Variable, registry: &Registry) -> Result<(), String> {
             }
         }
     }
-    if !v.depends_on.is_empty() && v.causality != C::Output {
+    if !v.depends_on.is_empty() && v.causality != Causality::Output {
         return err("only outputs can declare dependencies".into());
     }
     for d in &v.depends_on {
-        if registry.by_name(d).map(|x| x.causality) != Some(C::Input) {
+        if registry.by_name(d).map(|x| x.causality) != Some(Causality::Input) {
             return err(format!("depends on '{d}', which is not an input"));
         }
     }
