@@ -252,7 +252,7 @@ fn main() -> ExitCode {
     if args.first().is_some_and(|c| c == "build-ssp") {
         return build_ssp(&args[1..]);
     }
-    if let Some(c) = args.first().filter(|c| ui::COMMANDS.contains(&c.as_str())) {
+    if let Some(c) = args.first().filter(|c| ui::is_command(c)) {
         return ui::main(c, &args[1..]);
     }
     let cmd = match parse_args(&args) {

@@ -178,9 +178,17 @@ impl<'a> Checker<'a> {
         }
     }
 
-    /// A connection's end `r` (`instance.input`), if it is a Real input.
-    fn dst(&mut self, r: &str) -> Option<(String, String)> {
-        let (i, v) = match split(r, self.path, "connection end") {
+    /// The variable `r` (`instance.variable`, the `end` of a connection),
+    /// if it is a Real of `causality`. Its errors start with `at_type` when
+    /// it is not such a Real, with `at` otherwise.
+    fn port(
+        &mut self,
+        r: &str,
+        end: &str,
+        causality: Causality,
+        (at, at_type): (&str, &str),
+    ) -> Option<(String, String)> {
+        let (i, v) = match split(r, self.path, end) {
             Ok(x) => x,
             Err(e) => {
                 self.errors.push(e);
@@ -189,48 +197,30 @@ impl<'a> Checker<'a> {
         };
         let err = match self.reg_of(i) {
             Ok(reg) => match reg.by_name(v) {
-                Some(var)
-                    if var.causality == Causality::Input && var.var_type.store() == Store::Real =>
-                {
+                Some(var) if var.causality == causality && var.var_type.store() == Store::Real => {
                     return Some((i.to_string(), v.to_string()));
                 }
-                Some(_) => format!("'{r}' is not a Real input"),
-                None => format!("'{r}': {} has no variable '{v}'", self.study.components[i]),
+                Some(_) => format!("{at_type}'{r}' is not a Real {}", causality.as_str()),
+                None => format!("{at}{} has no variable '{v}'", self.study.components[i]),
             },
-            Err(e) => format!("'{r}': {e}"),
+            Err(e) => format!("{at}{e}"),
         };
         self.errors.push(err);
         None
     }
 
+    /// A connection's end `r` (`instance.input`), if it is a Real input.
+    fn dst(&mut self, r: &str) -> Option<(String, String)> {
+        let at = format!("'{r}': ");
+        self.port(r, "connection end", Causality::Input, (&at, ""))
+    }
+
     /// The start `a` (`instance.output`) of connection `c`, if it is a Real
     /// output.
     fn src(&mut self, c: &str, a: &str) -> Option<(Option<String>, String)> {
-        let (i, v) = match split(a, self.path, "connection start") {
-            Ok(x) => x,
-            Err(e) => {
-                self.errors.push(e);
-                return None;
-            }
-        };
-        let err = match self.reg_of(i) {
-            Ok(reg) => match reg.by_name(v) {
-                Some(var)
-                    if var.causality == Causality::Output
-                        && var.var_type.store() == Store::Real =>
-                {
-                    return Some((Some(i.to_string()), v.to_string()));
-                }
-                Some(_) => format!("connection '{c}': '{a}' is not a Real output"),
-                None => format!(
-                    "connection '{c}': {} has no variable '{v}'",
-                    self.study.components[i]
-                ),
-            },
-            Err(e) => format!("connection '{c}': {e}"),
-        };
-        self.errors.push(err);
-        None
+        let at = format!("connection '{c}': ");
+        self.port(a, "connection start", Causality::Output, (&at, &at))
+            .map(|(i, v)| (Some(i), v))
     }
 
     fn connections(&mut self) {

@@ -100,6 +100,13 @@ fn parse(xml: &str) -> Vec<El> {
 }
 
 /// ScalarVariables with their type element, in document order.
+/// The `<Unknown>` elements of a `ModelStructure` list (`Outputs`, `InitialUnknowns`).
+fn unknowns<'a>(els: &'a [El], list: &str) -> Vec<&'a El> {
+    els.iter()
+        .filter(|e| e.name == "Unknown" && e.parents.last().unwrap() == list)
+        .collect()
+}
+
 fn scalar_variables(els: &[El]) -> Vec<(El, El)> {
     let mut out = Vec::new();
     for (i, e) in els.iter().enumerate() {
@@ -203,18 +210,12 @@ fn xml_is_well_formed_and_lists_every_variable() {
     }
     // ModelStructure: y (index 4) is the only output, with no direct feedthrough;
     // at initialization it depends on the exact parameters tau (1) and y0 (2).
-    let outs: Vec<&El> = els
-        .iter()
-        .filter(|e| e.name == "Unknown" && e.parents.last().unwrap() == "Outputs")
-        .collect();
+    let outs: Vec<&El> = unknowns(&els, "Outputs");
     assert_eq!(outs.len(), 1);
     assert_eq!(outs[0].attrs["index"], "4");
     assert_eq!(outs[0].attrs["dependencies"], "");
     assert!(!outs[0].attrs.contains_key("dependenciesKind"));
-    let inits: Vec<&El> = els
-        .iter()
-        .filter(|e| e.name == "Unknown" && e.parents.last().unwrap() == "InitialUnknowns")
-        .collect();
+    let inits: Vec<&El> = unknowns(&els, "InitialUnknowns");
     assert_eq!(inits.len(), 1);
     assert_eq!(inits[0].attrs["index"], "4");
     assert_eq!(inits[0].attrs["dependencies"], "1 2");
@@ -354,10 +355,7 @@ fn start_values_and_bounds_round_trip_exactly() {
     // ModelStructure: q depends on both inputs (indices 7, 8), sorted
     let index_of =
         |n: &str| (svs.iter().position(|p| p.0.attrs["name"] == n).unwrap() + 1).to_string();
-    let outs: Vec<&El> = els
-        .iter()
-        .filter(|e| e.name == "Unknown" && e.parents.last().unwrap() == "Outputs")
-        .collect();
+    let outs: Vec<&El> = unknowns(&els, "Outputs");
     assert_eq!(outs.len(), 3);
     assert_eq!(outs[0].attrs["index"], index_of("q"));
     assert_eq!(
@@ -365,10 +363,7 @@ fn start_values_and_bounds_round_trip_exactly() {
         format!("{} {}", index_of("pA"), index_of("n"))
     );
     assert_eq!(outs[1].attrs["dependencies"], "");
-    let inits: Vec<&El> = els
-        .iter()
-        .filter(|e| e.name == "Unknown" && e.parents.last().unwrap() == "InitialUnknowns")
-        .collect();
+    let inits: Vec<&El> = unknowns(&els, "InitialUnknowns");
     assert_eq!(inits.len(), 3);
     // exact parameters 1..6 plus the inputs of q
     assert_eq!(inits[0].attrs["dependencies"], "1 2 3 4 5 6 7 8");
@@ -518,42 +513,32 @@ fn extra_resources_are_packed_and_missing_ones_named() {
         .unwrap();
     assert_eq!(e.1, b"x,y\n0,0\n");
 
-    let json = LAG.replacen(
-        "\"parameters\"",
-        "\"resources\":[\"curves/missing.csv\"],\"parameters\"",
-        1,
-    );
-    let desc = s.file(
-        "machines/other.json",
-        json.replace("TestLag", "Other").as_bytes(),
-    );
-    let e = build_fmu(
-        &desc,
-        &s.0.join("lib/libaxial_piston_fmu.so"),
-        &s.0.join("out"),
-    )
-    .unwrap_err();
+    // Another machine listing `resource`: why it does not build.
+    let other_with = |resource: &str| {
+        let json = LAG.replacen(
+            "\"parameters\"",
+            &format!("\"resources\":[\"{resource}\"],\"parameters\""),
+            1,
+        );
+        let desc = s.file(
+            "machines/other.json",
+            json.replace("TestLag", "Other").as_bytes(),
+        );
+        build_fmu(
+            &desc,
+            &s.0.join("lib/libaxial_piston_fmu.so"),
+            &s.0.join("out"),
+        )
+        .unwrap_err()
+    };
+    let e = other_with("curves/missing.csv");
     assert!(
         e.contains("other.json") && e.contains("missing.csv") && e.contains("resources"),
         "{e}"
     );
     assert!(!s.0.join("out/Other.fmu").exists());
 
-    let json = LAG.replacen(
-        "\"parameters\"",
-        "\"resources\":[\"../secret\"],\"parameters\"",
-        1,
-    );
-    let desc = s.file(
-        "machines/other.json",
-        json.replace("TestLag", "Other").as_bytes(),
-    );
-    let e = build_fmu(
-        &desc,
-        &s.0.join("lib/libaxial_piston_fmu.so"),
-        &s.0.join("out"),
-    )
-    .unwrap_err();
+    let e = other_with("../secret");
     assert!(
         e.contains("field 'resources'") && e.contains("../secret"),
         "{e}"

@@ -4,10 +4,14 @@
 //! Parameter names are taken from the registry and the description files,
 //! never written here, so the tests follow renamed parameters and new slots.
 
+mod common;
+
 use std::fs;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+
+use common::text;
 
 use axial_piston_fmu::description::Description;
 use axial_piston_fmu::models::registry_for;
@@ -26,22 +30,32 @@ fn machines() -> PathBuf {
 }
 
 fn scratch(tag: &str) -> PathBuf {
-    let p = std::env::temp_dir().join(format!("fmu-export-ui-{}-{tag}", std::process::id()));
-    let _ = fs::remove_dir_all(&p);
-    fs::create_dir_all(&p).unwrap();
-    p
+    common::scratch("ui", tag)
 }
 
 fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fmu-export"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .unwrap()
+    common::run_in(Some(&root()), args)
 }
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
+/// `fmu-export build-one PVplus_360 --out OUT --lib LIB EXTRA...`
+fn build_one(out: &Path, lib: &str, extra: &[&str]) -> Output {
+    let mut a = vec![
+        "build-one",
+        "PVplus_360",
+        "--out",
+        out.to_str().unwrap(),
+        "--lib",
+        lib,
+    ];
+    a.extend_from_slice(extra);
+    run(&a)
+}
+
+/// `fmu-export transform SRC --modules MODULES --out OUT EXTRA...`
+fn transform(src: &str, modules: &str, out: &str, extra: &[&str]) -> Output {
+    let mut a = vec!["transform", src, "--modules", modules, "--out", out];
+    a.extend_from_slice(extra);
+    run(&a)
 }
 
 fn pv360_path() -> PathBuf {
@@ -221,18 +235,11 @@ fn build_one_overrides_into_a_new_fmu_and_leaves_the_library_alone() {
     };
     let set_p = format!("{}={p_new}MPa", p.name);
     let set_t = format!("{}=12", t.name);
-    let o = run(&[
-        "build-one",
-        "PVplus_360",
-        "--out",
-        out.to_str().unwrap(),
-        "--lib",
+    let o = build_one(
+        &out,
         lib.to_str().unwrap(),
-        "--set",
-        &set_p,
-        "--set",
-        &set_t,
-    ]);
+        &["--set", &set_p, "--set", &set_t],
+    );
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(
         fs::read(pv360_path()).unwrap(),
@@ -269,28 +276,12 @@ fn build_one_overrides_into_a_new_fmu_and_leaves_the_library_alone() {
     }
 
     // --id names the FMU.
-    let o = run(&[
-        "build-one",
-        "PVplus_360",
-        "--out",
-        out.to_str().unwrap(),
-        "--lib",
-        lib.to_str().unwrap(),
-        "--id",
-        "My_PV360",
-    ]);
+    let o = build_one(&out, lib.to_str().unwrap(), &["--id", "My_PV360"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert!(out.join("My_PV360.fmu").is_file());
 
     // A missing library says how to build it.
-    let o = run(&[
-        "build-one",
-        "PVplus_360",
-        "--out",
-        out.to_str().unwrap(),
-        "--lib",
-        "/nonexistent/lib.so",
-    ]);
+    let o = build_one(&out, "/nonexistent/lib.so", &[]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains("cargo build --release -p fmu-core"));
     assert_eq!(fs::read(pv360_path()).unwrap(), before);
@@ -302,18 +293,7 @@ fn errors_name_the_thing_and_fail() {
     let out = scratch("errors");
     let lib = lib_so(&out);
     let (_, r) = pv360();
-    let build = |extra: &[&str]| {
-        let mut a = vec![
-            "build-one",
-            "PVplus_360",
-            "--out",
-            out.to_str().unwrap(),
-            "--lib",
-            lib.to_str().unwrap(),
-        ];
-        a.extend_from_slice(extra);
-        run(&a)
-    };
+    let build = |extra: &[&str]| build_one(&out, lib.to_str().unwrap(), extra);
 
     // Unknown machine: close matches.
     let o = run(&["show", "PVplus_36"]);
@@ -420,6 +400,15 @@ fn every_command_explains_its_options() {
     }
 }
 
+/// The parameters a description gives with value null (to fill in).
+fn nulls(d: &Description) -> Vec<&String> {
+    d.parameters
+        .iter()
+        .filter(|(_, e)| e.value.is_null())
+        .map(|(k, _)| k)
+        .collect()
+}
+
 /// (slot, current choice, alternatives) of every module slot.
 fn slots(r: &Registry, d: &Description) -> Vec<(String, String, Vec<String>)> {
     r.variables
@@ -460,14 +449,12 @@ fn transform_writes_files_that_parse() {
     for (slot, cur, alts) in slots(&r, &d) {
         for alt in alts {
             let out = dir.join(format!("t_{slot}_{alt}.json"));
-            let o = run(&[
-                "transform",
+            let o = transform(
                 "PVplus_360",
-                "--modules",
                 &format!("{slot}={alt}"),
-                "--out",
                 out.to_str().unwrap(),
-            ]);
+                &[],
+            );
             if !o.status.success() {
                 // Only a slot the new choice needs may stop it, and it is named.
                 assert!(text(&o.stderr).contains("modules."), "{}", text(&o.stderr));
@@ -488,12 +475,7 @@ fn transform_writes_files_that_parse() {
                 round_trip = Some((slot.clone(), cur.clone(), out.clone()));
             }
             // Parameters with value null are listed and make the file fail.
-            let nulls: Vec<&String> = t
-                .parameters
-                .iter()
-                .filter(|(_, e)| e.value.is_null())
-                .map(|(k, _)| k)
-                .collect();
+            let nulls: Vec<&String> = nulls(&t);
             for n in &nulls {
                 assert!(s.contains(n.as_str()), "{n} not listed:\n{s}");
             }
@@ -514,16 +496,12 @@ fn transform_writes_files_that_parse() {
     // uses the module, as assumed starting points.
     let (slot, cur, there) = round_trip.expect("a switch that drops parameters");
     let back = dir.join("back.json");
-    let o = run(&[
-        "transform",
+    let o = transform(
         there.to_str().unwrap(),
-        "--modules",
         &format!("{slot}={cur}"),
-        "--out",
         back.to_str().unwrap(),
-        "--id",
-        "Back_again",
-    ]);
+        &["--id", "Back_again"],
+    );
     assert!(o.status.success(), "{}", text(&o.stderr));
     let b = Description::parse(&fs::read_to_string(&back).unwrap()).unwrap();
     let t = Description::parse(&fs::read_to_string(&there).unwrap()).unwrap();
@@ -548,85 +526,57 @@ fn transform_writes_files_that_parse() {
     // Without a donor in the library the same parameters are left to fill in.
     let lonely = lib_with_360("transform-lonely");
     let out = dir.join("fill.json");
-    let o = run(&[
-        "transform",
+    let o = transform(
         there.to_str().unwrap(),
-        "--modules",
         &format!("{slot}={cur}"),
-        "--out",
         out.to_str().unwrap(),
-        "--machines",
-        lonely.to_str().unwrap(),
-    ]);
+        &["--machines", lonely.to_str().unwrap()],
+    );
     // The only library machine is the one `there` came from: it still
     // counts as a donor (it is not the source file).
     assert!(o.status.success(), "{}", text(&o.stderr));
     fs::remove_file(lonely.join("pvplus_360.json")).unwrap();
-    let o = run(&[
-        "transform",
+    let o = transform(
         there.to_str().unwrap(),
-        "--modules",
         &format!("{slot}={cur}"),
-        "--out",
         out.to_str().unwrap(),
-        "--force",
-        "--machines",
-        lonely.to_str().unwrap(),
-    ]);
+        &["--force", "--machines", lonely.to_str().unwrap()],
+    );
     assert!(o.status.success(), "{}", text(&o.stderr));
     let s = text(&o.stdout);
     let f = Description::parse(&fs::read_to_string(&out).unwrap()).unwrap();
-    let nulls: Vec<&String> = f
-        .parameters
-        .iter()
-        .filter(|(_, e)| e.value.is_null())
-        .map(|(k, _)| k)
-        .collect();
+    let nulls: Vec<&String> = nulls(&f);
     assert!(!nulls.is_empty() && s.contains("FILL IN"), "{s}");
     for n in nulls {
         assert!(s.contains(n.as_str()), "{n}");
     }
 
     // Errors: unknown slot or choice, existing file, the source itself.
-    let o = run(&[
-        "transform",
-        "PVplus_360",
-        "--modules",
-        &format!("{slot}x={cur}"),
-        "--out",
-        "/tmp/x.json",
-    ]);
+    let o = transform("PVplus_360", &format!("{slot}x={cur}"), "/tmp/x.json", &[]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains(&format!("{slot}x")) && text(&o.stderr).contains(&slot));
-    let o = run(&[
-        "transform",
+    let o = transform(
         "PVplus_360",
-        "--modules",
         &format!("{slot}=nonesuch"),
-        "--out",
         "/tmp/x.json",
-    ]);
+        &[],
+    );
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains("nonesuch") && text(&o.stderr).contains(&cur));
-    let o = run(&[
-        "transform",
+    let o = transform(
         "PVplus_360",
-        "--modules",
         &format!("{slot}={cur}"),
-        "--out",
         back.to_str().unwrap(),
-    ]);
+        &[],
+    );
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains("--force"));
-    let o = run(&[
-        "transform",
+    let o = transform(
         "PVplus_360",
-        "--modules",
         &format!("{slot}={cur}"),
-        "--out",
         pv360_path().to_str().unwrap(),
-        "--force",
-    ]);
+        &["--force"],
+    );
     assert_eq!(o.status.code(), Some(1));
     assert_eq!(fs::read(pv360_path()).unwrap(), before);
     let _ = fs::remove_dir_all(&dir);

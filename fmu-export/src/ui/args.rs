@@ -29,6 +29,14 @@ impl Opts {
         }
         Ok(v.first().copied())
     }
+    /// An option that must be given once; `missing` is the usage error
+    /// without it.
+    pub(super) fn required(&self, name: &str, missing: &str) -> R<&str> {
+        match self.single(name)? {
+            Some(v) => Ok(v),
+            None => usage(missing),
+        }
+    }
     pub(super) fn machine(&self, cmd: &str) -> R<&str> {
         match self.positional.as_slice() {
             [m] => Ok(m),

@@ -7,32 +7,24 @@ use std::path::{Path, PathBuf};
 
 use axial_piston_fmu::description::Description;
 
-use super::args::{parse_opts, Opts};
+use super::args::Opts;
 use super::library::{indent, load, machines_dir, resolve, shown_path, workspace_root, Loaded};
 use super::set::{entry_for_set, entry_text, parse_set, SetArg};
 use super::write::{check_identifier, description_json, registry_order, TempDir};
-use super::{failed, usage, UiError, BUILD_ONE_HELP, DEFAULT_LIB, R, SET_NOTE};
+use super::{failed, usage, UiError, DEFAULT_LIB, R, SET_NOTE};
 
-pub(super) fn cmd_build_one(args: &[String]) -> R<()> {
-    let o = parse_opts(
-        args,
-        &["--machines", "--out", "--lib", "--set", "--id"],
-        &[],
-    )?;
-    if o.help {
-        say_raw!("{BUILD_ONE_HELP}");
-        return Ok(());
-    }
+/// The usage error without `--out`.
+const NO_OUT: &str = "build-one needs --out <DIR>, the folder to write the FMU to";
+
+pub(super) fn cmd_build_one(o: &Opts) -> R<()> {
     let machine = o.machine("build-one")?;
-    let Some(out) = o.single("--out")?.map(PathBuf::from) else {
-        return usage("build-one needs --out <DIR>, the folder to write the FMU to");
-    };
+    let out = PathBuf::from(o.required("--out", NO_OUT)?);
     let explicit_id = o.single("--id")?;
     if let Some(id) = explicit_id {
         check_identifier(id, "--id")?;
     }
-    let sets = set_args(&o)?;
-    let dir = machines_dir(&o)?;
+    let sets = set_args(o)?;
+    let dir = machines_dir(o)?;
     let path = resolve(machine, &dir)?;
     let m = load(&path)?;
     let lib = match o.single("--lib")? {

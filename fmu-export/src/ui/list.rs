@@ -3,27 +3,22 @@
 use axial_piston_fmu::models::registry_for;
 use fmu_export::fmt::fmt_human;
 
-use super::args::parse_opts;
+use super::args::Opts;
 use super::library::{machines_dir, scan, shown_path};
 use super::table::table;
 use super::values::displacement_of;
-use super::{usage, LIST_HELP, R};
+use super::{usage, R};
 
 fn size_key(s: &str) -> (u64, String) {
     let digits: String = s.chars().take_while(char::is_ascii_digit).collect();
     (digits.parse().unwrap_or(u64::MAX), s.to_string())
 }
 
-pub(super) fn cmd_list(args: &[String]) -> R<()> {
-    let o = parse_opts(args, &["--machines"], &[])?;
-    if o.help {
-        say_raw!("{LIST_HELP}");
-        return Ok(());
-    }
+pub(super) fn cmd_list(o: &Opts) -> R<()> {
     if let Some(p) = o.positional.first() {
         return usage(format!("list takes no arguments, got '{p}'"));
     }
-    let dir = machines_dir(&o)?;
+    let dir = machines_dir(o)?;
     let lib = scan(&dir)?;
     type Row = ((String, (u64, String), String), Vec<String>, Option<String>);
     let mut rows: Vec<Row> = Vec::new();

@@ -42,11 +42,8 @@ mod transform;
 mod values;
 mod write;
 
-use build_one::cmd_build_one;
+use args::{parse_opts, Opts};
 use help::{BUILD_ONE_HELP, LIST_HELP, SHOW_HELP, TRANSFORM_HELP};
-use list::cmd_list;
-use show::cmd_show;
-use transform::cmd_transform;
 
 fn emit(s: &str) {
     use std::io::Write;
@@ -54,8 +51,64 @@ fn emit(s: &str) {
     let _ = so.write_all(s.as_bytes());
 }
 
+/// A subcommand: its name, the options that take a value, the flags, its
+/// help text, and what it does with the parsed options.
+struct Command {
+    name: &'static str,
+    with_value: &'static [&'static str],
+    flags: &'static [&'static str],
+    help: &'static str,
+    run: fn(&Opts) -> R<()>,
+}
+
 /// The subcommands this module handles.
-pub const COMMANDS: &[&str] = &["list", "show", "build-one", "transform"];
+const COMMANDS: [Command; 4] = [
+    Command {
+        name: "list",
+        with_value: &["--machines"],
+        flags: &[],
+        help: LIST_HELP,
+        run: list::cmd_list,
+    },
+    Command {
+        name: "show",
+        with_value: &["--machines", "--group", "--units"],
+        flags: &[],
+        help: SHOW_HELP,
+        run: show::cmd_show,
+    },
+    Command {
+        name: "build-one",
+        with_value: &["--machines", "--out", "--lib", "--set", "--id"],
+        flags: &[],
+        help: BUILD_ONE_HELP,
+        run: build_one::cmd_build_one,
+    },
+    Command {
+        name: "transform",
+        with_value: &[
+            "--machines",
+            "--modules",
+            "--out",
+            "--id",
+            "--title",
+            "--series",
+            "--size",
+        ],
+        flags: &["--force"],
+        help: TRANSFORM_HELP,
+        run: transform::cmd_transform,
+    },
+];
+
+fn command(name: &str) -> Option<&'static Command> {
+    COMMANDS.iter().find(|c| c.name == name)
+}
+
+/// Whether `name` is a subcommand this module handles.
+pub fn is_command(name: &str) -> bool {
+    command(name).is_some()
+}
 
 /// Default shared library, relative to the workspace.
 const DEFAULT_LIB: &str = "target/release/libaxial_piston_fmu.so";
@@ -65,13 +118,7 @@ pub const SET_NOTE: &str = "set on the command line";
 
 /// Help text of a subcommand.
 pub fn help_of(cmd: &str) -> Option<&'static str> {
-    match cmd {
-        "list" => Some(LIST_HELP),
-        "show" => Some(SHOW_HELP),
-        "build-one" => Some(BUILD_ONE_HELP),
-        "transform" => Some(TRANSFORM_HELP),
-        _ => None,
-    }
+    command(cmd).map(|c| c.help)
 }
 
 /// A command's failure: a usage error (exit status 2) or a failure (1).
@@ -92,14 +139,18 @@ fn usage<T>(msg: impl Into<String>) -> R<T> {
 }
 
 /// Run a subcommand of [`COMMANDS`] with its arguments; prints its output
-/// and any error, and returns the exit status.
+/// (or its help) and any error, and returns the exit status.
 pub fn main(cmd: &str, args: &[String]) -> ExitCode {
-    let r = match cmd {
-        "list" => cmd_list(args),
-        "show" => cmd_show(args),
-        "build-one" => cmd_build_one(args),
-        "transform" => cmd_transform(args),
-        other => usage(format!("unknown command '{other}'")),
+    let r = match command(cmd) {
+        Some(c) => parse_opts(args, c.with_value, c.flags).and_then(|o| {
+            if o.help {
+                say_raw!("{}", c.help);
+                Ok(())
+            } else {
+                (c.run)(&o)
+            }
+        }),
+        None => usage(format!("unknown command '{cmd}'")),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

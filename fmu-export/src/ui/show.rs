@@ -5,13 +5,13 @@ use std::path::Path;
 
 use axial_piston_fmu::registry::{Causality, Provenance, Registry, Variable};
 
-use super::args::parse_opts;
+use super::args::Opts;
 use super::library::{load, machines_dir, resolve, shown_path, Loaded};
 use super::table::{table, table_capped};
 use super::values::{
     enum_items, is_module_choice, module_vars, range_text, shown_unit, value_text, UnitMode,
 };
-use super::{failed, usage, R, SHOW_HELP};
+use super::{failed, usage, R};
 
 fn provenance_text(v: &Variable) -> &'static str {
     v.provenance.map_or("-", Provenance::as_str)
@@ -20,12 +20,7 @@ fn provenance_text(v: &Variable) -> &'static str {
 /// A parameter section: its name and its parameters in model order.
 type Section<'a> = (String, Vec<&'a Variable>);
 
-pub(super) fn cmd_show(args: &[String]) -> R<()> {
-    let o = parse_opts(args, &["--machines", "--group", "--units"], &[])?;
-    if o.help {
-        say_raw!("{SHOW_HELP}");
-        return Ok(());
-    }
+pub(super) fn cmd_show(o: &Opts) -> R<()> {
     let mode = match o.single("--units")? {
         None | Some("file") => UnitMode::File,
         Some("display") => UnitMode::Display,
@@ -36,7 +31,7 @@ pub(super) fn cmd_show(args: &[String]) -> R<()> {
             ))
         }
     };
-    let dir = machines_dir(&o)?;
+    let dir = machines_dir(o)?;
     let path = resolve(o.machine("show")?, &dir)?;
     let m = load(&path)?;
     let groups = sections(&m, o.single("--group")?)?;

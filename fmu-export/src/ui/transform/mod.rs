@@ -12,37 +12,21 @@ use std::path::{Path, PathBuf};
 
 use axial_piston_fmu::description::Description;
 
-use super::args::{parse_opts, Opts};
+use super::args::Opts;
 use super::library::{load, machines_dir, resolve, scan, shown_path, LibEntry, Loaded};
 use super::set::entry_text;
 use super::write::{check_identifier, description_json};
-use super::{failed, usage, UiError, R, TRANSFORM_HELP};
+use super::{failed, usage, UiError, R};
 use plan::{Naming, Plan};
 
-pub(super) fn cmd_transform(args: &[String]) -> R<()> {
-    let o = parse_opts(
-        args,
-        &[
-            "--machines",
-            "--modules",
-            "--out",
-            "--id",
-            "--title",
-            "--series",
-            "--size",
-        ],
-        &["--force"],
-    )?;
-    if o.help {
-        say_raw!("{TRANSFORM_HELP}");
-        return Ok(());
-    }
+/// The usage error without `--out`.
+const NO_OUT: &str = "transform needs --out <FILE>, the description file to write";
+
+pub(super) fn cmd_transform(o: &Opts) -> R<()> {
     let machine = o.machine("transform")?;
-    let Some(out) = o.single("--out")?.map(PathBuf::from) else {
-        return usage("transform needs --out <FILE>, the description file to write");
-    };
-    let wanted = module_args(&o)?;
-    let dir = machines_dir(&o)?;
+    let out = PathBuf::from(o.required("--out", NO_OUT)?);
+    let wanted = module_args(o)?;
+    let dir = machines_dir(o)?;
     let path = resolve(machine, &dir)?;
     let src = load(&path)?;
     let src_id = src.desc.model_identifier.clone();
@@ -69,7 +53,7 @@ pub(super) fn cmd_transform(args: &[String]) -> R<()> {
             out.display()
         ));
     }
-    let id = new_identifier(&o, &out, &src_id)?;
+    let id = new_identifier(o, &out, &src_id)?;
     let lib = scan(&dir).unwrap_or_default();
     for e in &lib {
         let same_file = out_abs.is_some() && fs::canonicalize(&e.path).ok() == out_abs;
@@ -215,39 +199,44 @@ fn report(p: &Plan, src_id: &str, id: &str, out: &Path) {
             p.dropped.join(", ")
         );
     }
-    if !p.copied.is_empty() {
-        say!(
+    let copied: Vec<String> = p
+        .copied
+        .iter()
+        .map(|c| format!("{} = {} (from {})", c.name, entry_text(&c.entry), c.from))
+        .collect();
+    say_list(
+        &format!(
             "  copied {} parameter(s) from other library machines (provenance assumed):",
-            p.copied.len()
-        );
-        for c in &p.copied {
-            say!(
-                "    {} = {} (from {})",
-                c.name,
-                entry_text(&c.entry),
-                c.from
-            );
-        }
-    }
-    if !p.missing.is_empty() {
-        say!(
+            copied.len()
+        ),
+        &copied,
+    );
+    let missing: Vec<String> = p
+        .missing
+        .iter()
+        .map(|m| {
+            let unit = m.unit.as_ref().map_or(String::new(), |u| format!(" [{u}]"));
+            format!("{}{unit}  - {}", m.name, m.description)
+        })
+        .collect();
+    say_list(
+        &format!(
             "  FILL IN {} parameter(s) no library machine has (written with value null; the file does not build until they are filled in):",
-            p.missing.len()
-        );
-        for m in &p.missing {
-            say!(
-                "    {}{}  - {}",
-                m.name,
-                m.unit.as_ref().map_or(String::new(), |u| format!(" [{u}]")),
-                m.description
-            );
-        }
+            missing.len()
+        ),
+        &missing,
+    );
+    say_list("  the model also reports:", &p.remaining);
+}
+
+/// `heading`, then the items one a line, indented; nothing without items.
+fn say_list(heading: &str, items: &[String]) {
+    if items.is_empty() {
+        return;
     }
-    if !p.remaining.is_empty() {
-        say!("  the model also reports:");
-        for r in &p.remaining {
-            say!("    {r}");
-        }
+    say!("{heading}");
+    for i in items {
+        say!("    {i}");
     }
 }
 
@@ -264,17 +253,14 @@ fn copy_resources(desc: &Description, src_res: &Path, out: &Path) {
             .parent()
             .map_or(Ok(()), fs::create_dir_all)
             .and_then(|_| fs::copy(&src_file, &dst));
+        let (from, to) = (shown_path(&src_file), shown_path(&dst));
         match copied {
-            Ok(_) => say!(
-                "  copied resource {} to {} (replace it with the new machine's own)",
-                shown_path(&src_file),
-                shown_path(&dst)
-            ),
-            Err(e) => say!(
-                "  note: could not copy resource {} to {}: {e}; copy it before building",
-                shown_path(&src_file),
-                shown_path(&dst)
-            ),
+            Ok(_) => {
+                say!("  copied resource {from} to {to} (replace it with the new machine's own)")
+            }
+            Err(e) => {
+                say!("  note: could not copy resource {from} to {to}: {e}; copy it before building")
+            }
         }
     }
 }
