@@ -13,7 +13,7 @@ pub fn registry_for(
     resource_dir: Option<&Path>,
 ) -> Result<Registry, BuildError> {
     match desc.kind.as_str() {
-        "machine" => crate::model::machine::registry(desc, resource_dir).map_err(BuildError::other),
+        "machine" => crate::fmu::machine::registry(desc, resource_dir).map_err(BuildError::other),
         "test_lag" => crate::test_lag::registry(desc),
         k if crate::components::KINDS.contains(&k) => crate::components::registry(desc, resource_dir),
         other => Err(BuildError::other(format!(
@@ -28,7 +28,7 @@ pub fn instantiate(
     resource_dir: Option<&Path>,
 ) -> Result<Box<dyn SimModel>, String> {
     match desc.kind.as_str() {
-        "machine" => Ok(Box::new(crate::model::machine::MachineModel::new(
+        "machine" => Ok(Box::new(crate::fmu::machine::MachineModel::new(
             desc,
             resource_dir,
         )?)),
@@ -48,7 +48,7 @@ pub fn documentation_html(
     resource_dir: Option<&Path>,
 ) -> Result<String, String> {
     match desc.kind.as_str() {
-        "machine" => crate::model::machine::documentation_html(desc, resource_dir),
+        "machine" => crate::fmu::machine::documentation_html(desc, resource_dir),
         "test_lag" => {
             Ok("<h2>Equations</h2><p>tau dy/dt = u - y, solved exactly over each step.</p>".into())
         }
