@@ -78,7 +78,13 @@ fn build_library(root: &Path, debug: bool) -> Result<PathBuf, String> {
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(root).args(["build", "-p", "fmu-core"]);
     if !debug {
-        cmd.arg("--release");
+        // `cargo xtask` has just built xtask (release) and with it fmu-core:
+        // selecting xtask too gives fmu-core's dependencies the same features
+        // (cargo unifies them over the selected packages), so that build is
+        // reused. With `-p fmu-core` alone serde_json, memchr and syn get
+        // other features, fmu-core is rebuilt, and the next `cargo xtask`
+        // rebuilds it again (`dirty: UnitDependencyInfoChanged`).
+        cmd.args(["-p", "xtask", "--release"]);
     }
     let profile = if debug { "debug" } else { "release" };
     println!("building the shared library ({profile}) ...");
