@@ -207,6 +207,28 @@ impl VarSpec {
         v
     }
 
+    /// A real input by its unit's name, with its start value and `(min,
+    /// max)` range in SI and its description.
+    pub fn input(
+        name: &str,
+        unit: &str,
+        start: f64,
+        (min, max): (f64, f64),
+        description: &str,
+    ) -> Self {
+        Self::real_input(name, units::u(unit), start)
+            .describe(description)
+            .range(Some(min), Some(max))
+    }
+
+    /// A continuous real output by its unit's name, with its description
+    /// and the inputs it depends on directly.
+    pub fn output(name: &str, unit: &str, description: &str, depends: &[&str]) -> Self {
+        Self::real_output(name, units::u(unit))
+            .describe(description)
+            .depends(depends)
+    }
+
     /// A continuous real output (initial="calculated", no start).
     pub fn real_output(name: &str, unit: &Unit) -> Self {
         let mut v = Self::base(
@@ -325,12 +347,23 @@ impl std::fmt::Display for RegistryError {
 
 impl std::error::Error for RegistryError {}
 
-/// The message text, for callers that report errors as strings.
-impl From<RegistryError> for String {
-    fn from(e: RegistryError) -> String {
-        e.to_string()
-    }
+/// Real inputs, one `name, unit, start, (min, max), description;` per
+/// entry (start value and range in SI): a `Vec<VarSpec>`.
+macro_rules! real_inputs {
+    ($($name:expr, $unit:expr, $start:expr, $range:expr, $desc:expr;)*) => {
+        vec![$($crate::registry::VarSpec::input(&$name, $unit, $start, $range, &$desc)),*]
+    };
 }
+pub(crate) use real_inputs;
+
+/// Real outputs, one `name, unit, description, inputs it depends on
+/// directly;` per entry: a `Vec<VarSpec>`.
+macro_rules! real_outputs {
+    ($($name:expr, $unit:expr, $desc:expr, $deps:expr;)*) => {
+        vec![$($crate::registry::VarSpec::output(&$name, $unit, &$desc, $deps)),*]
+    };
+}
+pub(crate) use real_outputs;
 
 /// The registry of one FMU (one machine or controller description).
 #[derive(Debug, Clone, Serialize)]
