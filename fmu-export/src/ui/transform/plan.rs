@@ -8,7 +8,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use axial_piston_fmu::description::{BuildError, Description, DescriptionError, ParamEntry};
+use axial_piston_fmu::description::{Description, DescriptionError, ParamEntry};
 use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::{Provenance, Registry};
 use axial_piston_fmu::units;
@@ -122,58 +122,7 @@ pub(in crate::ui) struct Plan {
 
 /// The registry of `desc`, or its problems one by one.
 fn check(desc: &Description, resources: Option<&Path>) -> Result<Registry, Vec<DescriptionError>> {
-    registry_for(desc, resources).map_err(|e| problems(&e))
-}
-
-/// The problems of a build error. The machine build still returns its
-/// problems as one message (wrapped in a single `Other`); until it returns
-/// them typed, that message is split into its lines and each line read back
-/// into the variant whose `Display` gives it ([`from_line`]).
-fn problems(e: &BuildError) -> Vec<DescriptionError> {
-    e.problems()
-        .into_iter()
-        .flat_map(|p| match p {
-            DescriptionError::Other(text) => text.lines().map(from_line).collect(),
-            typed => vec![typed],
-        })
-        .collect()
-}
-
-/// `(name, rest)` of a line `<prefix><name>'<rest>`.
-fn quoted<'a>(line: &'a str, prefix: &str) -> Option<(&'a str, &'a str)> {
-    line.strip_prefix(prefix)?.split_once('\'')
-}
-
-/// The problem a message line of the machine build states (the inverse of
-/// `DescriptionError`'s `Display`); transitional, see [`problems`].
-pub(super) fn from_line(line: &str) -> DescriptionError {
-    if let Some((name, rest)) = quoted(line, "field 'parameters.") {
-        let name = name.to_string();
-        if let Some(what) = rest.strip_prefix(" is missing (") {
-            let what = what.strip_suffix(')').unwrap_or(what);
-            let (description, unit) = what.rsplit_once(", unit ").unwrap_or((what, ""));
-            return DescriptionError::MissingParameter {
-                name,
-                description: description.into(),
-                unit: unit.into(),
-            };
-        }
-        if let Some(modules) = rest.strip_prefix(" is not a parameter of this model (modules: ") {
-            let modules = modules.strip_suffix(')').unwrap_or(modules).into();
-            return DescriptionError::UnknownParameter { name, modules };
-        }
-        if let Some(problem) = rest.strip_prefix(": ") {
-            let problem = problem.into();
-            return DescriptionError::BadParameter { name, problem };
-        }
-    }
-    match quoted(line, "field 'modules.") {
-        Some((slot, rest)) if rest.starts_with(" is missing") => DescriptionError::MissingModule {
-            slot: slot.into(),
-            message: line.into(),
-        },
-        _ => DescriptionError::Other(line.into()),
-    }
+    registry_for(desc, resources).map_err(|e| e.problems())
 }
 
 /// A parameter the new modules need, as the model states it.
@@ -428,7 +377,8 @@ fn final_check(
             DescriptionError::UnknownParameter { name, .. } => {
                 remaining.push(format!("{name} is not used"))
             }
-            other => remaining.push(other.to_string()),
+            // One line each, as the model prints them.
+            other => remaining.extend(other.to_string().lines().map(str::to_string)),
         }
     }
     let (module_order, src_order) = registry_order(src_reg);

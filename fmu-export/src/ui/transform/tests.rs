@@ -2,42 +2,6 @@
 
 use super::plan::*;
 
-#[test]
-fn error_lines_classified() {
-    // Each message line of the machine build reads back as the problem
-    // whose `Display` it is.
-    for e in [
-        DescriptionError::MissingParameter {
-            name: "a.b".into(),
-            description: "Spring rate".into(),
-            unit: "N/m".into(),
-        },
-        DescriptionError::UnknownParameter {
-            name: "x".into(),
-            modules: "a=b".into(),
-        },
-        DescriptionError::BadParameter {
-            name: "x".into(),
-            problem: "value null is not a number".into(),
-        },
-        DescriptionError::MissingModule {
-            slot: "s".into(),
-            message: "field 'modules.s' is missing; allowed: a, b".into(),
-        },
-        DescriptionError::Other("inconsistent machine".into()),
-    ] {
-        assert_eq!(from_line(&e.to_string()), e);
-    }
-    assert_eq!(
-        from_line("field 'parameters.a.b' is missing (Spring rate, unit N/m)"),
-        DescriptionError::MissingParameter {
-            name: "a.b".into(),
-            description: "Spring rate".into(),
-            unit: "N/m".into(),
-        }
-    );
-}
-
 use axial_piston_fmu::description::{Description, DescriptionError};
 use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::{Provenance, Registry, Start};
@@ -312,4 +276,42 @@ fn unknown_slots_and_choices_name_the_allowed_ones() {
     else {
         panic!("module.{SLOT} is an enumeration parameter");
     };
+}
+
+#[test]
+fn the_model_states_its_problems_typed() {
+    // What the plan acts on: a missing parameter with its description and
+    // unit, and a parameter no module uses, as variants (no message parsing).
+    let (src, reg) = machine(PV360);
+    let without = |k: &str| {
+        let mut d = src.clone();
+        d.parameters.remove(k);
+        d
+    };
+    // A parameter the model cannot do without.
+    let name = src
+        .parameters
+        .keys()
+        .find(|k| registry_for(&without(k), None).is_err())
+        .unwrap()
+        .clone();
+    let mut d = without(&name);
+    d.parameters
+        .insert("nosuch.x".into(), src.parameters[&name].clone());
+    let problems = registry_for(&d, None).unwrap_err().problems();
+    let v = reg.by_name(&name).unwrap();
+    assert!(
+        problems.contains(&DescriptionError::MissingParameter {
+            name: name.clone(),
+            description: v.description.clone(),
+            unit: v.unit.unwrap_or("1").to_string(),
+        }),
+        "{problems:?}"
+    );
+    assert!(
+        problems.iter().any(
+            |p| matches!(p, DescriptionError::UnknownParameter { name, .. } if name == "nosuch.x")
+        ),
+        "{problems:?}"
+    );
 }
