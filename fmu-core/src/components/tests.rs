@@ -58,7 +58,7 @@ fn set<C: Component>(m: &mut ComponentModel<C>, name: &str, x: f64) {
     }
 }
 
-fn get<C: Component>(m: &ComponentModel<C>, name: &str) -> f64 {
+fn get(m: &(impl SimModel + ?Sized), name: &str) -> f64 {
     let v = m
         .registry()
         .by_name(name)
@@ -109,6 +109,20 @@ fn trapz(ts: &[f64], ys: &[Vec<f64>], i: usize) -> f64 {
         .zip(ys.windows(2))
         .map(|(t, y)| 0.5 * (t[1] - t[0]) * (y[0][i] + y[1][i]))
         .sum()
+}
+
+/// Change of column `i` over a run: last sample minus first.
+fn change(ys: &[Vec<f64>], i: usize) -> f64 {
+    ys.last().unwrap()[i] - ys[0][i]
+}
+
+/// Energy balance of a transient [J]: the work put in equals the energy
+/// lost plus the change of the stored energy, within 1e-3 of the work in.
+fn assert_energy_balance(w_in: f64, w_loss: f64, de: f64) {
+    assert!(
+        (w_in - w_loss - de).abs() < 1e-3 * w_in,
+        "in {w_in} J, loss {w_loss} J, stored {de} J"
+    );
 }
 
 // ------------------------------------------------------------- framework
@@ -282,7 +296,7 @@ fn volume_pressure_rise_and_energy_balance_under_constant_inflow() {
     assert!((p_end / ideal - 1.0).abs() < 1e-6, "{p_end} vs {ideal}");
     // energy: int p Q dt = E(end) - E(start)
     let w_in = trapz(&ts, &ys, 1);
-    let de = ys.last().unwrap()[2] - ys[0][2];
+    let de = change(&ys, 2);
     assert!(
         (w_in / de - 1.0).abs() < 1e-5,
         "work in {w_in} J vs stored {de} J"
@@ -440,13 +454,9 @@ fn mmc_spool_energy_balance_in_a_transient() {
     );
     let w_in = trapz(&ts, &ys, 0);
     let w_loss = trapz(&ts, &ys, 1);
-    let de = ys.last().unwrap()[2] - ys[0][2];
     assert!(w_in > 0.01, "the spool moved against the springs: {w_in} J");
     assert!(w_loss > 0.0);
-    assert!(
-        (w_in - w_loss - de).abs() < 1e-3 * w_in,
-        "in {w_in} J, loss {w_loss} J, stored {de} J"
-    );
+    assert_energy_balance(w_in, w_loss, change(&ys, 2));
     let xmax = ys.iter().map(|y| y[3]).fold(0.0, f64::max);
     assert!(xmax > m.component().unwrap().x_c, "{xmax}");
 }
@@ -893,13 +903,8 @@ fn hp_spool_energy_balance_in_a_transient() {
     );
     let p_in: Vec<Vec<f64>> = ys.iter().map(|y| vec![y[0] * y[1]]).collect();
     let w_in = trapz(&ts, &p_in, 0);
-    let w_loss = trapz(&ts, &ys, 2);
-    let de = ys.last().unwrap()[3] - ys[0][3];
     assert!(w_in > 1e-3, "{w_in}");
-    assert!(
-        (w_in - w_loss - de).abs() < 1e-3 * w_in,
-        "in {w_in}, loss {w_loss}, stored {de}"
-    );
+    assert_energy_balance(w_in, trapz(&ts, &ys, 2), change(&ys, 3));
     // it went to the P->A stop region (pilot far above the null)
     assert!(ys.last().unwrap()[4] > 0.99e-3);
 }
@@ -911,12 +916,7 @@ fn hp_piston_stroke_is_the_v14_110_setting_piston_stroke() {
         crate::models::instantiate(&d, Some(&repo().join("machines").join("resources"))).unwrap();
     machine.setup_experiment(None, 0.0);
     machine.exit_initialization(&mut NullLogger).unwrap();
-    let v = machine
-        .registry()
-        .by_name("setting_piston_A.stroke")
-        .unwrap()
-        .slot;
-    let stroke = machine.values().reals[v];
+    let stroke = get(&*machine, "setting_piston_A.stroke");
     let hp = model::<Hp>("hp.json", &[]);
     assert!(
         (hp.component().unwrap().piston_stroke - stroke).abs() < 1e-6,

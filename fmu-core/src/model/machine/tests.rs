@@ -5,6 +5,7 @@ use super::*;
 use crate::model::mechanism::chain_link::ChainLink;
 use crate::model::mechanism::geometry;
 use crate::model::mechanism::spring_pin::SpringPin;
+use crate::model::mechanism::test_kit::solve_slider;
 use crate::model::pumping_group::inline::InlineGroup;
 use crate::slave::VecLogger;
 use nalgebra::{Rotation2, Vector2};
@@ -46,24 +47,6 @@ fn si(desc: &Description, name: &str, unit: &str) -> f64 {
         unit,
     )
     .unwrap()
-}
-
-/// Slider coordinate solving |O + u e - P| = L by bisection (independent of
-/// the module's closed form).
-fn solve_slider(p: Vector2<f64>, o: Vector2<f64>, e: Vector2<f64>, l: f64) -> f64 {
-    let foot = (p - o).dot(&e);
-    let f = |u: f64| (o + e * u - p).norm() - l;
-    let (mut lo, mut hi) = (foot, foot + l + 1.0);
-    assert!(f(lo) <= 0.0 && f(hi) > 0.0, "link cannot reach");
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if f(mid) > 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    0.5 * (lo + hi)
 }
 
 fn pv360_chain() -> (ChainLink, f64, f64, Description) {

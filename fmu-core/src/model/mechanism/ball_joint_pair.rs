@@ -483,25 +483,22 @@ are information (Mx loads the yoke bearing). The thesis's My took only F1, a con
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_kit::{self, bisect, error_naming, sweep, Reference, Swing, Tally, DEG};
     use super::*;
     use nalgebra::{Rotation3, Vector3};
 
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     /// Support range of the C24 module.
     const BMIN: f64 = -45.0 * DEG;
     const BMAX: f64 = 45.0 * DEG;
 
     /// C24-195 sample (assumed, no CAD data): l1, l3, l4, l5, l6, l6c, a, b.
-    pub(crate) const C24_195: [f64; 8] = [0.090, 0.060, 0.070, 0.0, 0.080, 0.080, 0.150, 0.060];
+    const C24_195: [f64; 8] = [0.090, 0.060, 0.070, 0.0, 0.080, 0.080, 0.150, 0.060];
     /// Sample end stops (assumed): -40 .. +40 deg.
-    pub(crate) const C24_BETA: (f64, f64) = (-40.0 * DEG, 40.0 * DEG);
+    const C24_BETA: (f64, f64) = (-40.0 * DEG, 40.0 * DEG);
 
-    fn sample(side: Side) -> BallJointPiston {
-        let p = C24_195;
-        let bref = match side {
-            Side::A => C24_BETA.1,
-            Side::B => C24_BETA.0,
-        };
+    /// Piston `side` from a geometry `p` (l1, l3, l4, l5, l6, l6c, a, b), its
+    /// parameters named with the side's default prefix.
+    fn new(side: Side, p: [f64; 8], xmin: f64, beta_ref: f64) -> Result<BallJointPiston, String> {
         BallJointPiston::new(
             side.default_prefix(),
             side,
@@ -513,10 +510,17 @@ mod tests {
             p[5],
             p[6],
             p[7],
-            0.0,
-            bref,
+            xmin,
+            beta_ref,
         )
-        .unwrap()
+    }
+
+    fn sample(side: Side) -> BallJointPiston {
+        let bref = match side {
+            Side::A => C24_BETA.1,
+            Side::B => C24_BETA.0,
+        };
+        new(side, C24_195, 0.0, bref).unwrap()
     }
 
     /// The samples and variants: inclined chamber, ball off the swivel
@@ -524,32 +528,21 @@ mod tests {
     fn cases() -> Vec<BallJointPiston> {
         let mut v = vec![sample(Side::A), sample(Side::B)];
         for side in [Side::A, Side::B] {
-            for (l1, l3, l4, l5, l6, l6c, a, b, xmin) in [
+            for (p, xmin) in [
                 (
-                    0.100, 0.055, 0.070, -0.010, 0.080, 0.095, 0.160, 0.062, 0.003,
+                    [0.100, 0.055, 0.070, -0.010, 0.080, 0.095, 0.160, 0.062],
+                    0.003,
                 ),
-                (0.095, 0.058, 0.066, 0.008, 0.075, 0.060, 0.160, 0.058, 0.0),
                 (
-                    0.110, 0.064, 0.072, 0.0, -0.070, -0.052, 0.170, 0.070, 0.010,
+                    [0.095, 0.058, 0.066, 0.008, 0.075, 0.060, 0.160, 0.058],
+                    0.0,
+                ),
+                (
+                    [0.110, 0.064, 0.072, 0.0, -0.070, -0.052, 0.170, 0.070],
+                    0.010,
                 ),
             ] {
-                v.push(
-                    BallJointPiston::new(
-                        side.default_prefix(),
-                        side,
-                        l1,
-                        l3,
-                        l4,
-                        l5,
-                        l6,
-                        l6c,
-                        a,
-                        b,
-                        xmin,
-                        0.1,
-                    )
-                    .unwrap(),
-                );
+                v.push(new(side, p, xmin, 0.1).unwrap());
             }
         }
         v
@@ -581,24 +574,16 @@ mod tests {
         }
 
         /// Chamber end, unit axis (closed end to mouth) and head at beta,
-        /// housing frame; and the chamber length t.
+        /// housing frame; and the chamber length t. The head is the root
+        /// between the foot of the ball centre on the axis and one rod
+        /// length (and a bit) towards the closed end.
         fn solve(&self, beta: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, f64) {
             let r = Rotation3::from_axis_angle(&Vector3::y_axis(), beta);
             let t = r * self.t0;
             let e = r * (self.m0 - self.t0).normalize();
             let foot = (self.j - t).dot(&e);
             let f = |u: f64| (t + e * u - self.j).norm() - self.l1;
-            let (mut lo, mut hi) = (foot - self.l1 - 1e-3, foot);
-            assert!(f(lo) > 0.0 && f(hi) < 0.0, "rod cannot reach");
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if f(mid) > 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            let u = 0.5 * (lo + hi);
+            let u = bisect(f, foot, foot - self.l1 - 1e-3);
             (t, e, t + e * u, u)
         }
 
@@ -614,29 +599,25 @@ mod tests {
     #[test]
     fn matches_independent_3d_geometry_virtual_work_and_moments() {
         let force = 9_000.0;
-        let (mut ex, mut et, mut em, mut edd, mut ev) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let mut tally = Tally::default();
+        let mut em = 0.0f64;
         for m in cases() {
             let ind = Indep::of(&m);
             let stroke = (ind.s(BMIN) - ind.s(BMAX)).abs();
             assert!(stroke > 0.05, "stroke {stroke}");
-            let n = 180;
-            for i in 0..=n {
-                let b = BMIN + (BMAX - BMIN) * i as f64 / n as f64;
-                let k = m.kinematics(b);
-                assert!(k.valid, "{:?} invalid at {}", m.side, b / DEG);
-                let xi = x_indep(&m, &ind, b);
-                ex = ex.max((k.x - xi).abs() / stroke);
-                assert!((k.x - xi).abs() <= 1e-9 * stroke, "x {} vs {xi}", k.x);
+            let x = |b: f64| x_indep(&m, &ind, b);
+            let r = Reference {
+                m: &m,
+                x: &x,
+                force,
+                stroke,
+            };
+            // My = F dx/dbeta is the virtual-work torque the kit checks
+            r.sweep(BMIN, BMAX, 180, &mut tally, |b, _, my| {
                 // head position
                 let (_, e, p, _) = ind.solve(b);
                 let pm = m.head(b);
                 assert!((Vector3::from(pm) - p).norm() < 1e-9 * stroke);
-                // My = F dx/dbeta vs F x finite difference of the independent x
-                let h = 1e-6;
-                let fd = (x_indep(&m, &ind, b + h) - x_indep(&m, &ind, b - h)) / (2.0 * h);
-                let my = force * k.dx;
-                et = et.max((my - force * fd).abs() / (force * fd).abs());
-                assert!((my - force * fd).abs() <= 1e-6 * (force * fd).abs());
                 // (Mx, My, Mz) vs r x F, the rod force built independently:
                 // along J -> P, component F along the chamber axis towards its end
                 let u = (p - ind.j).normalize();
@@ -657,34 +638,20 @@ mod tests {
                 assert!((fv - frod).norm() <= 1e-9 * force);
                 let tilt = u.dot(&(-e)).clamp(-1.0, 1.0).acos();
                 assert!((m.tilt(b) - tilt).abs() < 1e-7);
-                // second derivative vs finite difference of the lever
-                let fd2 = (m.kinematics(b + h).dx - m.kinematics(b - h).dx) / (2.0 * h);
-                edd = edd.max((k.ddx - fd2).abs() / fd2.abs().max(1e-3));
-                assert!(
-                    (k.ddx - fd2).abs() <= 1e-5 * fd2.abs().max(1e-3),
-                    "ddx {} vs {fd2}",
-                    k.ddx
-                );
-            }
+            });
             // velocity vs finite difference in time of the independent x
-            let (b0, amp, w) = (0.0, 0.6, 30.0);
-            for j in 0..60 {
-                let t = j as f64 * 0.004;
-                let beta = b0 + amp * (w * t).sin();
-                let v = m.kinematics(beta).dx * amp * w * (w * t).cos();
-                let h = 1e-7;
-                let vfd = (x_indep(&m, &ind, b0 + amp * (w * (t + h)).sin())
-                    - x_indep(&m, &ind, b0 + amp * (w * (t - h)).sin()))
-                    / (2.0 * h);
-                ev = ev.max((v - vfd).abs() / vfd.abs().max(1e-3));
-                assert!(
-                    (v - vfd).abs() < 1e-5 * vfd.abs().max(1e-3),
-                    "v {v} vs {vfd}"
-                );
-            }
+            let swing = Swing {
+                b0: 0.0,
+                amp: 0.6,
+                w: 30.0,
+                steps: 60,
+                dt: 0.004,
+            };
+            swing.check(&m, &x, &mut tally);
         }
         println!(
-            "C24 ball joint: max rel. errors x {ex:.1e}, My(virtual work) {et:.1e}, r x F {em:.1e}, ddx {edd:.1e}, v {ev:.1e}"
+            "C24 ball joint: max rel. errors x {:.1e}, My(virtual work) {:.1e}, r x F {em:.1e}, ddx {:.1e}, v {:.1e}",
+            tally.x, tally.torque, tally.ddx, tally.v
         );
     }
 
@@ -692,8 +659,7 @@ mod tests {
     fn sample_directions_mirror_symmetry_and_reference() {
         let (a, b) = (sample(Side::A), sample(Side::B));
         let f = 9_000.0;
-        for i in 0..=90 {
-            let beta = BMIN + (BMAX - BMIN) * i as f64 / 90.0;
+        for beta in sweep(BMIN, BMAX, 90) {
             let (ka, kb) = (a.kinematics(beta), b.kinematics(beta));
             assert!(ka.valid && kb.valid);
             // A destrokes (towards the pump side), B strokes up (motor side)
@@ -717,13 +683,12 @@ mod tests {
         // x = xmin at beta_ref, x >= 0 over the sample range (most retracted at beta_ref)
         assert!(a.kinematics(C24_BETA.1).x.abs() < 1e-15);
         assert!(b.kinematics(C24_BETA.0).x.abs() < 1e-15);
-        for i in 0..=80 {
-            let beta = C24_BETA.0 + (C24_BETA.1 - C24_BETA.0) * i as f64 / 80.0;
+        for beta in sweep(C24_BETA.0, C24_BETA.1, 80) {
             assert!(a.kinematics(beta).x >= -1e-12 && b.kinematics(beta).x >= -1e-12);
         }
         let stroke = a.kinematics(C24_BETA.0).x;
-        let tmax = (0..=90)
-            .map(|i| a.tilt(BMIN + (BMAX - BMIN) * i as f64 / 90.0))
+        let tmax = sweep(BMIN, BMAX, 90)
+            .map(|beta| a.tilt(beta))
             .fold(0.0f64, f64::max);
         println!(
             "C24-195 sample: stroke {:.1} mm over {:.0}..{:.0} deg, R1(A, 40 deg) = {:.2} mm, max head tilt {:.2} deg over +-45 deg, lever at 0 deg {:.2} mm",
@@ -749,8 +714,7 @@ mod tests {
             let m = sample(Side::A);
             let ind = Indep::of(&m);
             let (mut dmax, mut rel_at, mut at) = (0.0f64, 0.0, 0.0);
-            for i in 0..=200 {
-                let b = lo + (hi - lo) * i as f64 / 200.0;
+            for b in sweep(lo, hi, 200) {
                 let exact = m.moments(b, f);
                 let simp = m.moments_simplified(b, f);
                 // the simplified My is constant: F times the chamber axis distance from C
@@ -788,64 +752,31 @@ mod tests {
     #[test]
     fn validation_names_the_parameter() {
         let p = C24_195;
-        let mk = |l1: f64, a: f64, l3: f64| {
-            BallJointPiston::new(
-                "setting_piston_A.",
-                Side::A,
-                l1,
-                l3,
-                p[2],
-                p[3],
-                p[4],
-                p[5],
-                a,
-                p[7],
-                0.0,
-                0.0,
-            )
+        let err = |l1: f64, a: f64, l3: f64, parts: &[&str]| {
+            let g = [l1, l3, p[2], p[3], p[4], p[5], a, p[7]];
+            error_naming(new(Side::A, g, 0.0, 0.0), parts)
         };
-        let e = mk(-0.01, p[6], p[1]).unwrap_err();
-        assert!(e.contains("setting_piston_A.l1"), "{e}");
-        let e = mk(0.009, p[6], p[1]).unwrap_err();
-        assert!(
-            e.contains("setting_piston_A.l1") && e.contains("reach"),
-            "{e}"
-        );
-        let e = mk(p[0], 0.05, p[1]).unwrap_err();
-        assert!(
-            e.contains("setting_piston_A.a") && e.contains("closed end"),
-            "{e}"
-        );
-        let e = mk(p[0], 0.0, p[7]).unwrap_err();
-        assert!(e.contains("undefined"), "{e}");
-        let e = BallJointPiston::new(
-            "setting_piston_B.",
-            Side::B,
-            p[0],
-            f64::NAN,
-            p[2],
-            p[3],
-            p[4],
-            p[5],
-            p[6],
-            p[7],
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("setting_piston_B.l3"), "{e}");
+        err(-0.01, p[6], p[1], &["setting_piston_A.l1"]);
+        err(0.009, p[6], p[1], &["setting_piston_A.l1", "reach"]);
+        err(p[0], 0.05, p[1], &["setting_piston_A.a", "closed end"]);
+        err(p[0], 0.0, p[7], &["undefined"]);
+        let mut nan_l3 = p;
+        nan_l3[1] = f64::NAN;
+        error_naming(new(Side::B, nan_l3, 0.0, 0.0), &["setting_piston_B.l3"]);
         // out of range: the module reports invalid, check_range names the angle
         let m = sample(Side::A);
         assert!(!m.kinematics(130.0 * DEG).valid);
-        let err = super::super::check_range(&m, 0.0, 130.0 * DEG, "setting piston A").unwrap_err();
-        assert!(err.contains("ball_joint_piston"), "{err}");
+        error_naming(
+            super::super::check_range(&m, 0.0, 130.0 * DEG, "setting piston A"),
+            &["ball_joint_piston"],
+        );
     }
 
     #[test]
     fn drawing_and_equations() {
         let m = sample(Side::A);
-        let svg = super::super::svg(&m, C24_BETA.0, C24_BETA.1, "C24 A");
-        assert!(svg.starts_with("<svg") && svg.contains("piston head"));
+        let svg = test_kit::drawing(&m, C24_BETA.0, C24_BETA.1, "C24 A");
+        assert!(svg.contains("piston head"));
         let pts = m.points(0.3);
         let p = m.head(0.3);
         assert_eq!(pts[2].1, [p[0], p[2]]);

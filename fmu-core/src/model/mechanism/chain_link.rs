@@ -127,3 +127,73 @@ lumped on the piston).</p>"#
             .to_string()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_kit::{self, error_naming, solve_slider, Reference, Swing, Tally, DEG};
+    use super::*;
+    use nalgebra::{Rotation2, Vector2};
+
+    /// PVplus 360 swivel range (the values of `machines/pvplus_360.json`).
+    const BMIN: f64 = 0.0;
+    const BMAX: f64 = 20.0 * DEG;
+
+    /// PVplus 360 chain link (the values of `machines/pvplus_360.json`; the
+    /// machine tests check the shipped description itself) with the piston
+    /// axis inclined by `alpha`.
+    fn pv360(alpha: f64) -> ChainLink {
+        ChainLink::new(0.110, 0.080, 0.120, 0.135, 0.060, alpha, BMAX)
+    }
+
+    /// Independent piston travel: the attachment turned with nalgebra's
+    /// Rotation2, the piston pin found by bisection on the closure.
+    fn x_indep(c: &ChainLink, beta: f64) -> f64 {
+        let a0 = Vector2::new(c.dess - c.rswash, c.dl2s);
+        let e = Vector2::new(c.alpha.cos(), c.alpha.sin());
+        let o = Vector2::new(0.0, c.lact);
+        let u = |b: f64| solve_slider(Rotation2::new(-b) * a0, o, e, c.lchain);
+        u(c.beta_ref) - u(beta)
+    }
+
+    #[test]
+    fn matches_independent_loop_closure_lever_and_velocity() {
+        let mut tally = Tally::default();
+        for alpha in [0.0, 0.2] {
+            let c = pv360(alpha);
+            let x = |b: f64| x_indep(&c, b);
+            let stroke = (x(BMIN) - x(BMAX)).abs();
+            assert!(stroke > 0.02, "stroke {stroke}");
+            assert!(c.kinematics(BMAX).x.abs() < 1e-15, "x = 0 at beta_ref");
+            let r = Reference {
+                m: &c,
+                x: &x,
+                force: 12_000.0,
+                stroke,
+            };
+            r.sweep(BMIN, BMAX, 200, &mut tally, |_, _, t| {
+                assert!(t < 0.0, "the setting piston destrokes");
+            });
+            Swing::across(BMIN, BMAX, 0.3).check(&c, &x, &mut tally);
+        }
+        println!(
+            "chain link: max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
+            tally.x, tally.torque, tally.ddx, tally.v
+        );
+    }
+
+    #[test]
+    fn drawing_range_and_equations() {
+        let c = pv360(0.0);
+        let pts = c.points(BMAX);
+        assert_eq!(pts.len(), 4);
+        // chain length preserved in the drawing
+        let (a, b) = (pts[1].1, pts[2].1);
+        assert!(((a[0] - b[0]).hypot(a[1] - b[1]) - c.lchain).abs() < 1e-12);
+        test_kit::drawing(&c, BMIN, BMAX, "setting piston A");
+        assert!(c.equations_html().contains("lchain"));
+        // a chain too short for the piston axis: the module cannot assemble
+        let short = ChainLink::new(0.110, 0.080, 0.120, 0.135, 0.010, 0.0, BMAX);
+        let range = super::super::check_range(&short, BMIN, BMAX, "setting piston A");
+        error_naming(range, &["chain_link", "cannot be assembled"]);
+    }
+}

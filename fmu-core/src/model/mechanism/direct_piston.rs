@@ -300,13 +300,14 @@ not modelled.</p>"#,
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_kit::{self, error_naming, Reference, Swing, Tally, DEG};
     use super::*;
     use nalgebra::{Matrix2, Rotation2, Vector2};
 
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     /// VP1 075 sample range (assumed).
     const BMIN: f64 = 0.0;
     const BMAX: f64 = 18.0 * DEG;
+    const PRE: &str = "setting_piston_A.";
 
     /// Sample geometries: the VP1 075 example values and variants with
     /// inclined axes and faces.
@@ -351,63 +352,31 @@ mod tests {
 
     #[test]
     fn matches_independent_intersection_lever_and_velocity() {
-        let force = 8_000.0;
-        let mut max_x = 0.0f64;
-        let mut max_t = 0.0f64;
-        let mut max_dd = 0.0f64;
-        let mut max_v = 0.0f64;
+        let mut tally = Tally::default();
         for m in cases() {
-            let stroke = (x_indep(&m, BMIN) - x_indep(&m, BMAX)).abs();
+            let x = |b: f64| x_indep(&m, b);
+            let stroke = (x(BMIN) - x(BMAX)).abs();
             assert!(stroke > 0.01, "stroke {stroke}");
-            assert!(x_indep(&m, m.beta_ref).abs() < 1e-15);
-            let n = 200;
-            for i in 0..=n {
-                let b = BMIN + (BMAX - BMIN) * i as f64 / n as f64;
-                let k = m.kinematics(b);
-                assert!(k.valid);
-                let xi = x_indep(&m, b);
-                max_x = max_x.max((k.x - xi).abs() / stroke);
-                assert!((k.x - xi).abs() <= 1e-9 * stroke, "x {} vs {xi}", k.x);
+            assert!(x(m.beta_ref).abs() < 1e-15);
+            let r = Reference {
+                m: &m,
+                x: &x,
+                force: 8_000.0,
+                stroke,
+            };
+            r.sweep(BMIN, BMAX, 200, &mut tally, |b, k, t| {
                 // the piston is never behind its reference (most retracted) position
                 assert!(k.x >= -1e-12 * stroke, "{:?} x {} at {b}", m.side, k.x);
-                let h = 1e-6;
-                let fd = (x_indep(&m, b + h) - x_indep(&m, b - h)) / (2.0 * h);
-                let (t_mod, t_fd) = (force * k.dx, force * fd);
-                max_t = max_t.max((t_mod - t_fd).abs() / t_fd.abs());
-                assert!(
-                    (t_mod - t_fd).abs() <= 1e-6 * t_fd.abs().max(1.0),
-                    "torque {t_mod} vs {t_fd}"
-                );
                 match m.side {
-                    Side::Upper => assert!(t_mod < 0.0, "upper piston destrokes"),
-                    Side::Lower => assert!(t_mod > 0.0, "lower piston strokes up"),
+                    Side::Upper => assert!(t < 0.0, "upper piston destrokes"),
+                    Side::Lower => assert!(t > 0.0, "lower piston strokes up"),
                 }
-                let fd2 = (m.kinematics(b + h).dx - m.kinematics(b - h).dx) / (2.0 * h);
-                max_dd = max_dd.max((k.ddx - fd2).abs() / fd2.abs().max(1e-3));
-                assert!(
-                    (k.ddx - fd2).abs() <= 1e-5 * fd2.abs().max(1e-3),
-                    "ddx {} vs {fd2}",
-                    k.ddx
-                );
-            }
-            let (b0, amp, w) = (0.5 * (BMIN + BMAX), 0.3 * (BMAX - BMIN), 40.0);
-            for j in 0..50 {
-                let t = j as f64 * 0.003;
-                let beta = b0 + amp * (w * t).sin();
-                let v = m.kinematics(beta).dx * amp * w * (w * t).cos();
-                let h = 1e-7;
-                let vfd = (x_indep(&m, b0 + amp * (w * (t + h)).sin())
-                    - x_indep(&m, b0 + amp * (w * (t - h)).sin()))
-                    / (2.0 * h);
-                max_v = max_v.max((v - vfd).abs() / vfd.abs().max(1e-3));
-                assert!(
-                    (v - vfd).abs() < 1e-5 * vfd.abs().max(1e-3),
-                    "v {v} vs {vfd}"
-                );
-            }
+            });
+            Swing::across(BMIN, BMAX, 0.3).check(&m, &x, &mut tally);
         }
         println!(
-            "direct piston: max |x - x_indep|/stroke = {max_x:.2e}, max rel torque error = {max_t:.2e}, max rel ddx error = {max_dd:.2e}, max rel velocity error = {max_v:.2e}"
+            "direct piston: max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
+            tally.x, tally.torque, tally.ddx, tally.v
         );
     }
 
@@ -431,26 +400,8 @@ mod tests {
 
     #[test]
     fn mirror_symmetry_of_upper_and_lower() {
-        let up = DirectPiston::new(
-            "setting_piston_A.",
-            Side::Upper,
-            0.06,
-            0.1,
-            -0.005,
-            0.2,
-            0.0,
-        )
-        .unwrap();
-        let lo = DirectPiston::new(
-            "setting_piston_A.",
-            Side::Lower,
-            0.06,
-            0.1,
-            -0.005,
-            0.2,
-            0.0,
-        )
-        .unwrap();
+        let mk = |side| DirectPiston::new(PRE, side, 0.06, 0.1, -0.005, 0.2, 0.0).unwrap();
+        let (up, lo) = (mk(Side::Upper), mk(Side::Lower));
         for i in 0..=20 {
             let b = -0.3 + 0.03 * i as f64;
             let (ku, kl) = (up.kinematics(b), lo.kinematics(-b));
@@ -462,55 +413,22 @@ mod tests {
 
     #[test]
     fn constructor_rejects_bad_geometry_naming_the_parameter() {
-        let e = DirectPiston::new("setting_piston_A.", Side::Upper, 0.0, 0.0, 0.0, 0.0, 0.0)
-            .unwrap_err();
-        assert!(e.contains("setting_piston_A.lact"), "{e}");
-        let e = DirectPiston::new(
-            "setting_piston_A.",
-            Side::Lower,
-            0.05,
-            85.0 * DEG,
-            0.0,
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("setting_piston_A.theta"), "{e}");
-        let e = DirectPiston::new(
-            "setting_piston_A.",
-            Side::Upper,
-            0.05,
-            0.0,
-            0.0,
-            80.0 * DEG,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("setting_piston_A.gamma"), "{e}");
+        let new = |side, [lact, theta, dface, gamma]: [f64; 4]| {
+            DirectPiston::new(PRE, side, lact, theta, dface, gamma, 0.0)
+        };
+        for (side, geometry, name) in [
+            (Side::Upper, [0.0, 0.0, 0.0, 0.0], "lact"),
+            (Side::Lower, [0.05, 85.0 * DEG, 0.0, 0.0], "theta"),
+            (Side::Upper, [0.05, 0.0, 0.0, 80.0 * DEG], "gamma"),
+        ] {
+            error_naming(new(side, geometry), &[&format!("{PRE}{name}")]);
+        }
         // axis parallel to the face
-        let e = DirectPiston::new(
-            "setting_piston_A.",
-            Side::Upper,
-            0.05,
-            60.0 * DEG,
-            0.0,
-            -30.0 * DEG,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("does not meet the plate face"), "{e}");
+        let parallel = new(Side::Upper, [0.05, 60.0 * DEG, 0.0, -30.0 * DEG]);
+        error_naming(parallel, &["does not meet the plate face"]);
         // steep axis crossing the shaft axis before the face: contact on the wrong side
-        let e = DirectPiston::new(
-            "setting_piston_A.",
-            Side::Upper,
-            0.01,
-            -70.0 * DEG,
-            0.2,
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("wrong side"), "{e}");
+        let crossing = new(Side::Upper, [0.01, -70.0 * DEG, 0.2, 0.0]);
+        error_naming(crossing, &["wrong side"]);
     }
 
     #[test]
@@ -522,8 +440,6 @@ mod tests {
         let n = body_point(m.face_normal(), BMAX).0;
         assert!((n[0] * p[0] + n[1] * p[1] - m.dface).abs() < 1e-15);
         assert!(m.equations_html().contains("dface"));
-        let svg = super::super::svg(m, BMIN, BMAX, "direct piston");
-        assert!(svg.starts_with("<svg"));
-        assert!(super::super::check_range(m, BMIN, BMAX, "upper").is_ok());
+        test_kit::drawing(m, BMIN, BMAX, "direct piston");
     }
 }

@@ -193,10 +193,12 @@ equivalent rate of the inner and outer springs in parallel <code>k = k1 + k2</co
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_kit::{
+        self, error_naming, solve_slider, sweep, SpringReference, Tally, DEG,
+    };
     use super::*;
     use nalgebra::{Rotation2, Vector2};
 
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     /// VP1 075 sample range (assumed).
     const BMIN: f64 = 0.0;
     const BMAX: f64 = 18.0 * DEG;
@@ -204,24 +206,6 @@ mod tests {
     /// VP1 075 sample values (assumed, no CAD data).
     fn vp1_075() -> DoubleSpring {
         DoubleSpring::new(0.095, 0.020, 0.055, -0.010, 0.118, 25e3, 15e3).unwrap()
-    }
-
-    /// Slider coordinate solving |O + u e - P| = L by bisection (independent
-    /// of the module's closed form).
-    fn solve_slider(p: Vector2<f64>, o: Vector2<f64>, e: Vector2<f64>, l: f64) -> f64 {
-        let foot = (p - o).dot(&e);
-        let f = |u: f64| (o + e * u - p).norm() - l;
-        let (mut lo, mut hi) = (foot, foot + l + 1.0);
-        assert!(f(lo) <= 0.0 && f(hi) > 0.0, "link cannot reach");
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if f(mid) > 0.0 {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        0.5 * (lo + hi)
     }
 
     /// Independent spring length from the points.
@@ -245,41 +229,24 @@ mod tests {
             vp1_075(),
             DoubleSpring::new(0.120, 0.035, 0.070, 0.015, 0.120, 40e3, 0.0).unwrap(),
         ] {
-            let k = sp.stiffness();
             assert!((length_indep(&sp, 0.0) - (sp.l1 - sp.l4 - sp.l2)).abs() < 1e-12);
-            let energy =
-                |b: f64| 0.5 * k * (sp.xuncompressed - length_indep(&sp, b)).max(0.0).powi(2);
-            let stroke = (length_indep(&sp, BMAX) - length_indep(&sp, BMIN)).abs();
+            let r = SpringReference {
+                m: &sp,
+                length: &|x| sp.length(x),
+                force: &|x| sp.force(x),
+                length_indep: &|b| length_indep(&sp, b),
+                k: sp.stiffness(),
+                free: sp.xuncompressed,
+            };
+            let stroke = r.stroke(BMIN, BMAX);
             assert!(stroke > 0.01, "stroke {stroke}");
-            let (mut max_l, mut max_t, mut max_dd) = (0.0f64, 0.0f64, 0.0f64);
-            for i in 0..=100 {
-                let b = BMIN + (BMAX - BMIN) * i as f64 / 100.0;
-                let kin = sp.kinematics(b);
-                assert!(kin.valid);
-                let l_mod = sp.length(kin.x);
-                let l_ind = length_indep(&sp, b);
-                max_l = max_l.max((l_mod - l_ind).abs() / stroke);
-                assert!(
-                    (l_mod - l_ind).abs() <= 1e-9 * stroke,
-                    "length {l_mod} vs {l_ind}"
-                );
-                let f = sp.force(kin.x);
-                assert!(f > 0.0, "compressed over the whole range");
-                let t_mod = f * kin.dx;
-                let h = 1e-6;
-                let t_energy = -(energy(b + h) - energy(b - h)) / (2.0 * h);
-                max_t = max_t.max((t_mod - t_energy).abs() / t_energy.abs());
-                assert!(
-                    (t_mod - t_energy).abs() <= 1e-6 * t_energy.abs().max(1.0),
-                    "spring torque {t_mod} vs -dU/dbeta {t_energy}"
-                );
-                assert!(t_mod > 0.0, "the servo spring strokes up");
-                let fd2 = (sp.kinematics(b + h).dx - sp.kinematics(b - h).dx) / (2.0 * h);
-                max_dd = max_dd.max((kin.ddx - fd2).abs() / fd2.abs().max(1e-3));
-                assert!((kin.ddx - fd2).abs() <= 1e-5 * fd2.abs().max(1e-3));
-            }
+            let mut tally = Tally::default();
+            r.sweep(BMIN, BMAX, 100, &mut tally, |_, _| {});
             println!(
-                "double spring: max |L - L_indep|/stroke = {max_l:.2e}, max rel torque vs -dU/dbeta = {max_t:.2e}, max rel ddx error = {max_dd:.2e}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
+                "double spring: max |L - L_indep|/stroke = {:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
+                tally.x,
+                tally.torque,
+                tally.ddx,
                 sp.force(sp.kinematics(BMIN).x) * sp.kinematics(BMIN).dx,
                 BMIN / DEG,
                 sp.force(sp.kinematics(BMAX).x) * sp.kinematics(BMAX).dx,
@@ -302,8 +269,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(two.stiffness(), 40e3);
-        for i in 0..=50 {
-            let b = BMIN + (BMAX - BMIN) * i as f64 / 50.0;
+        for b in sweep(BMIN, BMAX, 50) {
             let k = two.kinematics(b);
             let l = two.length(k.x);
             // each spring separately, summed
@@ -321,16 +287,16 @@ mod tests {
 
     #[test]
     fn constructor_rejects_bad_geometry_naming_the_parameter() {
-        let e = DoubleSpring::new(0.015, 0.02, 0.055, 0.0, 0.1, 1e3, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.l1"), "{e}");
-        let e = DoubleSpring::new(0.1, 0.0, 0.055, 0.0, 0.1, 1e3, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.l2"), "{e}");
-        let e = DoubleSpring::new(0.1, 0.02, -0.01, 0.0, 0.1, 1e3, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.lspring"), "{e}");
-        let e = DoubleSpring::new(0.1, 0.02, 0.05, 0.0, 0.0, 1e3, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.xuncompressed"), "{e}");
-        let e = DoubleSpring::new(0.1, 0.02, 0.05, 0.0, 0.1, -1.0, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.k1"), "{e}");
+        for (p, name) in [
+            ([0.015, 0.02, 0.055, 0.0, 0.1, 1e3, 1e3], "l1"),
+            ([0.1, 0.0, 0.055, 0.0, 0.1, 1e3, 1e3], "l2"),
+            ([0.1, 0.02, -0.01, 0.0, 0.1, 1e3, 1e3], "lspring"),
+            ([0.1, 0.02, 0.05, 0.0, 0.0, 1e3, 1e3], "xuncompressed"),
+            ([0.1, 0.02, 0.05, 0.0, 0.1, -1.0, 1e3], "k1"),
+        ] {
+            let r = DoubleSpring::new(p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
+            error_naming(r, &[&format!("servo_spring.{name}")]);
+        }
     }
 
     #[test]
@@ -341,7 +307,7 @@ mod tests {
         // pin length preserved in the drawing
         let (b, s) = (pts[0].1, pts[1].1);
         assert!(((b[0] - s[0]).hypot(b[1] - s[1]) - sp.l2).abs() < 1e-12);
-        assert!(super::super::check_range(&sp, BMIN, BMAX, "servo spring").is_ok());
+        test_kit::drawing(&sp, BMIN, BMAX, "servo spring");
         assert!(sp.equations_html().contains("k1 + k2"));
         // a pin too short for a large angle: the mechanism reports it cannot assemble
         let short = DoubleSpring::new(0.095, 0.005, 0.055, -0.030, 0.1, 1e3, 1e3).unwrap();

@@ -224,10 +224,10 @@ modelled.</p>"#
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_kit::{self, error_naming, SpringReference, Swing, Tally, DEG};
     use super::*;
     use nalgebra::{Matrix2, Rotation2, Vector2};
 
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     /// P2 105 sample range (assumed).
     const BMIN: f64 = 0.0;
     const BMAX: f64 = 18.0 * DEG;
@@ -266,48 +266,34 @@ mod tests {
     fn length_torque_energy_and_stroking() {
         for sp in cases() {
             assert!((length_indep(&sp, 0.0) - sp.length0()).abs() < 1e-15);
-            let energy =
-                |b: f64| 0.5 * sp.k * (sp.xuncompressed - length_indep(&sp, b)).max(0.0).powi(2);
-            let stroke = (length_indep(&sp, BMAX) - length_indep(&sp, BMIN)).abs();
+            let r = SpringReference {
+                m: &sp,
+                length: &|x| sp.length(x),
+                force: &|x| sp.force(x),
+                length_indep: &|b| length_indep(&sp, b),
+                k: sp.k,
+                free: sp.xuncompressed,
+            };
+            let stroke = r.stroke(BMIN, BMAX);
             assert!(stroke > 0.01, "stroke {stroke}");
             let k0 = sp.kinematics(0.0);
             assert!((k0.dx - sp.l3 * sp.alpha.cos()).abs() < 1e-15);
-            let (mut max_l, mut max_t, mut max_dd, mut max_cf) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-            for i in 0..=100 {
-                let b = BMIN + (BMAX - BMIN) * i as f64 / 100.0;
-                let kin = sp.kinematics(b);
-                assert!(kin.valid);
-                let l_mod = sp.length(kin.x);
-                let l_ind = length_indep(&sp, b);
-                max_l = max_l.max((l_mod - l_ind).abs() / stroke);
-                assert!(
-                    (l_mod - l_ind).abs() <= 1e-9 * stroke,
-                    "length {l_mod} vs {l_ind}"
-                );
+            let mut tally = Tally::default();
+            let mut max_cf = 0.0f64;
+            r.sweep(BMIN, BMAX, 100, &mut tally, |b, kin| {
                 // closed form x = (e . R(beta) B0 - e . B0) / cos(beta)
                 let (e, b0) = (sp.axis_direction(), sp.b0());
                 let rb = Rotation2::new(b) * Vector2::new(b0[0], b0[1]);
                 let xcf = (e[0] * rb.x + e[1] * rb.y - (e[0] * b0[0] + e[1] * b0[1])) / b.cos();
                 max_cf = max_cf.max((kin.x - xcf).abs() / stroke);
                 assert!((kin.x - xcf).abs() <= 1e-12 * stroke);
-                let f = sp.force(kin.x);
-                assert!(f > 0.0, "compressed over the whole range");
-                let t_mod = f * kin.dx;
-                let h = 1e-6;
-                let t_energy = -(energy(b + h) - energy(b - h)) / (2.0 * h);
-                max_t = max_t.max((t_mod - t_energy).abs() / t_energy.abs());
-                assert!(
-                    (t_mod - t_energy).abs() <= 1e-6 * t_energy.abs().max(1.0),
-                    "spring torque {t_mod} vs -dU/dbeta {t_energy}"
-                );
-                assert!(t_mod > 0.0, "the servo spring strokes up");
-                let fd2 = (sp.kinematics(b + h).dx - sp.kinematics(b - h).dx) / (2.0 * h);
-                max_dd = max_dd.max((kin.ddx - fd2).abs() / fd2.abs().max(1e-3));
-                assert!((kin.ddx - fd2).abs() <= 1e-5 * fd2.abs().max(1e-3));
-            }
+            });
             println!(
-                "inclined spring alpha = {:.0} deg: max |L - L_indep|/stroke = {max_l:.2e}, vs closed form {max_cf:.2e}, max rel torque vs -dU/dbeta = {max_t:.2e}, max rel ddx error = {max_dd:.2e}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
+                "inclined spring alpha = {:.0} deg: max |L - L_indep|/stroke = {:.2e}, vs closed form {max_cf:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
                 sp.alpha / DEG,
+                tally.x,
+                tally.torque,
+                tally.ddx,
                 sp.force(sp.kinematics(BMIN).x) * sp.kinematics(BMIN).dx,
                 BMIN / DEG,
                 sp.force(sp.kinematics(BMAX).x) * sp.kinematics(BMAX).dx,
@@ -319,20 +305,7 @@ mod tests {
     #[test]
     fn velocity_matches_time_finite_difference() {
         let sp = p2_105();
-        let (b0, amp, w) = (0.5 * (BMIN + BMAX), 0.3 * (BMAX - BMIN), 40.0);
-        for j in 0..50 {
-            let t = j as f64 * 0.003;
-            let beta = b0 + amp * (w * t).sin();
-            let v = sp.kinematics(beta).dx * amp * w * (w * t).cos();
-            let h = 1e-7;
-            let vfd = (length_indep(&sp, b0 + amp * (w * (t + h)).sin())
-                - length_indep(&sp, b0 + amp * (w * (t - h)).sin()))
-                / (2.0 * h);
-            assert!(
-                (v - vfd).abs() < 1e-5 * vfd.abs().max(1e-3),
-                "v {v} vs {vfd}"
-            );
-        }
+        Swing::across(BMIN, BMAX, 0.3).check(&sp, &|b| length_indep(&sp, b), &mut Tally::default());
     }
 
     #[test]
@@ -348,16 +321,16 @@ mod tests {
 
     #[test]
     fn constructor_rejects_bad_geometry_naming_the_parameter() {
-        let e = InclinedSpring::new(0.01, 0.06, 0.02, 0.1, 0.1, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.l1"), "{e}");
-        let e = InclinedSpring::new(0.1, 0.0, 0.0, 0.1, 0.1, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.l3"), "{e}");
-        let e = InclinedSpring::new(0.1, 0.06, 0.0, 1.5, 0.1, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.alpha"), "{e}");
-        let e = InclinedSpring::new(0.1, 0.06, 0.0, 0.1, -0.1, 1e3).unwrap_err();
-        assert!(e.contains("servo_spring.xuncompressed"), "{e}");
-        let e = InclinedSpring::new(0.1, 0.06, 0.0, 0.1, 0.1, -1.0).unwrap_err();
-        assert!(e.contains("servo_spring.k"), "{e}");
+        for (p, name) in [
+            ([0.01, 0.06, 0.02, 0.1, 0.1, 1e3], "l1"),
+            ([0.1, 0.0, 0.0, 0.1, 0.1, 1e3], "l3"),
+            ([0.1, 0.06, 0.0, 1.5, 0.1, 1e3], "alpha"),
+            ([0.1, 0.06, 0.0, 0.1, -0.1, 1e3], "xuncompressed"),
+            ([0.1, 0.06, 0.0, 0.1, 0.1, -1.0], "k"),
+        ] {
+            let r = InclinedSpring::new(p[0], p[1], p[2], p[3], p[4], p[5]);
+            error_naming(r, &[&format!("servo_spring.{name}")]);
+        }
     }
 
     #[test]
@@ -368,8 +341,7 @@ mod tests {
         // the ball stays on the spring axis
         let (e, b0, p) = (sp.axis_direction(), sp.b0(), pts[1].1);
         assert!(((p[0] - b0[0]) * e[1] - (p[1] - b0[1]) * e[0]).abs() < 1e-15);
-        assert!(super::super::check_range(&sp, BMIN, BMAX, "servo spring").is_ok());
         assert!(sp.equations_html().contains("tan &alpha;"));
-        assert!(super::super::svg(&sp, BMIN, BMAX, "P2 spring").starts_with("<svg"));
+        test_kit::drawing(&sp, BMIN, BMAX, "P2 spring");
     }
 }

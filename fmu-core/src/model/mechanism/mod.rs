@@ -24,6 +24,8 @@ pub mod inclined_spring;
 pub mod p2_inclined_chain;
 pub mod pin_slider;
 pub mod spring_pin;
+#[cfg(test)]
+pub(crate) mod test_kit;
 
 /// Kinematics of a source coordinate at one swivel angle.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -362,10 +362,12 @@ inclined axis: <code>x<sub>lin</sub> = (x<sub>h</sub>(b2) - x<sub>h</sub>(&beta;
 #[cfg(test)]
 mod tests {
     use super::super::chain_link::ChainLink;
+    use super::super::test_kit::{
+        self, central, error_naming, solve_slider, sweep, Reference, Swing, Tally, DEG, H_BETA,
+    };
     use super::*;
     use nalgebra::{Rotation2, Vector2};
 
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     const PRE: &str = "setting_piston_A.";
 
     /// P2 105 sample values (assumed, no CAD data) around the thesis's
@@ -399,24 +401,6 @@ mod tests {
         P2Chain::new(PRE, p).unwrap()
     }
 
-    /// Slider coordinate solving |O + u e - P| = L by bisection (independent
-    /// of the module's closed form).
-    fn solve_slider(p: Vector2<f64>, o: Vector2<f64>, e: Vector2<f64>, l: f64) -> f64 {
-        let foot = (p - o).dot(&e);
-        let f = |u: f64| (o + e * u - p).norm() - l;
-        let (mut lo, mut hi) = (foot, foot + l + 1.0);
-        assert!(f(lo) <= 0.0 && f(hi) > 0.0, "link cannot reach");
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if f(mid) > 0.0 {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        0.5 * (lo + hi)
-    }
-
     /// Independent x: pin at b2 from the height Lact2 and the chain length,
     /// the axis through it, pin at beta by bisection, travel from the end stop.
     fn x_indep(c: &P2Chain, beta: f64) -> f64 {
@@ -446,60 +430,27 @@ mod tests {
             p.l1 = l1;
             cases.push(P2Chain::new(PRE, p).unwrap());
         }
-        let force = 9_000.0;
-        let (mut max_x, mut max_t, mut max_dd, mut max_v) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let mut tally = Tally::default();
         for c in &cases {
             let (bmin, bmax) = (c.p.b1, c.p.b2);
-            let stroke = (x_indep(c, bmin) - x_indep(c, bmax)).abs();
+            let x = |b: f64| x_indep(c, b);
+            let stroke = (x(bmin) - x(bmax)).abs();
             assert!(stroke > 0.015, "stroke {stroke}");
-            let n = 200;
-            for i in 0..=n {
-                let b = bmin + (bmax - bmin) * i as f64 / n as f64;
-                let k = c.kinematics(b);
-                assert!(k.valid);
-                let xi = x_indep(c, b);
-                max_x = max_x.max((k.x - xi).abs() / stroke);
-                assert!(
-                    (k.x - xi).abs() <= 1e-9 * stroke,
-                    "x at {b}: {} vs {xi}",
-                    k.x
-                );
+            let r = Reference {
+                m: c,
+                x: &x,
+                force: 9_000.0,
+                stroke,
+            };
+            r.sweep(bmin, bmax, 200, &mut tally, |_, k, t| {
                 assert!(k.x >= -STOP_TOLERANCE, "piston beyond its end stop");
-                let h = 1e-6;
-                let fd = (x_indep(c, b + h) - x_indep(c, b - h)) / (2.0 * h);
-                let (t_mod, t_fd) = (force * k.dx, force * fd);
-                max_t = max_t.max((t_mod - t_fd).abs() / t_fd.abs());
-                assert!(
-                    (t_mod - t_fd).abs() <= 1e-6 * t_fd.abs().max(1.0),
-                    "torque at {b}: {t_mod} vs {t_fd}"
-                );
-                assert!(t_mod < 0.0, "the setting piston destrokes");
-                let fd2 = (c.kinematics(b + h).dx - c.kinematics(b - h).dx) / (2.0 * h);
-                max_dd = max_dd.max((k.ddx - fd2).abs() / fd2.abs().max(1e-3));
-                assert!(
-                    (k.ddx - fd2).abs() <= 1e-5 * fd2.abs().max(1e-3),
-                    "ddx {} vs {fd2}",
-                    k.ddx
-                );
-            }
-            let (b0, amp, w) = (0.5 * (bmin + bmax), 0.3 * (bmax - bmin), 40.0);
-            for j in 0..50 {
-                let t = j as f64 * 0.003;
-                let beta = b0 + amp * (w * t).sin();
-                let v = c.kinematics(beta).dx * amp * w * (w * t).cos();
-                let h = 1e-7;
-                let vfd = (x_indep(c, b0 + amp * (w * (t + h)).sin())
-                    - x_indep(c, b0 + amp * (w * (t - h)).sin()))
-                    / (2.0 * h);
-                max_v = max_v.max((v - vfd).abs() / vfd.abs().max(1e-3));
-                assert!(
-                    (v - vfd).abs() < 1e-5 * vfd.abs().max(1e-3),
-                    "v {v} vs {vfd}"
-                );
-            }
+                assert!(t < 0.0, "the setting piston destrokes");
+            });
+            Swing::across(bmin, bmax, 0.3).check(c, &x, &mut tally);
         }
         println!(
-            "P2 chain: max |x - x_indep|/stroke = {max_x:.2e}, max rel torque error = {max_t:.2e}, max rel ddx error = {max_dd:.2e}, max rel velocity error = {max_v:.2e}"
+            "P2 chain: max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
+            tally.x, tally.torque, tally.ddx, tally.v
         );
     }
 
@@ -524,8 +475,7 @@ mod tests {
                 p.b2,
             );
             let x2 = c.kinematics(p.b2).x;
-            for i in 0..=40 {
-                let b = p.b1 + (p.b2 - p.b1) * i as f64 / 40.0;
+            for b in sweep(p.b1, p.b2, 40) {
                 let (kp, kc) = (c.kinematics(b), chain.kinematics(b));
                 assert!(
                     (kp.x - x2 - kc.x).abs() < 1e-12,
@@ -575,17 +525,14 @@ mod tests {
             assert!((c.x_linear(b1) - c.kinematics(b1).x).abs() < 1e-12);
             assert!((c.x_linear(b2) - c.kinematics(b2).x).abs() < 1e-15);
             let (mut dx_max, mut dh_max, mut lever_rel, mut at) = (0.0f64, 0.0f64, 0.0f64, 0.0);
-            let n = 400;
-            for i in 0..=n {
-                let b = b1 + (b2 - b1) * i as f64 / n as f64;
+            for b in sweep(b1, b2, 400) {
                 let d = (c.kinematics(b).x - c.x_linear(b)).abs();
                 if d > dx_max {
                     dx_max = d;
                     at = b;
                 }
                 dh_max = dh_max.max((c.lact_exact(b) - c.lact_linear(b)).abs());
-                let h = 1e-6;
-                let lever_lin = (c.x_linear(b + h) - c.x_linear(b - h)) / (2.0 * h);
+                let lever_lin = central(|bb| c.x_linear(bb), b, H_BETA);
                 let lever = c.kinematics(b).dx;
                 lever_rel = lever_rel.max((lever - lever_lin).abs() / lever.abs());
             }
@@ -616,34 +563,26 @@ mod tests {
     #[test]
     fn constructor_rejects_bad_geometry_naming_the_parameter() {
         let ok = p2_105_params();
-        let err = |f: &dyn Fn(&mut P2ChainParams)| {
+        let err = |f: &dyn Fn(&mut P2ChainParams), parts: &[&str]| {
             let mut p = ok;
             f(&mut p);
-            P2Chain::new(PRE, p).unwrap_err()
+            error_naming(P2Chain::new(PRE, p), parts)
         };
-        let e = err(&|p| p.lchain = 0.005);
-        assert!(e.contains("setting_piston_A.Lchain"), "{e}");
-        let e = err(&|p| p.b2 = p.b1);
-        assert!(e.contains("setting_piston_A.b2"), "{e}");
-        let e = err(&|p| p.alpha = 85.0 * DEG);
-        assert!(e.contains("setting_piston_A.alpha"), "{e}");
-        let e = err(&|p| p.l1 = 0.070);
-        assert!(
-            e.contains("setting_piston_A.l1") && e.contains("end stop"),
-            "{e}"
-        );
-        let e = err(&|p| p.l2 = -0.01);
-        assert!(e.contains("setting_piston_A.l2"), "{e}");
-        let e = err(&|p| p.lact1 = 0.02);
-        assert!(e.contains("setting_piston_A.Lact1"), "{e}");
-        let e = err(&|p| p.m = f64::NAN);
-        assert!(e.contains("setting_piston_A.m"), "{e}");
+        err(&|p| p.lchain = 0.005, &["setting_piston_A.Lchain"]);
+        err(&|p| p.b2 = p.b1, &["setting_piston_A.b2"]);
+        err(&|p| p.alpha = 85.0 * DEG, &["setting_piston_A.alpha"]);
+        err(&|p| p.l1 = 0.070, &["setting_piston_A.l1", "end stop"]);
+        err(&|p| p.l2 = -0.01, &["setting_piston_A.l2"]);
+        err(&|p| p.lact1 = 0.02, &["setting_piston_A.Lact1"]);
+        err(&|p| p.m = f64::NAN, &["setting_piston_A.m"]);
         // the chain reaches Lact2 at b2 but not the steep axis over the range
-        let e = err(&|p| {
-            p.alpha = 70.0 * DEG;
-            p.l1 = 0.2
-        });
-        assert!(e.contains("setting_piston_A.Lchain"), "{e}");
+        err(
+            &|p| {
+                p.alpha = 70.0 * DEG;
+                p.l1 = 0.2
+            },
+            &["setting_piston_A.Lchain"],
+        );
     }
 
     #[test]
@@ -656,8 +595,7 @@ mod tests {
         // at b2 the rear face is (almost) on the end stop
         let (r, s) = (pts[3].1, pts[4].1);
         assert!((r[0] - s[0]).hypot(r[1] - s[1]) < 1e-5);
-        assert!(super::super::check_range(&c, c.p.b1, c.p.b2, "setting piston A").is_ok());
+        test_kit::drawing(&c, c.p.b1, c.p.b2, "P2");
         assert!(c.equations_html().contains("Lact1"));
-        assert!(super::super::svg(&c, c.p.b1, c.p.b2, "P2").starts_with("<svg"));
     }
 }

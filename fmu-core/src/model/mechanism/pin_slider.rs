@@ -246,17 +246,18 @@ inertia.</p>"#,
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_kit::{self, bisect, error_naming, sweep, Reference, Swing, Tally, DEG};
     use super::*;
     use nalgebra::{Rotation2, Vector2};
 
-    const DEG: f64 = std::f64::consts::PI / 180.0;
     /// Support range checked for the samples (machine range 0 .. 35 deg).
     const BMIN: f64 = -5.0 * DEG;
     const BMAX: f64 = 40.0 * DEG;
+    const PRE: &str = "setting_piston_A.";
 
     /// Sample geometries (assumed, no CAD): lact, thetas, lpin, lyoke, hyoke.
-    pub(crate) const V14_110: [f64; 5] = [0.125, 0.0, 0.070, 0.115, 0.0];
-    pub(crate) const V12_060: [f64; 5] = [0.102, 10.0 * DEG, 0.058, 0.094, 0.0];
+    const V14_110: [f64; 5] = [0.125, 0.0, 0.070, 0.115, 0.0];
+    const V12_060: [f64; 5] = [0.102, 10.0 * DEG, 0.058, 0.094, 0.0];
 
     /// Geometric similarity from a reference size: lengths ~ V^(1/3).
     fn scaled(p: [f64; 5], v: f64, v_ref: f64) -> [f64; 5] {
@@ -264,19 +265,14 @@ mod tests {
         [p[0] * k, p[1], p[2] * k, p[3] * k, p[4] * k]
     }
 
+    /// The module from a geometry `p` (as the samples) and the rest of its
+    /// inputs.
+    fn new(p: [f64; 5], branch: f64, xmin: f64, beta_ref: f64) -> Result<PinSlider, String> {
+        PinSlider::new(PRE, p[0], p[1], p[2], p[3], p[4], branch, xmin, beta_ref)
+    }
+
     fn build(p: [f64; 5], branch: f64, beta_ref: f64) -> PinSlider {
-        PinSlider::new(
-            "setting_piston_A.",
-            p[0],
-            p[1],
-            p[2],
-            p[3],
-            p[4],
-            branch,
-            0.0,
-            beta_ref,
-        )
-        .unwrap()
+        new(p, branch, 0.0, beta_ref).unwrap()
     }
 
     fn samples() -> Vec<(&'static str, PinSlider)> {
@@ -292,46 +288,26 @@ mod tests {
         let mut v: Vec<PinSlider> = samples().into_iter().map(|s| s.1).collect();
         // variants: pushed pin (other branch), yoke joint off the barrel axis,
         // negative inclination, nonzero xmin
-        v.push(PinSlider::new("p.", 0.105, 0.0, 0.070, 0.115, 0.0, -1.0, 0.0, 0.0).unwrap());
-        v.push(
-            PinSlider::new(
-                "p.",
-                0.130,
-                -12.0 * DEG,
-                0.075,
-                0.112,
-                -0.015,
-                1.0,
-                0.004,
-                0.2,
-            )
-            .unwrap(),
-        );
-        v.push(
-            PinSlider::new("p.", 0.120, 20.0 * DEG, 0.080, 0.110, 0.010, 1.0, 0.0, 0.1).unwrap(),
-        );
+        for (p, branch, xmin, beta_ref) in [
+            ([0.105, 0.0, 0.070, 0.115, 0.0], -1.0, 0.0, 0.0),
+            ([0.130, -12.0 * DEG, 0.075, 0.112, -0.015], 1.0, 0.004, 0.2),
+            ([0.120, 20.0 * DEG, 0.080, 0.110, 0.010], 1.0, 0.0, 0.1),
+        ] {
+            v.push(new(p, branch, xmin, beta_ref).unwrap());
+        }
         v
     }
 
     /// Independent closure: the yoke joint turned with nalgebra's Rotation2,
-    /// the piston pin on its axis found by bisection on |O + u e - P| = lpin.
+    /// the piston pin on its axis found by bisection on |O + u e - P| = lpin,
+    /// on the side of the foot point that `branch` selects.
     fn u_indep(m: &PinSlider, beta: f64) -> f64 {
         let p = Rotation2::new(-beta) * Vector2::new(m.lyoke, m.hyoke);
         let o = Vector2::new(m.lact, 0.0);
         let e = Vector2::new(m.thetas.sin(), m.thetas.cos());
         let foot = (p - o).dot(&e);
         let f = |u: f64| (o + e * u - p).norm() - m.lpin;
-        assert!(f(foot) < 0.0, "pin cannot reach");
-        let (mut near, mut far) = (foot, foot + m.branch * (m.lpin + 1e-3));
-        for _ in 0..200 {
-            let mid = 0.5 * (near + far);
-            if f(mid) > 0.0 {
-                far = mid;
-            } else {
-                near = mid;
-            }
-        }
-        0.5 * (near + far)
+        bisect(f, foot, foot + m.branch * (m.lpin + 1e-3))
     }
 
     fn x_indep(m: &PinSlider, beta: f64) -> f64 {
@@ -341,33 +317,18 @@ mod tests {
     #[test]
     fn matches_independent_loop_closure_lever_and_velocity() {
         let force = 6_000.0;
-        let (mut ex, mut et, mut edd, mut ev) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let mut tally = Tally::default();
         for m in cases() {
-            let stroke = (x_indep(&m, BMIN) - x_indep(&m, BMAX)).abs();
+            let x = |b: f64| x_indep(&m, b);
+            let stroke = (x(BMIN) - x(BMAX)).abs();
             assert!(stroke > 0.03, "stroke {stroke}");
-            let n = 200;
-            for i in 0..=n {
-                let b = BMIN + (BMAX - BMIN) * i as f64 / n as f64;
-                let k = m.kinematics(b);
-                assert!(k.valid, "invalid at {}", b / DEG);
-                let xi = x_indep(&m, b);
-                ex = ex.max((k.x - xi).abs() / stroke);
-                assert!((k.x - xi).abs() <= 1e-9 * stroke, "x {} vs {xi}", k.x);
-                let h = 1e-6;
-                let fd = (x_indep(&m, b + h) - x_indep(&m, b - h)) / (2.0 * h);
-                let (t, tfd) = (force * k.dx, force * fd);
-                et = et.max((t - tfd).abs() / tfd.abs());
-                assert!(
-                    (t - tfd).abs() <= 1e-6 * tfd.abs().max(1.0),
-                    "T {t} vs {tfd}"
-                );
-                let fd2 = (m.kinematics(b + h).dx - m.kinematics(b - h).dx) / (2.0 * h);
-                edd = edd.max((k.ddx - fd2).abs() / fd2.abs().max(1e-3));
-                assert!(
-                    (k.ddx - fd2).abs() <= 1e-5 * fd2.abs().max(1e-3),
-                    "ddx {} vs {fd2}",
-                    k.ddx
-                );
+            let r = Reference {
+                m: &m,
+                x: &x,
+                force,
+                stroke,
+            };
+            r.sweep(BMIN, BMAX, 200, &mut tally, |b, _, t| {
                 // the lever is the moment arm of the pin force about C (independent):
                 // force along the pin, component F along e
                 let p = Rotation2::new(-b) * Vector2::new(m.lyoke, m.hyoke);
@@ -378,25 +339,12 @@ mod tests {
                 // torque on the yoke about C, positive for +beta (clockwise): -(p x f)
                 let tq = -(p.x * fpin.y - p.y * fpin.x);
                 assert!((tq - t).abs() <= 1e-6 * t.abs(), "r x F {tq} vs {t}");
-            }
-            let (b0, amp, w) = (0.5 * (BMIN + BMAX), 0.4 * (BMAX - BMIN), 40.0);
-            for j in 0..50 {
-                let t = j as f64 * 0.003;
-                let beta = b0 + amp * (w * t).sin();
-                let v = m.kinematics(beta).dx * amp * w * (w * t).cos();
-                let h = 1e-7;
-                let vfd = (x_indep(&m, b0 + amp * (w * (t + h)).sin())
-                    - x_indep(&m, b0 + amp * (w * (t - h)).sin()))
-                    / (2.0 * h);
-                ev = ev.max((v - vfd).abs() / vfd.abs().max(1e-3));
-                assert!(
-                    (v - vfd).abs() < 1e-5 * vfd.abs().max(1e-3),
-                    "v {v} vs {vfd}"
-                );
-            }
+            });
+            Swing::across(BMIN, BMAX, 0.4).check(&m, &x, &mut tally);
         }
         println!(
-            "pin slider: max rel. errors x {ex:.1e}, T(virtual work) {et:.1e}, ddx {edd:.1e}, v {ev:.1e}"
+            "pin slider: max rel. errors x {:.1e}, T(virtual work) {:.1e}, ddx {:.1e}, v {:.1e}",
+            tally.x, tally.torque, tally.ddx, tally.v
         );
     }
 
@@ -406,11 +354,10 @@ mod tests {
             super::super::check_range(&m, BMIN, BMAX, name).unwrap();
             let (k0, k1) = (m.kinematics(0.0), m.kinematics(35.0 * DEG));
             assert!(k0.x.abs() < 1e-15, "x = xmin at beta_ref");
-            let amax = (0..=45)
-                .map(|i| m.pin_angle(BMIN + (BMAX - BMIN) * i as f64 / 45.0))
+            let amax = sweep(BMIN, BMAX, 45)
+                .map(|b| m.pin_angle(b))
                 .fold(0.0f64, f64::max);
-            for i in 0..=45 {
-                let b = BMIN + (BMAX - BMIN) * i as f64 / 45.0;
+            for b in sweep(BMIN, BMAX, 45) {
                 assert!(
                     m.kinematics(b).dx < 0.0,
                     "{name}: the control force destrokes"
@@ -447,73 +394,27 @@ mod tests {
 
     #[test]
     fn validation_names_the_parameter() {
-        let e = PinSlider::new(
-            "setting_piston_A.",
-            0.125,
-            0.0,
-            -0.01,
-            0.115,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("setting_piston_A.lpin"), "{e}");
-        let e = PinSlider::new(
-            "setting_piston_A.",
-            0.125,
-            f64::NAN,
-            0.07,
-            0.115,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("setting_piston_A.thetas"), "{e}");
+        for (p, branch, name) in [
+            ([0.125, 0.0, -0.01, 0.115, 0.0], 1.0, "lpin"),
+            ([0.125, f64::NAN, 0.07, 0.115, 0.0], 1.0, "thetas"),
+            ([0.125, 0.0, 0.07, 0.115, 0.0], 0.5, "branch"),
+        ] {
+            error_naming(new(p, branch, 0.0, 0.0), &[&format!("{PRE}{name}")]);
+        }
         // the pin cannot reach the piston axis
-        let e = PinSlider::new(
-            "setting_piston_A.",
-            0.200,
-            0.0,
-            0.05,
-            0.115,
-            0.0,
-            1.0,
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(
-            e.contains("setting_piston_A.lpin") && e.contains("cannot join"),
-            "{e}"
-        );
-        let e = PinSlider::new(
-            "setting_piston_A.",
-            0.125,
-            0.0,
-            0.07,
-            0.115,
-            0.0,
-            0.5,
-            0.0,
-            0.0,
-        )
-        .unwrap_err();
-        assert!(e.contains("branch"), "{e}");
+        let far = new([0.200, 0.0, 0.05, 0.115, 0.0], 1.0, 0.0, 0.0);
+        error_naming(far, &["setting_piston_A.lpin", "cannot join"]);
         // out of the geometric range: the pin can no longer reach the axis
         let m = build(V14_110, 1.0, 0.0);
-        let err = super::super::check_range(&m, 0.0, 80.0 * DEG, "setting piston").unwrap_err();
-        assert!(err.contains("pin_slider"), "{err}");
+        let range = super::super::check_range(&m, 0.0, 80.0 * DEG, "setting piston");
+        error_naming(range, &["pin_slider"]);
     }
 
     #[test]
     fn drawing_and_equations() {
         let m = build(V12_060, 1.0, 0.0);
-        let svg = super::super::svg(&m, 0.0, 35.0 * DEG, "V12");
-        assert!(svg.starts_with("<svg") && svg.contains("piston pin"));
+        let svg = test_kit::drawing(&m, 0.0, 35.0 * DEG, "V12");
+        assert!(svg.contains("piston pin"));
         assert!(m.equations_html().contains("V12"));
         assert!(build(V14_110, 1.0, 0.0).equations_html().contains("V14"));
         assert_eq!(m.kind(), "pin_slider");

@@ -130,3 +130,77 @@ cannot pull), torque <code>T = F dx/d&beta;</code> with <code>x = -u</code>, whi
             .to_string()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_kit::{self, error_naming, solve_slider, SpringReference, Tally, DEG};
+    use super::*;
+    use nalgebra::{Rotation2, Vector2};
+
+    /// PVplus 360 swivel range (the values of `machines/pvplus_360.json`).
+    const BMIN: f64 = 0.0;
+    const BMAX: f64 = 20.0 * DEG;
+    /// PVplus 360 spring rate [N/m] and free length [m].
+    const K: f64 = 60e3;
+    const FREE: f64 = 0.140;
+
+    /// PVplus 360 servo spring pin (the values of `machines/pvplus_360.json`;
+    /// the machine tests check the shipped description itself).
+    fn pv360() -> SpringPin {
+        SpringPin::new(0.110, 0.085, 0.100, 0.050, 0.024, 0.080).unwrap()
+    }
+
+    /// Independent spring length: the spring axis placed from the pin
+    /// geometry at beta = 0, the pin attachment turned with nalgebra's
+    /// Rotation2, the seat found by bisection on the closure.
+    fn length_indep(s: &SpringPin, beta: f64) -> f64 {
+        let q0 = Vector2::new(s.d3 - s.d1, -s.dsspring);
+        let ys = q0.y - (s.lpinspring.powi(2) - (s.x0primespring - q0.x).powi(2)).sqrt();
+        let q = Rotation2::new(-beta) * q0;
+        let u = solve_slider(
+            q,
+            Vector2::new(0.0, ys),
+            Vector2::new(1.0, 0.0),
+            s.lpinspring,
+        );
+        s.x0primespring + s.x0prime - u
+    }
+
+    #[test]
+    fn matches_independent_geometry_and_energy() {
+        let sp = pv360();
+        assert!((length_indep(&sp, 0.0) - sp.x0prime).abs() < 1e-12);
+        let r = SpringReference {
+            m: &sp,
+            length: &|x| sp.length(x),
+            force: &|x| K * (FREE - sp.length(x)).max(0.0),
+            length_indep: &|b| length_indep(&sp, b),
+            k: K,
+            free: FREE,
+        };
+        let stroke = r.stroke(BMIN, BMAX);
+        assert!(stroke > 0.01, "stroke {stroke}");
+        let mut tally = Tally::default();
+        r.sweep(BMIN, BMAX, 100, &mut tally, |_, _| {});
+        println!(
+            "spring pin: max |L - L_indep|/stroke = {:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}",
+            tally.x, tally.torque, tally.ddx
+        );
+    }
+
+    #[test]
+    fn constructor_drawing_and_equations() {
+        // the seat cannot be one pin length from the attachment
+        let far = SpringPin::new(0.110, 0.085, 0.100, 0.050, 0.100, 0.080);
+        error_naming(far, &["x0primespring", "lpinspring"]);
+        let sp = pv360();
+        let pts = sp.points(BMAX);
+        assert_eq!(pts.len(), 3);
+        // pin length preserved in the drawing
+        let (q, s) = (pts[0].1, pts[1].1);
+        assert!(((q[0] - s[0]).hypot(q[1] - s[1]) - sp.lpinspring).abs() < 1e-12);
+        test_kit::drawing(&sp, BMIN, BMAX, "servo spring");
+        assert!(sp.equations_html().contains("lpinspring"));
+        assert_eq!(sp.kind(), "spring_pin");
+    }
+}
