@@ -606,14 +606,9 @@ mod tests {
             let stroke = (ind.s(BMIN) - ind.s(BMAX)).abs();
             assert!(stroke > 0.05, "stroke {stroke}");
             let x = |b: f64| x_indep(&m, &ind, b);
-            let r = Reference {
-                m: &m,
-                x: &x,
-                force,
-                stroke,
-            };
+            let r = Reference::new(&m, &x, force, stroke);
             // My = F dx/dbeta is the virtual-work torque the kit checks
-            r.sweep(BMIN, BMAX, 180, &mut tally, |b, _, my| {
+            r.check(sweep(BMIN, BMAX, 180), &mut tally, |b, _, my| {
                 // head position
                 let (_, e, p, _) = ind.solve(b);
                 let pm = m.head(b);

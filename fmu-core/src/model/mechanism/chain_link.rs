@@ -130,7 +130,9 @@ lumped on the piston).</p>"#
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_kit::{self, error_naming, solve_slider, Reference, Swing, Tally, DEG};
+    use super::super::test_kit::{
+        self, drawn_link, error_naming, solve_slider, sweep, Reference, Swing, Tally, DEG,
+    };
     use super::*;
     use nalgebra::{Rotation2, Vector2};
 
@@ -164,31 +166,20 @@ mod tests {
             let stroke = (x(BMIN) - x(BMAX)).abs();
             assert!(stroke > 0.02, "stroke {stroke}");
             assert!(c.kinematics(BMAX).x.abs() < 1e-15, "x = 0 at beta_ref");
-            let r = Reference {
-                m: &c,
-                x: &x,
-                force: 12_000.0,
-                stroke,
-            };
-            r.sweep(BMIN, BMAX, 200, &mut tally, |_, _, t| {
+            let r = Reference::new(&c, &x, 12_000.0, stroke);
+            r.check(sweep(BMIN, BMAX, 200), &mut tally, |_, _, t| {
                 assert!(t < 0.0, "the setting piston destrokes");
             });
             Swing::across(BMIN, BMAX, 0.3).check(&c, &x, &mut tally);
         }
-        println!(
-            "chain link: max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
-            tally.x, tally.torque, tally.ddx, tally.v
-        );
+        println!("chain link: {}", tally.report());
     }
 
     #[test]
     fn drawing_range_and_equations() {
         let c = pv360(0.0);
-        let pts = c.points(BMAX);
-        assert_eq!(pts.len(), 4);
         // chain length preserved in the drawing
-        let (a, b) = (pts[1].1, pts[2].1);
-        assert!(((a[0] - b[0]).hypot(a[1] - b[1]) - c.lchain).abs() < 1e-12);
+        drawn_link(&c, BMAX, 4, (1, 2), c.lchain);
         test_kit::drawing(&c, BMIN, BMAX, "setting piston A");
         assert!(c.equations_html().contains("lchain"));
         // a chain too short for the piston axis: the module cannot assemble

@@ -300,7 +300,7 @@ not modelled.</p>"#,
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_kit::{self, error_naming, Reference, Swing, Tally, DEG};
+    use super::super::test_kit::{self, error_naming, sweep, Reference, Swing, Tally, DEG};
     use super::*;
     use nalgebra::{Matrix2, Rotation2, Vector2};
 
@@ -358,13 +358,8 @@ mod tests {
             let stroke = (x(BMIN) - x(BMAX)).abs();
             assert!(stroke > 0.01, "stroke {stroke}");
             assert!(x(m.beta_ref).abs() < 1e-15);
-            let r = Reference {
-                m: &m,
-                x: &x,
-                force: 8_000.0,
-                stroke,
-            };
-            r.sweep(BMIN, BMAX, 200, &mut tally, |b, k, t| {
+            let r = Reference::new(&m, &x, 8_000.0, stroke);
+            r.check(sweep(BMIN, BMAX, 200), &mut tally, |b, k, t| {
                 // the piston is never behind its reference (most retracted) position
                 assert!(k.x >= -1e-12 * stroke, "{:?} x {} at {b}", m.side, k.x);
                 match m.side {
@@ -374,10 +369,7 @@ mod tests {
             });
             Swing::across(BMIN, BMAX, 0.3).check(&m, &x, &mut tally);
         }
-        println!(
-            "direct piston: max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
-            tally.x, tally.torque, tally.ddx, tally.v
-        );
+        println!("direct piston: {}", tally.report());
     }
 
     #[test]

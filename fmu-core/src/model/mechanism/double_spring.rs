@@ -194,7 +194,7 @@ equivalent rate of the inner and outer springs in parallel <code>k = k1 + k2</co
 #[cfg(test)]
 mod tests {
     use super::super::test_kit::{
-        self, error_naming, solve_slider, sweep, SpringReference, Tally, DEG,
+        self, drawn_link, error_naming, solve_slider, sweep, SpringReference, DEG,
     };
     use super::*;
     use nalgebra::{Rotation2, Vector2};
@@ -238,15 +238,10 @@ mod tests {
                 k: sp.stiffness(),
                 free: sp.xuncompressed,
             };
-            let stroke = r.stroke(BMIN, BMAX);
-            assert!(stroke > 0.01, "stroke {stroke}");
-            let mut tally = Tally::default();
-            r.sweep(BMIN, BMAX, 100, &mut tally, |_, _| {});
+            let tally = r.check(BMIN, BMAX, 100, 0.01);
             println!(
-                "double spring: max |L - L_indep|/stroke = {:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
-                tally.x,
-                tally.torque,
-                tally.ddx,
+                "double spring: {}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
+                tally.spring_report(),
                 sp.force(sp.kinematics(BMIN).x) * sp.kinematics(BMIN).dx,
                 BMIN / DEG,
                 sp.force(sp.kinematics(BMAX).x) * sp.kinematics(BMAX).dx,
@@ -302,11 +297,8 @@ mod tests {
     #[test]
     fn drawing_and_range() {
         let sp = vp1_075();
-        let pts = sp.points(BMAX);
-        assert_eq!(pts.len(), 3);
         // pin length preserved in the drawing
-        let (b, s) = (pts[0].1, pts[1].1);
-        assert!(((b[0] - s[0]).hypot(b[1] - s[1]) - sp.l2).abs() < 1e-12);
+        drawn_link(&sp, BMAX, 3, (0, 1), sp.l2);
         test_kit::drawing(&sp, BMIN, BMAX, "servo spring");
         assert!(sp.equations_html().contains("k1 + k2"));
         // a pin too short for a large angle: the mechanism reports it cannot assemble

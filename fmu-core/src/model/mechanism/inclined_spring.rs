@@ -224,7 +224,7 @@ modelled.</p>"#
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_kit::{self, error_naming, SpringReference, Swing, Tally, DEG};
+    use super::super::test_kit::{self, error_naming, sweep, SpringReference, Swing, Tally, DEG};
     use super::*;
     use nalgebra::{Matrix2, Rotation2, Vector2};
 
@@ -266,6 +266,9 @@ mod tests {
     fn length_torque_energy_and_stroking() {
         for sp in cases() {
             assert!((length_indep(&sp, 0.0) - sp.length0()).abs() < 1e-15);
+            let stroke = (length_indep(&sp, BMAX) - length_indep(&sp, BMIN)).abs();
+            let k0 = sp.kinematics(0.0);
+            assert!((k0.dx - sp.l3 * sp.alpha.cos()).abs() < 1e-15);
             let r = SpringReference {
                 m: &sp,
                 length: &|x| sp.length(x),
@@ -274,20 +277,17 @@ mod tests {
                 k: sp.k,
                 free: sp.xuncompressed,
             };
-            let stroke = r.stroke(BMIN, BMAX);
-            assert!(stroke > 0.01, "stroke {stroke}");
-            let k0 = sp.kinematics(0.0);
-            assert!((k0.dx - sp.l3 * sp.alpha.cos()).abs() < 1e-15);
-            let mut tally = Tally::default();
+            let tally = r.check(BMIN, BMAX, 100, 0.01);
             let mut max_cf = 0.0f64;
-            r.sweep(BMIN, BMAX, 100, &mut tally, |b, kin| {
+            for b in sweep(BMIN, BMAX, 100) {
                 // closed form x = (e . R(beta) B0 - e . B0) / cos(beta)
+                let x = sp.kinematics(b).x;
                 let (e, b0) = (sp.axis_direction(), sp.b0());
                 let rb = Rotation2::new(b) * Vector2::new(b0[0], b0[1]);
                 let xcf = (e[0] * rb.x + e[1] * rb.y - (e[0] * b0[0] + e[1] * b0[1])) / b.cos();
-                max_cf = max_cf.max((kin.x - xcf).abs() / stroke);
-                assert!((kin.x - xcf).abs() <= 1e-12 * stroke);
-            });
+                max_cf = max_cf.max((x - xcf).abs() / stroke);
+                assert!((x - xcf).abs() <= 1e-12 * stroke);
+            }
             println!(
                 "inclined spring alpha = {:.0} deg: max |L - L_indep|/stroke = {:.2e}, vs closed form {max_cf:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}; torque {:.1} N.m at {:.0} deg, {:.1} N.m at {:.0} deg",
                 sp.alpha / DEG,

@@ -363,7 +363,8 @@ inclined axis: <code>x<sub>lin</sub> = (x<sub>h</sub>(b2) - x<sub>h</sub>(&beta;
 mod tests {
     use super::super::chain_link::ChainLink;
     use super::super::test_kit::{
-        self, central, error_naming, solve_slider, sweep, Reference, Swing, Tally, DEG, H_BETA,
+        self, central, distance, drawn_link, error_naming, solve_slider, sweep, Reference, Swing,
+        Tally, DEG, H_BETA,
     };
     use super::*;
     use nalgebra::{Rotation2, Vector2};
@@ -436,22 +437,14 @@ mod tests {
             let x = |b: f64| x_indep(c, b);
             let stroke = (x(bmin) - x(bmax)).abs();
             assert!(stroke > 0.015, "stroke {stroke}");
-            let r = Reference {
-                m: c,
-                x: &x,
-                force: 9_000.0,
-                stroke,
-            };
-            r.sweep(bmin, bmax, 200, &mut tally, |_, k, t| {
+            let r = Reference::new(c, &x, 9_000.0, stroke);
+            r.check(sweep(bmin, bmax, 200), &mut tally, |_, k, t| {
                 assert!(k.x >= -STOP_TOLERANCE, "piston beyond its end stop");
                 assert!(t < 0.0, "the setting piston destrokes");
             });
             Swing::across(bmin, bmax, 0.3).check(c, &x, &mut tally);
         }
-        println!(
-            "P2 chain: max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
-            tally.x, tally.torque, tally.ddx, tally.v
-        );
+        println!("P2 chain: {}", tally.report());
     }
 
     #[test]
@@ -588,13 +581,11 @@ mod tests {
     #[test]
     fn drawing_and_equations() {
         let c = P2Chain::new(PRE, p2_105_params()).unwrap();
-        let pts = c.points(c.p.b2);
-        assert_eq!(pts.len(), 5);
-        let (a, b) = (pts[1].1, pts[2].1);
-        assert!(((a[0] - b[0]).hypot(a[1] - b[1]) - c.p.lchain).abs() < 1e-12);
+        // chain length preserved in the drawing
+        drawn_link(&c, c.p.b2, 5, (1, 2), c.p.lchain);
         // at b2 the rear face is (almost) on the end stop
-        let (r, s) = (pts[3].1, pts[4].1);
-        assert!((r[0] - s[0]).hypot(r[1] - s[1]) < 1e-5);
+        let pts = c.points(c.p.b2);
+        assert!(distance(pts[3].1, pts[4].1) < 1e-5);
         test_kit::drawing(&c, c.p.b1, c.p.b2, "P2");
         assert!(c.equations_html().contains("Lact1"));
     }

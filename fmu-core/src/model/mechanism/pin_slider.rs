@@ -322,13 +322,8 @@ mod tests {
             let x = |b: f64| x_indep(&m, b);
             let stroke = (x(BMIN) - x(BMAX)).abs();
             assert!(stroke > 0.03, "stroke {stroke}");
-            let r = Reference {
-                m: &m,
-                x: &x,
-                force,
-                stroke,
-            };
-            r.sweep(BMIN, BMAX, 200, &mut tally, |b, _, t| {
+            let r = Reference::new(&m, &x, force, stroke);
+            r.check(sweep(BMIN, BMAX, 200), &mut tally, |b, _, t| {
                 // the lever is the moment arm of the pin force about C (independent):
                 // force along the pin, component F along e
                 let p = Rotation2::new(-b) * Vector2::new(m.lyoke, m.hyoke);

@@ -133,7 +133,8 @@ cannot pull), torque <code>T = F dx/d&beta;</code> with <code>x = -u</code>, whi
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_kit::{self, error_naming, solve_slider, SpringReference, Tally, DEG};
+    use super::super::test_kit::DEG;
+    use super::super::test_kit::{self, drawn_link, error_naming, solve_slider, SpringReference};
     use super::*;
     use nalgebra::{Rotation2, Vector2};
 
@@ -178,14 +179,8 @@ mod tests {
             k: K,
             free: FREE,
         };
-        let stroke = r.stroke(BMIN, BMAX);
-        assert!(stroke > 0.01, "stroke {stroke}");
-        let mut tally = Tally::default();
-        r.sweep(BMIN, BMAX, 100, &mut tally, |_, _| {});
-        println!(
-            "spring pin: max |L - L_indep|/stroke = {:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}",
-            tally.x, tally.torque, tally.ddx
-        );
+        let tally = r.check(BMIN, BMAX, 100, 0.01);
+        println!("spring pin: {}", tally.spring_report());
     }
 
     #[test]
@@ -194,11 +189,8 @@ mod tests {
         let far = SpringPin::new(0.110, 0.085, 0.100, 0.050, 0.100, 0.080);
         error_naming(far, &["x0primespring", "lpinspring"]);
         let sp = pv360();
-        let pts = sp.points(BMAX);
-        assert_eq!(pts.len(), 3);
         // pin length preserved in the drawing
-        let (q, s) = (pts[0].1, pts[1].1);
-        assert!(((q[0] - s[0]).hypot(q[1] - s[1]) - sp.lpinspring).abs() < 1e-12);
+        drawn_link(&sp, BMAX, 3, (0, 1), sp.lpinspring);
         test_kit::drawing(&sp, BMIN, BMAX, "servo spring");
         assert!(sp.equations_html().contains("lpinspring"));
         assert_eq!(sp.kind(), "spring_pin");

@@ -161,6 +161,22 @@ impl Tally {
         assert!(err <= DDX_TOL * scale, "ddx {} vs {fd2}", k.ddx);
     }
 
+    /// The report line of the largest errors.
+    pub fn report(&self) -> String {
+        format!(
+            "max |x - x_indep|/stroke = {:.2e}, max rel torque error = {:.2e}, max rel ddx error = {:.2e}, max rel velocity error = {:.2e}",
+            self.x, self.torque, self.ddx, self.v
+        )
+    }
+
+    /// The report line of the largest errors of a spring check.
+    pub fn spring_report(&self) -> String {
+        format!(
+            "max |L - L_indep|/stroke = {:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}",
+            self.x, self.torque, self.ddx
+        )
+    }
+
     /// Velocity against its time difference, `|v - v_fd| < V_TOL max(|v_fd|, V_FLOOR)`.
     pub fn v(&mut self, v: f64, v_fd: f64) {
         let scale = v_fd.abs().max(V_FLOOR);
@@ -170,23 +186,41 @@ impl Tally {
     }
 }
 
-/// At each angle of `sweep(lo, hi, n)`: `m` assembles, `check(beta,
+/// At each angle of `angles` ([`sweep`]): `m` assembles, `check(beta,
 /// kinematics, tally)` makes the caller's checks, and `d2x/dbeta2` is checked
 /// against the central difference of `dx/dbeta` ([`Tally::ddx`]).
 pub(crate) fn check_sweep(
     m: &dyn Mechanism,
-    lo: f64,
-    hi: f64,
-    n: usize,
+    angles: impl Iterator<Item = f64>,
     tally: &mut Tally,
     mut check: impl FnMut(f64, &Kinematics, &mut Tally),
 ) {
-    for b in sweep(lo, hi, n) {
+    for b in angles {
         let k = m.kinematics(b);
         assert!(k.valid, "{} invalid at {} deg", m.kind(), b / DEG);
         check(b, &k, tally);
         tally.ddx(m, b, &k);
     }
+}
+
+/// Distance between two points of a drawing [m] (a link's length).
+pub(crate) fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// Checks that the drawing of `m` at `beta` has `n` points and keeps the
+/// link between points `i` and `j` at its length `length` (within 1e-12 m).
+pub(crate) fn drawn_link(
+    m: &dyn Mechanism,
+    beta: f64,
+    n: usize,
+    (i, j): (usize, usize),
+    length: f64,
+) {
+    let pts = m.points(beta);
+    assert_eq!(pts.len(), n);
+    let d = distance(pts[i].1, pts[j].1);
+    assert!((d - length).abs() < 1e-12, "link {d} m, not {length} m");
 }
 
 /// A swing of the swivel `beta(t) = b0 + amp sin(w t)` sampled at
@@ -240,31 +274,45 @@ impl Swing {
 /// a constant source force: the standard checks at every angle of a sweep.
 pub(crate) struct Reference<'a> {
     /// The module under test.
-    pub m: &'a dyn Mechanism,
+    m: &'a dyn Mechanism,
     /// The independent source coordinate `x(beta)` [m] (same zero as the
     /// module's).
-    pub x: &'a dyn Fn(f64) -> f64,
+    x: &'a dyn Fn(f64) -> f64,
     /// Source force of the virtual-work check [N].
-    pub force: f64,
+    force: f64,
     /// Stroke over the checked range [m]: the scale of the `x` tolerance.
-    pub stroke: f64,
+    stroke: f64,
 }
 
-impl Reference<'_> {
-    /// At each angle of `sweep(lo, hi, n)`: the module assembles; its `x`
-    /// equals the independent one; its torque `F dx/dbeta` equals `F` times
-    /// the central difference of the independent `x` (virtual work); its
-    /// `d2x/dbeta2` equals the central difference of its `dx/dbeta`.
+impl<'a> Reference<'a> {
+    /// Module `m`, independent coordinate `x` [m], source force `force` [N]
+    /// and the stroke [m] that scales the `x` tolerance.
+    pub fn new(
+        m: &'a dyn Mechanism,
+        x: &'a dyn Fn(f64) -> f64,
+        force: f64,
+        stroke: f64,
+    ) -> Reference<'a> {
+        Reference {
+            m,
+            x,
+            force,
+            stroke,
+        }
+    }
+
+    /// At each of the `angles`: the module assembles; its `x` equals the
+    /// independent one; its torque `F dx/dbeta` equals `F` times the central
+    /// difference of the independent `x` (virtual work); its `d2x/dbeta2`
+    /// equals the central difference of its `dx/dbeta`.
     /// `more(beta, kinematics, torque)` adds the module's own checks.
-    pub fn sweep(
+    pub fn check(
         &self,
-        lo: f64,
-        hi: f64,
-        n: usize,
+        angles: impl Iterator<Item = f64>,
         tally: &mut Tally,
         mut more: impl FnMut(f64, &Kinematics, f64),
     ) {
-        check_sweep(self.m, lo, hi, n, tally, |b, k, tally| {
+        check_sweep(self.m, angles, tally, |b, k, tally| {
             tally.x(k.x, (self.x)(b), self.stroke);
             let fd = central(self.x, b, H_BETA);
             let t = self.force * k.dx;
@@ -292,33 +340,24 @@ pub(crate) struct SpringReference<'a> {
 }
 
 impl SpringReference<'_> {
-    /// Change of the independent length between `lo` and `hi` [m].
-    pub fn stroke(&self, lo: f64, hi: f64) -> f64 {
-        ((self.length_indep)(hi) - (self.length_indep)(lo)).abs()
-    }
-
     /// Spring energy `U = k max(free - L, 0)^2 / 2` [J] at `beta`, from the
     /// independent length.
     pub fn energy(&self, beta: f64) -> f64 {
         0.5 * self.k * (self.free - (self.length_indep)(beta)).max(0.0).powi(2)
     }
 
-    /// At each angle of `sweep(lo, hi, n)`: the module assembles; its spring
-    /// length equals the independent one (on the scale of the stroke); the
-    /// spring is compressed; its torque `F dx/dbeta` equals `-dU/dbeta` of
-    /// the independent energy (virtual work) and strokes the pump up; its
-    /// `d2x/dbeta2` equals the central difference of its `dx/dbeta`.
-    /// `more(beta, kinematics)` adds the module's own checks.
-    pub fn sweep(
-        &self,
-        lo: f64,
-        hi: f64,
-        n: usize,
-        tally: &mut Tally,
-        mut more: impl FnMut(f64, &Kinematics),
-    ) {
-        let stroke = self.stroke(lo, hi);
-        check_sweep(self.m, lo, hi, n, tally, |b, kin, tally| {
+    /// Over `[lo, hi]`: the independent spring length changes by more than
+    /// `min_stroke` [m]; at each angle of `sweep(lo, hi, n)` the module
+    /// assembles, its spring length equals the independent one (on the scale
+    /// of that stroke), the spring is compressed, its torque `F dx/dbeta`
+    /// equals `-dU/dbeta` of the independent energy (virtual work) and
+    /// strokes the pump up, and its `d2x/dbeta2` equals the central
+    /// difference of its `dx/dbeta`. Returns the largest errors.
+    pub fn check(&self, lo: f64, hi: f64, n: usize, min_stroke: f64) -> Tally {
+        let stroke = ((self.length_indep)(hi) - (self.length_indep)(lo)).abs();
+        assert!(stroke > min_stroke, "stroke {stroke}");
+        let mut tally = Tally::default();
+        check_sweep(self.m, sweep(lo, hi, n), &mut tally, |b, kin, tally| {
             tally.x((self.length)(kin.x), (self.length_indep)(b), stroke);
             let f = (self.force)(kin.x);
             assert!(f > 0.0, "compressed over the whole range");
@@ -326,8 +365,8 @@ impl SpringReference<'_> {
             let t_energy = -central(|bb| self.energy(bb), b, H_BETA);
             tally.torque(t_mod, t_energy);
             assert!(t_mod > 0.0, "the servo spring strokes up");
-            more(b, kin);
         });
+        tally
     }
 }
 
