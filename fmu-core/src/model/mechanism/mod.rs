@@ -24,6 +24,7 @@ pub mod inclined_spring;
 pub mod p2_inclined_chain;
 pub mod pin_slider;
 pub mod spring_pin;
+/// The verification kit the mechanism tests share.
 #[cfg(test)]
 pub(crate) mod test_kit;
 

@@ -13,7 +13,9 @@
 //!   `T = F dx/dbeta` against a central difference of the work of the same
 //!   force along the *independent* coordinate ([`Reference`]), or against
 //!   `-dU/dbeta` of a spring energy computed from the *independent* spring
-//!   length ([`SpringReference`]); neither uses the module's derivative;
+//!   length ([`SpringReference`]); neither uses the module's derivative (the
+//!   spring check shares only the spring law `F = k max(free - L, 0)` with
+//!   the module);
 //! - `d2x/dbeta2` against a central difference of the module's own
 //!   `dx/dbeta` ([`Tally::ddx`]): this one is independent of the module's
 //!   second-derivative formula only (the first derivative is verified by the
@@ -22,7 +24,8 @@
 //!   time of the independent coordinate along a swing `beta(t)` ([`Swing`]).
 //!
 //! The tolerances are the kit's constants; a test that needs another one
-//! says so where it asserts.
+//! says so where it asserts. [`Tally`] makes the assertions and keeps the
+//! largest errors for the line a test prints (`cargo test -- --nocapture`).
 
 use super::{Kinematics, Mechanism};
 use nalgebra::Vector2;
@@ -161,6 +164,14 @@ impl Tally {
         assert!(err <= DDX_TOL * scale, "ddx {} vs {fd2}", k.ddx);
     }
 
+    /// Velocity against its time difference, `|v - v_fd| < V_TOL max(|v_fd|, V_FLOOR)`.
+    pub fn v(&mut self, v: f64, v_fd: f64) {
+        let scale = v_fd.abs().max(V_FLOOR);
+        let err = (v - v_fd).abs();
+        self.v = self.v.max(err / scale);
+        assert!(err < V_TOL * scale, "v {v} vs {v_fd}");
+    }
+
     /// The report line of the largest errors.
     pub fn report(&self) -> String {
         format!(
@@ -175,14 +186,6 @@ impl Tally {
             "max |L - L_indep|/stroke = {:.2e}, max rel torque vs -dU/dbeta = {:.2e}, max rel ddx error = {:.2e}",
             self.x, self.torque, self.ddx
         )
-    }
-
-    /// Velocity against its time difference, `|v - v_fd| < V_TOL max(|v_fd|, V_FLOOR)`.
-    pub fn v(&mut self, v: f64, v_fd: f64) {
-        let scale = v_fd.abs().max(V_FLOOR);
-        let err = (v - v_fd).abs();
-        self.v = self.v.max(err / scale);
-        assert!(err < V_TOL * scale, "v {v} vs {v_fd}");
     }
 }
 
