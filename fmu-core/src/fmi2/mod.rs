@@ -5,9 +5,10 @@
 //! - [`functions`]: every FMI 2.0 function (common, Co-Simulation and Model
 //!   Exchange) as `#[no_mangle] extern "C"`; unsupported ones log and return
 //!   `fmi2Error`;
-//! - [`instance`]: the instance, its call-sequence state machine (one allowed
-//!   state mask per function, after the FMI 2.0 tables and
-//!   modelica/Reference-FMUs) and value dispatch through the registry;
+//! - [`call_sequence`]: the call-sequence state machine (one allowed state
+//!   mask per function, after the FMI 2.0 tables and modelica/Reference-FMUs);
+//! - [`instance`]: the instance, its life cycle, value dispatch through the
+//!   registry and the FMU states it owns;
 //! - [`logger`]: forwarding to the importer's printf-style logger;
 //! - [`fmu_state`]: FMU state snapshots and their serialized form;
 //! - [`uri`]: `fmuResourceLocation` parsing.
@@ -18,6 +19,7 @@
 //! from Rust's allocator, never the importer's
 //! (`canNotUseMemoryManagementFunctions="true"`).
 
+pub mod call_sequence;
 pub mod fmu_state;
 pub mod functions;
 pub mod instance;
