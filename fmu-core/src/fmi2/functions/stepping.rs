@@ -1,10 +1,8 @@
 //! `fmi2DoStep`, `fmi2CancelStep` and the status queries.
 
 use super::with_instance;
-use crate::fmi2::instance::mask;
+use crate::fmi2::instance::{mask, Instance};
 use crate::fmi2::types::*;
-
-// ----- stepping and status -------------------------------------------------------
 
 /// `fmi2DoStep`: synchronous; returns fmi2OK, fmi2Warning, fmi2Discard
 /// (see `fmi2GetRealStatus(fmi2LastSuccessfulTime)`) or fmi2Error.
@@ -39,6 +37,41 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     })
 }
 
+/// The frame of the `fmi2Get*Status` functions: `value` must not be NULL.
+unsafe fn status_call<T>(
+    c: Fmi2Component,
+    name: &'static str,
+    kind: Fmi2StatusKind,
+    value: *mut T,
+    body: impl FnOnce(&mut Instance, *mut T) -> Result<Fmi2Status, String>,
+) -> Fmi2Status {
+    with_instance(
+        c,
+        name,
+        mask::GET_STATUS,
+        || format!("s={kind}"),
+        |inst| {
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            body(inst, value)
+        },
+    )
+}
+
+/// A status function none of whose kinds is available: `fmi2Discard`
+/// (after the checks of [`status_call`]).
+unsafe fn unavailable_status<T>(
+    c: Fmi2Component,
+    name: &'static str,
+    kind: Fmi2StatusKind,
+    value: *mut T,
+) -> Fmi2Status {
+    status_call(c, name, kind, value, |inst, _| {
+        inst.status_unavailable(name, kind)
+    })
+}
+
 /// `fmi2GetStatus`: no kind is available (no asynchronous steps):
 /// fmi2Discard.
 #[no_mangle]
@@ -47,18 +80,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Status,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetStatus",
-        mask::GET_STATUS,
-        || format!("s={kind}"),
-        |inst| {
-            if value.is_null() {
-                return Err("value is NULL".into());
-            }
-            inst.status_unavailable("fmi2GetStatus", kind)
-        },
-    )
+    unavailable_status(c, "fmi2GetStatus", kind, value)
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` gives the time reached.
@@ -68,16 +90,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetRealStatus",
-        mask::GET_STATUS,
-        || format!("s={kind}"),
-        |inst| {
-            let out = value.as_mut().ok_or("value is NULL")?;
-            inst.get_real_status(kind, out)
-        },
-    )
+    status_call(c, "fmi2GetRealStatus", kind, value, |inst, v| {
+        inst.get_real_status(kind, &mut *v)
+    })
 }
 
 /// `fmi2GetIntegerStatus`: no kind available: fmi2Discard.
@@ -87,18 +102,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetIntegerStatus",
-        mask::GET_STATUS,
-        || format!("s={kind}"),
-        |inst| {
-            if value.is_null() {
-                return Err("value is NULL".into());
-            }
-            inst.status_unavailable("fmi2GetIntegerStatus", kind)
-        },
-    )
+    unavailable_status(c, "fmi2GetIntegerStatus", kind, value)
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` is true after a discarded step.
@@ -108,16 +112,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetBooleanStatus",
-        mask::GET_STATUS,
-        || format!("s={kind}"),
-        |inst| {
-            let out = value.as_mut().ok_or("value is NULL")?;
-            inst.get_boolean_status(kind, out)
-        },
-    )
+    status_call(c, "fmi2GetBooleanStatus", kind, value, |inst, v| {
+        inst.get_boolean_status(kind, &mut *v)
+    })
 }
 
 /// `fmi2GetStringStatus`: no kind available (no pending step): fmi2Discard.
@@ -127,16 +124,5 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetStringStatus",
-        mask::GET_STATUS,
-        || format!("s={kind}"),
-        |inst| {
-            if value.is_null() {
-                return Err("value is NULL".into());
-            }
-            inst.status_unavailable("fmi2GetStringStatus", kind)
-        },
-    )
+    unavailable_status(c, "fmi2GetStringStatus", kind, value)
 }

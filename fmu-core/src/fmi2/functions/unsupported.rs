@@ -6,6 +6,27 @@ use super::with_instance;
 use crate::fmi2::instance::mask;
 use crate::fmi2::types::*;
 
+/// A function this FMU does not provide: `why` is the error message.
+unsafe fn not_provided(
+    c: Fmi2Component,
+    name: &'static str,
+    allowed: u32,
+    args: impl FnOnce() -> String,
+    why: &'static str,
+) -> Fmi2Status {
+    with_instance(c, name, allowed, args, |_| Err(why.into()))
+}
+
+/// A Model Exchange function: the mask lets every live state through, so the
+/// importer learns "not supported" rather than "illegal call sequence".
+unsafe fn model_exchange(
+    c: Fmi2Component,
+    name: &'static str,
+    args: impl FnOnce() -> String,
+) -> Fmi2Status {
+    not_provided(c, name, mask::MODEL_EXCHANGE, args, NO_ME)
+}
+
 // ----- not provided ---------------------------------------------------------------
 
 /// `fmi2GetDirectionalDerivative`: not provided
@@ -20,12 +41,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const Fmi2Real,
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
+    not_provided(
         c,
         "fmi2GetDirectionalDerivative",
         mask::GET_DIRECTIONAL_DERIVATIVE,
         || format!("nUnknown={n_unknown}, nKnown={n_known}"),
-        |_| Err("not supported by this FMU (providesDirectionalDerivative=\"false\")".into()),
+        "not supported by this FMU (providesDirectionalDerivative=\"false\")",
     )
 }
 
@@ -39,14 +60,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const Fmi2Integer,
     _value: *const Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
+    not_provided(
         c,
         "fmi2SetRealInputDerivatives",
         mask::SET_REAL_INPUT_DERIVATIVES,
         || format!("nvr={nvr}"),
-        |_| {
-            Err("not supported by this FMU (canInterpolateInputs=\"false\"; inputs are held constant over a step)".into())
-        },
+        "not supported by this FMU (canInterpolateInputs=\"false\"; inputs are held constant over a step)",
     )
 }
 
@@ -59,12 +78,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
+    not_provided(
         c,
         "fmi2GetRealOutputDerivatives",
         mask::GET_REAL_OUTPUT_DERIVATIVES,
         || format!("nvr={nvr}"),
-        |_| Err("not supported by this FMU (maxOutputDerivativeOrder=\"0\")".into()),
+        "not supported by this FMU (maxOutputDerivativeOrder=\"0\")",
     )
 }
 
@@ -75,13 +94,7 @@ const NO_ME: &str = "Model Exchange is not supported; this FMU is Co-Simulation 
 /// `fmi2EnterEventMode`: Model Exchange, not supported.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2EnterEventMode",
-        mask::MODEL_EXCHANGE,
-        String::new,
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2EnterEventMode", String::new)
 }
 
 /// `fmi2NewDiscreteStates`: Model Exchange, not supported.
@@ -90,25 +103,13 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
     c: Fmi2Component,
     _event_info: *mut Fmi2EventInfo,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2NewDiscreteStates",
-        mask::MODEL_EXCHANGE,
-        String::new,
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2NewDiscreteStates", String::new)
 }
 
 /// `fmi2EnterContinuousTimeMode`: Model Exchange, not supported.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2EnterContinuousTimeMode",
-        mask::MODEL_EXCHANGE,
-        String::new,
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2EnterContinuousTimeMode", String::new)
 }
 
 /// `fmi2CompletedIntegratorStep`: Model Exchange, not supported.
@@ -119,25 +120,13 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     _enter_event_mode: *mut Fmi2Boolean,
     _terminate_simulation: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2CompletedIntegratorStep",
-        mask::MODEL_EXCHANGE,
-        String::new,
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2CompletedIntegratorStep", String::new)
 }
 
 /// `fmi2SetTime`: Model Exchange, not supported.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2SetTime",
-        mask::MODEL_EXCHANGE,
-        || format!("time={time}"),
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2SetTime", || format!("time={time}"))
 }
 
 /// `fmi2SetContinuousStates`: Model Exchange, not supported.
@@ -147,13 +136,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     _x: *const Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2SetContinuousStates",
-        mask::MODEL_EXCHANGE,
-        || format!("nx={nx}"),
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2SetContinuousStates", || format!("nx={nx}"))
 }
 
 /// `fmi2GetDerivatives`: Model Exchange, not supported.
@@ -163,13 +146,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     _derivatives: *mut Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetDerivatives",
-        mask::MODEL_EXCHANGE,
-        || format!("nx={nx}"),
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2GetDerivatives", || format!("nx={nx}"))
 }
 
 /// `fmi2GetEventIndicators`: Model Exchange, not supported.
@@ -179,13 +156,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     _event_indicators: *mut Fmi2Real,
     ni: usize,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetEventIndicators",
-        mask::MODEL_EXCHANGE,
-        || format!("ni={ni}"),
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2GetEventIndicators", || format!("ni={ni}"))
 }
 
 /// `fmi2GetContinuousStates`: Model Exchange, not supported.
@@ -195,13 +166,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     _x: *mut Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetContinuousStates",
-        mask::MODEL_EXCHANGE,
-        || format!("nx={nx}"),
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2GetContinuousStates", || format!("nx={nx}"))
 }
 
 /// `fmi2GetNominalsOfContinuousStates`: Model Exchange, not supported.
@@ -211,11 +176,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     _x_nominal: *mut Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetNominalsOfContinuousStates",
-        mask::MODEL_EXCHANGE,
-        || format!("nx={nx}"),
-        |_| Err(NO_ME.into()),
-    )
+    model_exchange(c, "fmi2GetNominalsOfContinuousStates", || {
+        format!("nx={nx}")
+    })
 }

@@ -1,11 +1,57 @@
 //! `fmi2Get*` and `fmi2Set*` for Real, Integer (and Enumeration), Boolean and
 //! String variables.
+//!
+//! The eight functions share two frames: [`get_call`] and [`set_call`] check
+//! the state and turn the C arrays into slices; the typed work is in
+//! [`Instance`]'s `get_*` / `set_*`.
 
 use super::{in_slice, log_values, out_slice, with_instance};
-use crate::fmi2::instance::mask;
+use crate::fmi2::instance::{mask, Instance};
 use crate::fmi2::types::*;
 
-// ----- getters and setters ------------------------------------------------------
+/// The frame of the getters: `vr[nvr]` in, `value[nvr]` out.
+unsafe fn get_call<T>(
+    c: Fmi2Component,
+    name: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    get: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Result<Fmi2Status, String>,
+) -> Fmi2Status {
+    with_instance(
+        c,
+        name,
+        mask::GET,
+        || format!("nvr={nvr}"),
+        |inst| {
+            let vrs = in_slice(vr, nvr, "vr[]")?;
+            let out = out_slice(value, nvr, "value[]")?;
+            get(inst, vrs, out)
+        },
+    )
+}
+
+/// The frame of the setters: `vr[nvr]` and `value[nvr]` in.
+unsafe fn set_call<T>(
+    c: Fmi2Component,
+    name: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    set: impl FnOnce(&mut Instance, &[u32], &[T]) -> Result<Fmi2Status, String>,
+) -> Fmi2Status {
+    with_instance(
+        c,
+        name,
+        mask::SET,
+        || format!("nvr={nvr}"),
+        |inst| {
+            let vrs = in_slice(vr, nvr, "vr[]")?;
+            let vals = in_slice(value, nvr, "value[]")?;
+            set(inst, vrs, vals)
+        },
+    )
+}
 
 /// `fmi2GetReal`.
 #[no_mangle]
@@ -15,17 +61,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetReal",
-        mask::GET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let out = out_slice(value, nvr, "value[]")?;
-            inst.get_real(vrs, out)
-        },
-    )
+    get_call(c, "fmi2GetReal", vr, nvr, value, Instance::get_real)
 }
 
 /// `fmi2GetInteger` (Integer and Enumeration variables).
@@ -36,17 +72,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetInteger",
-        mask::GET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let out = out_slice(value, nvr, "value[]")?;
-            inst.get_integer(vrs, out)
-        },
-    )
+    get_call(c, "fmi2GetInteger", vr, nvr, value, Instance::get_integer)
 }
 
 /// `fmi2GetBoolean`.
@@ -57,17 +83,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetBoolean",
-        mask::GET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let out = out_slice(value, nvr, "value[]")?;
-            inst.get_boolean(vrs, out)
-        },
-    )
+    get_call(c, "fmi2GetBoolean", vr, nvr, value, Instance::get_boolean)
 }
 
 /// `fmi2GetString`: pointers valid until the next `fmi2GetString`, reset
@@ -79,17 +95,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2GetString",
-        mask::GET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let out = out_slice(value, nvr, "value[]")?;
-            inst.get_string(vrs, out)
-        },
-    )
+    get_call(c, "fmi2GetString", vr, nvr, value, Instance::get_string)
 }
 
 /// `fmi2SetReal`.
@@ -100,18 +106,10 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2SetReal",
-        mask::SET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let vals = in_slice(value, nvr, "value[]")?;
-            log_values(inst, "fmi2SetReal", vrs, vals);
-            inst.set_real(vrs, vals)
-        },
-    )
+    set_call(c, "fmi2SetReal", vr, nvr, value, |inst, vrs, vals| {
+        log_values(inst, "fmi2SetReal", vrs, vals);
+        inst.set_real(vrs, vals)
+    })
 }
 
 /// `fmi2SetInteger` (Integer and Enumeration variables).
@@ -122,18 +120,10 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2SetInteger",
-        mask::SET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let vals = in_slice(value, nvr, "value[]")?;
-            log_values(inst, "fmi2SetInteger", vrs, vals);
-            inst.set_integer(vrs, vals)
-        },
-    )
+    set_call(c, "fmi2SetInteger", vr, nvr, value, |inst, vrs, vals| {
+        log_values(inst, "fmi2SetInteger", vrs, vals);
+        inst.set_integer(vrs, vals)
+    })
 }
 
 /// `fmi2SetBoolean`.
@@ -144,21 +134,14 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2SetBoolean",
-        mask::SET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let vals = in_slice(value, nvr, "value[]")?;
-            log_values(inst, "fmi2SetBoolean", vrs, vals);
-            inst.set_boolean(vrs, vals)
-        },
-    )
+    set_call(c, "fmi2SetBoolean", vr, nvr, value, |inst, vrs, vals| {
+        log_values(inst, "fmi2SetBoolean", vrs, vals);
+        inst.set_boolean(vrs, vals)
+    })
 }
 
-/// `fmi2SetString`.
+/// `fmi2SetString` (the values are not logged under `logCalls`: they are
+/// pointers until checked).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: Fmi2Component,
@@ -166,15 +149,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        "fmi2SetString",
-        mask::SET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let vals = in_slice(value, nvr, "value[]")?;
-            inst.set_string(vrs, vals)
-        },
-    )
+    set_call(c, "fmi2SetString", vr, nvr, value, |inst, vrs, vals| {
+        inst.set_string(vrs, vals)
+    })
 }

@@ -348,33 +348,44 @@ impl Instance {
         Ok(Fmi2Status::Discard)
     }
 
-    /// `fmi2GetRealStatus`.
+    /// A status function that knows one kind: `value` for it, else
+    /// [`status_unavailable`](Self::status_unavailable).
+    fn one_status<T>(
+        &self,
+        fname: &str,
+        kind: Fmi2StatusKind,
+        known: Fmi2StatusKind,
+        out: &mut T,
+        value: T,
+    ) -> Result<Fmi2Status, String> {
+        if kind == known {
+            *out = value;
+            return Ok(Fmi2Status::Ok);
+        }
+        self.status_unavailable(fname, kind)
+    }
+
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current time.
     pub fn get_real_status(
         &self,
         kind: Fmi2StatusKind,
         out: &mut f64,
     ) -> Result<Fmi2Status, String> {
-        if kind == FMI2_LAST_SUCCESSFUL_TIME {
-            *out = self.clock.time;
-            return Ok(Fmi2Status::Ok);
-        }
-        self.status_unavailable("fmi2GetRealStatus", kind)
+        let t = self.clock.time;
+        self.one_status("fmi2GetRealStatus", kind, FMI2_LAST_SUCCESSFUL_TIME, out, t)
     }
 
-    /// `fmi2GetBooleanStatus`.
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated` after a discarded step.
     pub fn get_boolean_status(
         &self,
         kind: Fmi2StatusKind,
         out: &mut Fmi2Boolean,
     ) -> Result<Fmi2Status, String> {
-        if kind == FMI2_TERMINATED {
-            *out = if self.clock.terminate_requested {
-                FMI2_TRUE
-            } else {
-                FMI2_FALSE
-            };
-            return Ok(Fmi2Status::Ok);
-        }
-        self.status_unavailable("fmi2GetBooleanStatus", kind)
+        let term = if self.clock.terminate_requested {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        };
+        self.one_status("fmi2GetBooleanStatus", kind, FMI2_TERMINATED, out, term)
     }
 }

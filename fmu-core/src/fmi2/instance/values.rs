@@ -11,7 +11,9 @@ use std::ffi::{CStr, CString};
 
 use super::{Instance, State};
 use crate::fmi2::types::*;
-use crate::registry::{Causality, Initial, Registry, Store, VarType, Variability, Variable};
+use crate::registry::{
+    Causality, Initial, Registry, Store, Values, VarType, Variability, Variable,
+};
 
 /// Effective `initial` of a variable (FMI 2.0 section 2.2.7 defaults); None
 /// for inputs, which have no `initial`.
@@ -136,28 +138,37 @@ impl Instance {
         Ok(())
     }
 
-    /// `fmi2GetReal`.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Fmi2Status, String> {
+    /// Shared body of the getters but `fmi2GetString`: `read` takes a
+    /// variable's value from its slot of the store `store`.
+    fn get_values<T>(
+        &mut self,
+        store: Store,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Values, usize) -> Option<T>,
+    ) -> Result<Fmi2Status, String> {
         self.prepare_get()?;
         let reg = self.model.registry();
         let vals = self.model.values();
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = lookup(reg, vr, Store::Real, "Get")?;
-            *o = *vals.reals.get(v.slot).ok_or_else(|| internal_slot(v))?;
+            let v = lookup(reg, vr, store, "Get")?;
+            *o = read(vals, v.slot).ok_or_else(|| internal_slot(v))?;
         }
         Ok(Fmi2Status::Ok)
     }
 
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Fmi2Status, String> {
+        self.get_values(Store::Real, vrs, out, |vals, slot| {
+            vals.reals.get(slot).copied()
+        })
+    }
+
     /// `fmi2GetInteger` (also Enumeration variables).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Fmi2Status, String> {
-        self.prepare_get()?;
-        let reg = self.model.registry();
-        let vals = self.model.values();
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = lookup(reg, vr, Store::Integer, "Get")?;
-            *o = *vals.integers.get(v.slot).ok_or_else(|| internal_slot(v))?;
-        }
-        Ok(Fmi2Status::Ok)
+        self.get_values(Store::Integer, vrs, out, |vals, slot| {
+            vals.integers.get(slot).copied()
+        })
     }
 
     /// `fmi2GetBoolean`.
@@ -166,15 +177,10 @@ impl Instance {
         vrs: &[u32],
         out: &mut [Fmi2Boolean],
     ) -> Result<Fmi2Status, String> {
-        self.prepare_get()?;
-        let reg = self.model.registry();
-        let vals = self.model.values();
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let v = lookup(reg, vr, Store::Boolean, "Get")?;
-            let b = *vals.booleans.get(v.slot).ok_or_else(|| internal_slot(v))?;
-            *o = if b { FMI2_TRUE } else { FMI2_FALSE };
-        }
-        Ok(Fmi2Status::Ok)
+        self.get_values(Store::Boolean, vrs, out, |vals, slot| {
+            let b = *vals.booleans.get(slot)?;
+            Some(if b { FMI2_TRUE } else { FMI2_FALSE })
+        })
     }
 
     /// `fmi2GetString`: the pointers stay valid until the next
@@ -263,7 +269,7 @@ impl Instance {
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&Registry, &Variable, T) -> Result<Check, String>,
-        write: impl Fn(&mut crate::registry::Values, usize, T) -> bool,
+        write: impl Fn(&mut Values, usize, T) -> bool,
     ) -> Result<Fmi2Status, String> {
         let mut writes = Vec::with_capacity(vrs.len());
         let mut warnings = Vec::new();
