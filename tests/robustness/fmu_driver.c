@@ -1004,22 +1004,16 @@ static fmi2Status c_me6(Cell *x) {
     fmi2Real v[8] = {0};
     return x->a->SetContinuousStates(x->c, v, 1);
 }
-static fmi2Status c_me7(Cell *x) {
+/* The Model Exchange functions that fill an fmi2Real array of n. */
+typedef fmi2Status (*RealOutFn)(fmi2Component, fmi2Real *, size_t);
+static fmi2Status real_out(Cell *x, RealOutFn f, size_t n) {
     fmi2Real v[8];
-    return x->a->GetDerivatives(x->c, v, 1);
+    return f(x->c, v, n);
 }
-static fmi2Status c_me8(Cell *x) {
-    fmi2Real v[8];
-    return x->a->GetEventIndicators(x->c, v, 0);
-}
-static fmi2Status c_me9(Cell *x) {
-    fmi2Real v[8];
-    return x->a->GetContinuousStates(x->c, v, 1);
-}
-static fmi2Status c_me10(Cell *x) {
-    fmi2Real v[8];
-    return x->a->GetNominalsOfContinuousStates(x->c, v, 1);
-}
+static fmi2Status c_me7(Cell *x) { return real_out(x, x->a->GetDerivatives, 1); }
+static fmi2Status c_me8(Cell *x) { return real_out(x, x->a->GetEventIndicators, 0); }
+static fmi2Status c_me9(Cell *x) { return real_out(x, x->a->GetContinuousStates, 1); }
+static fmi2Status c_me10(Cell *x) { return real_out(x, x->a->GetNominalsOfContinuousStates, 1); }
 
 /* Legal states after the FMI 2.0 Co-Simulation call-sequence table
  * (section 4.2.4), restricted to the states this matrix reaches. */

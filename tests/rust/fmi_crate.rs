@@ -124,31 +124,29 @@ fn ok(what: &str, r: Result<Fmi2Res, Fmi2Error>) -> Result<(), String> {
     }
 }
 
-fn get_real(inst: &mut InstanceCS, vr: u32) -> Result<f64, String> {
-    let mut v = [0.0];
-    ok(
-        &format!("fmi2GetReal(vr {vr})"),
-        inst.get_real(&[vr], &mut v),
-    )?;
+/// One value through `get` (a getter of the `fmi` crate), named `fname` in
+/// the error.
+fn get1<T: Copy + Default>(
+    fname: &str,
+    vr: u32,
+    get: impl FnOnce(&[u32], &mut [T]) -> Result<Fmi2Res, Fmi2Error>,
+) -> Result<T, String> {
+    let mut v = [T::default()];
+    ok(&format!("{fname}(vr {vr})"), get(&[vr], &mut v))?;
     Ok(v[0])
+}
+
+fn get_real(inst: &mut InstanceCS, vr: u32) -> Result<f64, String> {
+    get1("fmi2GetReal", vr, |vr, v| inst.get_real(vr, v))
 }
 
 fn get_integer(inst: &mut InstanceCS, vr: u32) -> Result<i32, String> {
-    let mut v = [0];
-    ok(
-        &format!("fmi2GetInteger(vr {vr})"),
-        inst.get_integer(&[vr], &mut v),
-    )?;
-    Ok(v[0])
+    get1("fmi2GetInteger", vr, |vr, v| inst.get_integer(vr, v))
 }
 
 fn get_boolean(inst: &mut InstanceCS, vr: u32) -> Result<bool, String> {
-    let mut v = [0];
-    ok(
-        &format!("fmi2GetBoolean(vr {vr})"),
-        inst.get_boolean(&[vr], &mut v),
-    )?;
-    Ok(v[0] != 0)
+    let b: i32 = get1("fmi2GetBoolean", vr, |vr, v| inst.get_boolean(vr, v))?;
+    Ok(b != 0)
 }
 
 fn get_string(inst: &mut InstanceCS, vr: u32) -> Result<String, String> {
@@ -168,6 +166,15 @@ fn set_real(inst: &mut InstanceCS, vr: u32, x: f64) -> Result<(), String> {
 /// setup_experiment (default-experiment tolerance, start 0, no stop time),
 /// enter and exit initialization mode.
 fn initialize(fmu: &Fmu, inst: &mut InstanceCS) -> Result<(), String> {
+    initialize_with(fmu, inst, |_| {})
+}
+
+/// [`initialize`], running `in_init` in initialization mode.
+fn initialize_with(
+    fmu: &Fmu,
+    inst: &mut InstanceCS,
+    in_init: impl FnOnce(&mut InstanceCS),
+) -> Result<(), String> {
     let tol = fmu
         .md()
         .default_experiment
@@ -178,6 +185,7 @@ fn initialize(fmu: &Fmu, inst: &mut InstanceCS) -> Result<(), String> {
         "fmi2EnterInitializationMode",
         inst.enter_initialization_mode(),
     )?;
+    in_init(inst);
     ok(
         "fmi2ExitInitializationMode",
         inst.exit_initialization_mode(),
@@ -319,17 +327,10 @@ fn exercise(fmu: &Fmu) -> Result<(), String> {
     }
 
     let mut inst = fmu.instantiate("exercise");
-    let tol = md.default_experiment.as_ref().and_then(|d| d.tolerance);
-    ok("fmi2SetupExperiment", inst.setup_experiment(tol, 0.0, None))?;
-    ok(
-        "fmi2EnterInitializationMode",
-        inst.enter_initialization_mode(),
-    )?;
-    let (n, mut bad) = check_parameters(fmu, &mut inst, "initialization mode");
-    ok(
-        "fmi2ExitInitializationMode",
-        inst.exit_initialization_mode(),
-    )?;
+    let (mut n, mut bad) = (0, Vec::new());
+    initialize_with(fmu, &mut inst, |inst| {
+        (n, bad) = check_parameters(fmu, inst, "initialization mode");
+    })?;
     let (_, bad_after) = check_parameters(fmu, &mut inst, "after initialization");
     bad.extend(bad_after);
     if n == 0 {
