@@ -7,7 +7,8 @@
 //! A plain absolute path without scheme is accepted too, undecoded, because
 //! some older importers pass one.
 
-use std::path::PathBuf;
+use std::borrow::Cow;
+use std::path::{Path, PathBuf};
 
 fn hex(b: u8) -> Option<u8> {
     match b {
@@ -44,6 +45,36 @@ pub fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
         }
     }
     Ok(out)
+}
+
+/// Percent-encode a path for a `file:` URI, the inverse of
+/// [`percent_decode`]: RFC 3986 unreserved characters and '/' are kept,
+/// every other byte becomes `%XX`. The tests and the fuzz target build their
+/// resource locations with it.
+pub fn percent_encode_path(path: &Path) -> String {
+    let mut s = String::new();
+    for &b in path_bytes(path).iter() {
+        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+            s.push(b as char);
+        } else {
+            s.push_str(&format!("%{b:02X}"));
+        }
+    }
+    s
+}
+
+#[cfg(unix)]
+fn path_bytes(p: &Path) -> Cow<'_, [u8]> {
+    use std::os::unix::ffi::OsStrExt;
+    Cow::Borrowed(p.as_os_str().as_bytes())
+}
+
+#[cfg(not(unix))]
+fn path_bytes(p: &Path) -> Cow<'_, [u8]> {
+    match p.to_string_lossy() {
+        Cow::Borrowed(s) => Cow::Borrowed(s.as_bytes()),
+        Cow::Owned(s) => Cow::Owned(s.into_bytes()),
+    }
 }
 
 #[cfg(unix)]
@@ -157,6 +188,14 @@ mod tests {
             let e = resource_dir(uri).unwrap_err();
             assert!(e.contains(needle) && e.contains(uri), "{uri}: {e}");
         }
+    }
+
+    #[test]
+    fn encoding_round_trips() {
+        let p = PathBuf::from("/tmp/a b/ü%/r-e._s~");
+        let enc = percent_encode_path(&p);
+        assert_eq!(enc, "/tmp/a%20b/%C3%BC%25/r-e._s~");
+        assert_eq!(resource_dir(&format!("file://{enc}")).unwrap(), p);
     }
 
     #[cfg(unix)]

@@ -72,6 +72,18 @@ unsafe fn unavailable_status<T>(
     })
 }
 
+/// A status function some kinds of which `get` delivers (after the checks
+/// of [`status_call`]).
+unsafe fn known_status<T>(
+    c: Fmi2Component,
+    name: &'static str,
+    kind: Fmi2StatusKind,
+    value: *mut T,
+    get: fn(&Instance, Fmi2StatusKind, &mut T) -> Result<Fmi2Status, String>,
+) -> Fmi2Status {
+    status_call(c, name, kind, value, |inst, v| get(inst, kind, &mut *v))
+}
+
 /// `fmi2GetStatus`: no kind is available (no asynchronous steps):
 /// fmi2Discard.
 #[no_mangle]
@@ -90,9 +102,13 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    status_call(c, "fmi2GetRealStatus", kind, value, |inst, v| {
-        inst.get_real_status(kind, &mut *v)
-    })
+    known_status(
+        c,
+        "fmi2GetRealStatus",
+        kind,
+        value,
+        Instance::get_real_status,
+    )
 }
 
 /// `fmi2GetIntegerStatus`: no kind available: fmi2Discard.
@@ -112,9 +128,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    status_call(c, "fmi2GetBooleanStatus", kind, value, |inst, v| {
-        inst.get_boolean_status(kind, &mut *v)
-    })
+    known_status(
+        c,
+        "fmi2GetBooleanStatus",
+        kind,
+        value,
+        Instance::get_boolean_status,
+    )
 }
 
 /// `fmi2GetStringStatus`: no kind available (no pending step): fmi2Discard.

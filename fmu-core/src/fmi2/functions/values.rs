@@ -1,13 +1,31 @@
 //! `fmi2Get*` and `fmi2Set*` for Real, Integer (and Enumeration), Boolean and
 //! String variables.
 //!
-//! The eight functions share two frames: [`get_call`] and [`set_call`] check
-//! the state and turn the C arrays into slices; the typed work is in
-//! [`Instance`]'s `get_*` / `set_*`.
+//! The eight functions share one frame, [`vr_call`] (state check, `vr[]`),
+//! with [`get_call`] and [`set_call`] for the value arrays (the latter also
+//! logs the values); the typed work is in [`Instance`]'s `get_*` / `set_*`.
 
 use super::{in_slice, log_values, out_slice, with_instance};
 use crate::fmi2::instance::{mask, Instance};
 use crate::fmi2::types::*;
+
+/// The frame of the getters and setters: state mask `allowed`, `vr[nvr]`.
+unsafe fn vr_call(
+    c: Fmi2Component,
+    name: &'static str,
+    allowed: u32,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    body: impl FnOnce(&mut Instance, &[u32]) -> Result<Fmi2Status, String>,
+) -> Fmi2Status {
+    with_instance(
+        c,
+        name,
+        allowed,
+        || format!("nvr={nvr}"),
+        |inst| body(inst, in_slice(vr, nvr, "vr[]")?),
+    )
+}
 
 /// The frame of the getters: `vr[nvr]` in, `value[nvr]` out.
 unsafe fn get_call<T>(
@@ -18,21 +36,14 @@ unsafe fn get_call<T>(
     value: *mut T,
     get: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Result<Fmi2Status, String>,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        name,
-        mask::GET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let out = out_slice(value, nvr, "value[]")?;
-            get(inst, vrs, out)
-        },
-    )
+    vr_call(c, name, mask::GET, vr, nvr, |inst, vrs| {
+        get(inst, vrs, out_slice(value, nvr, "value[]")?)
+    })
 }
 
-/// The frame of the setters: `vr[nvr]` and `value[nvr]` in.
-unsafe fn set_call<T>(
+/// The frame of the Real, Integer and Boolean setters: `vr[nvr]` and
+/// `value[nvr]` in, the values logged under `logCalls`.
+unsafe fn set_call<T: std::fmt::Display>(
     c: Fmi2Component,
     name: &'static str,
     vr: *const Fmi2ValueReference,
@@ -40,17 +51,11 @@ unsafe fn set_call<T>(
     value: *const T,
     set: impl FnOnce(&mut Instance, &[u32], &[T]) -> Result<Fmi2Status, String>,
 ) -> Fmi2Status {
-    with_instance(
-        c,
-        name,
-        mask::SET,
-        || format!("nvr={nvr}"),
-        |inst| {
-            let vrs = in_slice(vr, nvr, "vr[]")?;
-            let vals = in_slice(value, nvr, "value[]")?;
-            set(inst, vrs, vals)
-        },
-    )
+    vr_call(c, name, mask::SET, vr, nvr, |inst, vrs| {
+        let vals = in_slice(value, nvr, "value[]")?;
+        log_values(inst, name, vrs, vals);
+        set(inst, vrs, vals)
+    })
 }
 
 /// `fmi2GetReal`.
@@ -106,10 +111,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    set_call(c, "fmi2SetReal", vr, nvr, value, |inst, vrs, vals| {
-        log_values(inst, "fmi2SetReal", vrs, vals);
-        inst.set_real(vrs, vals)
-    })
+    set_call(c, "fmi2SetReal", vr, nvr, value, Instance::set_real)
 }
 
 /// `fmi2SetInteger` (Integer and Enumeration variables).
@@ -120,10 +122,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    set_call(c, "fmi2SetInteger", vr, nvr, value, |inst, vrs, vals| {
-        log_values(inst, "fmi2SetInteger", vrs, vals);
-        inst.set_integer(vrs, vals)
-    })
+    set_call(c, "fmi2SetInteger", vr, nvr, value, Instance::set_integer)
 }
 
 /// `fmi2SetBoolean`.
@@ -134,14 +133,11 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
-    set_call(c, "fmi2SetBoolean", vr, nvr, value, |inst, vrs, vals| {
-        log_values(inst, "fmi2SetBoolean", vrs, vals);
-        inst.set_boolean(vrs, vals)
-    })
+    set_call(c, "fmi2SetBoolean", vr, nvr, value, Instance::set_boolean)
 }
 
 /// `fmi2SetString` (the values are not logged under `logCalls`: they are
-/// pointers until checked).
+/// pointers until checked, in [`Instance::set_string`]).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: Fmi2Component,
@@ -149,7 +145,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    set_call(c, "fmi2SetString", vr, nvr, value, |inst, vrs, vals| {
-        inst.set_string(vrs, vals)
+    vr_call(c, "fmi2SetString", mask::SET, vr, nvr, |inst, vrs| {
+        inst.set_string(vrs, in_slice(value, nvr, "value[]")?)
     })
 }
