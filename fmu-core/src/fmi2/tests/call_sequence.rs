@@ -13,11 +13,7 @@ fn getters_before_initialization_mode_are_errors() {
     let h = lag(&fmu);
     let (s, _) = h.gr(TAU);
     assert_eq!(s, Fmi2Status::Error);
-    assert!(
-        h.logged_error(&["fmi2GetReal: illegal call sequence in state instantiated"]),
-        "{:?}",
-        h.msgs()
-    );
+    h.assert_logged_error(&["fmi2GetReal: illegal call sequence in state instantiated"]);
     assert_eq!(h.state(), State::Error);
     // After an error only reset (or free) brings it back.
     assert_eq!(h.setup(), Fmi2Status::Error);
@@ -49,6 +45,20 @@ fn as_if_step_complete<T>(h: &H, f: impl FnOnce() -> T) -> T {
     r
 }
 
+/// Every state an instance can be brought into (the asynchronous ones are
+/// never entered), fatal last.
+const REACHABLE: [State; 7] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepFailed,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+];
+/// Every reachable state but fatal.
+const ALL_LIVE: &[State] = REACHABLE.split_at(6).0;
+
 type Call = Box<dyn Fn(&H, Fmi2FmuState, &[u8]) -> Fmi2Status>;
 /// (name, allowed states, status when allowed, message when allowed, call)
 type Row = (
@@ -78,14 +88,6 @@ const ME_NAMES: [&str; 10] = [
 /// from the standard, independently of the implementation's masks).
 fn call_table() -> Vec<Row> {
     use State::*;
-    const ALL_LIVE: &[State] = &[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ];
     const GETTERS: &[State] = &[
         InitializationMode,
         StepComplete,
@@ -316,15 +318,6 @@ fn call_table() -> Vec<Row> {
 #[test]
 fn call_sequence_matrix() {
     use State::*;
-    const REACHABLE: [State; 7] = [
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-        Fatal,
-    ];
     let table = call_table();
     let me = "Model Exchange is not supported";
     assert_eq!(
@@ -393,15 +386,7 @@ fn call_sequence_matrix() {
 #[test]
 fn free_instance_is_safe_in_every_state_and_with_null() {
     unsafe { fmi2FreeInstance(ptr::null_mut()) };
-    for s in [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-    ] {
+    for s in REACHABLE {
         let mut h = probe_in(s);
         if s != State::Fatal {
             h.get_state(); // owned states are freed with the instance

@@ -5,9 +5,7 @@ use crate::fmi2::*;
 
 fn lag_run(fmu: &Fmu, k: usize) -> Vec<u64> {
     let h = lag(fmu);
-    h.sr(TAU, 0.01 + 0.01 * k as f64);
-    h.init();
-    h.sr(U, k as f64 - 3.5);
+    h.init_lag(0.01 + 0.01 * k as f64, k as f64 - 3.5);
     h.run(2000, 0.001)
 }
 

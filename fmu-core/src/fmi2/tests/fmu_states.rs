@@ -11,9 +11,7 @@ use crate::fmi2::*;
 fn reset_then_rerun_is_bit_exact() {
     let fmu = Fmu::new("reset");
     let h = lag(&fmu);
-    h.sr(TAU, 0.037);
-    h.init();
-    h.sr(U, 0.7);
+    h.init_lag(0.037, 0.7);
     let a = h.run(200, 0.003);
     assert_eq!(h.reset(), Fmi2Status::Ok);
     assert_eq!(h.state(), State::Instantiated);
@@ -22,9 +20,7 @@ fn reset_then_rerun_is_bit_exact() {
     assert_eq!(h.real(TAU), 0.1, "reset restores start values");
     assert_eq!(h.real(U), 1.0);
     assert_eq!(h.reset(), Fmi2Status::Ok);
-    h.sr(TAU, 0.037);
-    h.init();
-    h.sr(U, 0.7);
+    h.init_lag(0.037, 0.7);
     let b = h.run(200, 0.003);
     assert_eq!(a, b);
 }
@@ -88,9 +84,7 @@ fn fmu_state_of_another_instance_is_refused() {
 fn serialize_deserialize_is_bit_exact_across_instances() {
     let fmu = Fmu::new("serial");
     let h = lag(&fmu);
-    h.sr(TAU, 0.05);
-    h.init();
-    h.sr(U, -2.0);
+    h.init_lag(0.05, -2.0);
     h.run(30, 0.01);
     let s = h.get_state();
     let bytes = h.serialize(s);
@@ -175,11 +169,7 @@ fn garbage_deserialization_is_an_error_never_a_panic() {
         let mut t: Fmi2FmuState = ptr::null_mut();
         assert_eq!(g.deserialize(b, &mut t), Fmi2Status::Error, "{b:?}");
         assert!(t.is_null(), "no state handed out on error");
-        assert!(
-            g.logged_error(&["fmi2DeSerializeFMUstate", "serialized FMU state"]),
-            "{:?}",
-            g.msgs()
-        );
+        g.assert_logged_error(&["fmi2DeSerializeFMUstate", "serialized FMU state"]);
     }
     // A flipped payload byte (a time, a value) may decode to another valid
     // state; it must never crash.
@@ -194,11 +184,7 @@ fn garbage_deserialization_is_an_error_never_a_panic() {
     let p = probe();
     let mut t: Fmi2FmuState = ptr::null_mut();
     assert_eq!(p.deserialize(&good, &mut t), Fmi2Status::Error);
-    assert!(
-        p.logged_error(&["belongs to the FMU with GUID", PROBE_GUID]),
-        "{:?}",
-        p.msgs()
-    );
+    p.assert_logged_error(&["belongs to the FMU with GUID", PROBE_GUID]);
     // NULL arguments.
     let g = lag(&fmu);
     assert_eq!(

@@ -40,15 +40,11 @@ fn wrong_guid_gives_null_and_names_both() {
     let bad = c"{00000000-0000-0000-0000-000000000000}";
     let h = instantiate("x", FMI2_CO_SIMULATION, bad, &fmu.uri1, false);
     assert!(h.c.is_null());
-    assert!(
-        h.logged_error(&[
-            "GUID mismatch",
-            bad.to_str().unwrap(),
-            fmu.guid.to_str().unwrap()
-        ]),
-        "{:?}",
-        h.msgs()
-    );
+    h.assert_logged_error(&[
+        "GUID mismatch",
+        bad.to_str().unwrap(),
+        fmu.guid.to_str().unwrap(),
+    ]);
 }
 
 #[test]
@@ -90,11 +86,7 @@ fn model_exchange_and_bad_arguments_give_null_with_reason() {
     let missing = CString::new(format!("{}/nowhere", fmu.uri3.to_str().unwrap())).unwrap();
     let h = instantiate("x", FMI2_CO_SIMULATION, &fmu.guid, &missing, false);
     assert!(h.c.is_null());
-    assert!(
-        h.logged_error(&["cannot read", "nowhere/model.json"]),
-        "{:?}",
-        h.msgs()
-    );
+    h.assert_logged_error(&["cannot read", "nowhere/model.json"]);
     // NULL GUID and location.
     let sink = Sink::default();
     let cb = callbacks(&sink);

@@ -9,6 +9,7 @@ use std::sync::Mutex;
 
 use crate::description::guid_of;
 use crate::fmi2::instance::{Instance, State};
+use crate::fmi2::uri::percent_encode_path;
 use crate::fmi2::*;
 
 // ----- capturing logger -----------------------------------------------------------
@@ -79,20 +80,6 @@ pub const Y0: u32 = 1;
 pub const U: u32 = 2;
 pub const Y: u32 = 3;
 
-/// Percent-encode a path for a file URI (RFC 3986 unreserved and '/' kept).
-fn encode(path: &std::path::Path) -> String {
-    use std::os::unix::ffi::OsStrExt;
-    let mut s = String::new();
-    for &b in path.as_os_str().as_bytes() {
-        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
-            s.push(b as char);
-        } else {
-            s.push_str(&format!("%{b:02X}"));
-        }
-    }
-    s
-}
-
 /// An unpacked test_lag FMU: `<tmp>/apfmu tests ü 100%/<tag>/resources`.
 pub struct Fmu {
     root: PathBuf,
@@ -111,7 +98,7 @@ impl Fmu {
         let res = root.join("resources");
         std::fs::create_dir_all(&res).unwrap();
         std::fs::write(res.join("model.json"), MODEL_JSON).unwrap();
-        let enc = encode(&res);
+        let enc = percent_encode_path(&res);
         assert!(
             enc.contains("%20") && enc.contains("%25") && enc.contains("%C3%BC"),
             "{enc}"
@@ -259,6 +246,11 @@ impl H {
             m.status == Fmi2Status::Error as c_int && needles.iter().all(|n| m.text.contains(n))
         })
     }
+    /// Assert [`logged_error`](Self::logged_error), showing the log if not.
+    #[track_caller]
+    pub fn assert_logged_error(&self, needles: &[&str]) {
+        assert!(self.logged_error(needles), "{:?}", self.msgs());
+    }
     pub fn logged(&self, needles: &[&str]) -> bool {
         self.msgs()
             .iter()
@@ -314,6 +306,12 @@ impl H {
         assert_eq!(self.setup(), Fmi2Status::Ok, "{:?}", self.msgs());
         assert_eq!(self.enter(), Fmi2Status::Ok, "{:?}", self.msgs());
         assert_eq!(self.exit(), Fmi2Status::Ok, "{:?}", self.msgs());
+    }
+    /// test_lag: set tau, initialize, set the input u (statuses unchecked).
+    pub fn init_lag(&self, tau: f64, u: f64) {
+        self.sr(TAU, tau);
+        self.init();
+        self.sr(U, u);
     }
     pub fn step(&self, h: f64) -> Fmi2Status {
         unsafe { fmi2DoStep(self.c, self.time(), h, FMI2_TRUE) }

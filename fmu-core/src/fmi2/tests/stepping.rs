@@ -47,11 +47,7 @@ fn do_step_checks_time_and_step_size() {
     );
     // Going back in time is refused, naming both times.
     assert_eq!(unsafe { fmi2DoStep(x.c, 0.5, 0.001, 1) }, Fmi2Status::Error);
-    assert!(
-        x.logged_error(&["currentCommunicationPoint = 0.5", "FMU's time 1.00"]),
-        "{:?}",
-        x.msgs()
-    );
+    x.assert_logged_error(&["currentCommunicationPoint = 0.5", "FMU's time 1.00"]);
 }
 
 #[test]
@@ -121,11 +117,7 @@ fn nan_output_is_never_published() {
     let p = probe_in(State::StepComplete);
     p.si(pvr::FAULT, FAULT_NAN);
     assert_eq!(p.step(0.01), Fmi2Status::Error);
-    assert!(
-        p.logged_error(&["fmi2DoStep", "output 'y'", "NaN"]),
-        "{:?}",
-        p.msgs()
-    );
+    p.assert_logged_error(&["fmi2DoStep", "output 'y'", "NaN"]);
     assert_eq!(p.state(), State::Error);
 }
 
@@ -134,15 +126,11 @@ fn model_errors_and_warnings_are_forwarded() {
     let p = probe_in(State::StepComplete);
     p.si(pvr::FAULT, FAULT_ERROR);
     assert_eq!(p.step(0.01), Fmi2Status::Error);
-    assert!(
-        p.logged_error(&[
-            "fmi2DoStep",
-            "step from t = 0",
-            "probe refuses: 100% broken"
-        ]),
-        "{:?}",
-        p.msgs()
-    );
+    p.assert_logged_error(&[
+        "fmi2DoStep",
+        "step from t = 0",
+        "probe refuses: 100% broken",
+    ]);
     assert_eq!(p.state(), State::Error);
     let p = probe_in(State::StepComplete);
     p.si(pvr::FAULT, FAULT_WARNING);

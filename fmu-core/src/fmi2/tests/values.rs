@@ -91,11 +91,7 @@ fn nan_and_inf_are_refused_naming_the_variable() {
         let h = lag(&fmu);
         h.init();
         assert_eq!(h.sr(U, bad), Fmi2Status::Error);
-        assert!(
-            h.logged_error(&["fmi2SetReal", "'u'", "finite"]),
-            "{:?}",
-            h.msgs()
-        );
+        h.assert_logged_error(&["fmi2SetReal", "'u'", "finite"]);
         assert_eq!(h.state(), State::Error);
         assert_eq!(h.real(U), 1.0, "nothing written");
     }
@@ -121,11 +117,7 @@ fn bad_value_references_types_and_pointers() {
     let h = lag(&fmu);
     h.init();
     assert_eq!(h.gr(99).0, Fmi2Status::Error);
-    assert!(
-        h.logged_error(&["fmi2GetReal", "value reference 99", "valid: 0 .. 3"]),
-        "{:?}",
-        h.msgs()
-    );
+    h.assert_logged_error(&["fmi2GetReal", "value reference 99", "valid: 0 .. 3"]);
     h.reset();
     h.init();
     assert_eq!(h.sr(1234, 1.0), Fmi2Status::Error);
@@ -133,11 +125,7 @@ fn bad_value_references_types_and_pointers() {
     h.reset();
     h.init();
     assert_eq!(h.gi(TAU).0, Fmi2Status::Error);
-    assert!(
-        h.logged_error(&["fmi2GetInteger", "'tau'", "Real", "use fmi2GetReal"]),
-        "{:?}",
-        h.msgs()
-    );
+    h.assert_logged_error(&["fmi2GetInteger", "'tau'", "Real", "use fmi2GetReal"]);
     h.reset();
     h.init();
     assert_eq!(h.si(U, 1), Fmi2Status::Error);
@@ -184,20 +172,12 @@ fn bad_value_references_types_and_pointers() {
 fn ranges_are_errors_for_parameters_and_inputs() {
     let p = probe_in(State::InitializationMode);
     assert_eq!(p.sr(pvr::TAU, -1.0), Fmi2Status::Error);
-    assert!(
-        p.logged_error(&["'tau'", "-1 s", "allowed 0.000001 .. 1000000 s"]),
-        "{:?}",
-        p.msgs()
-    );
+    p.assert_logged_error(&["'tau'", "-1 s", "allowed 0.000001 .. 1000000 s"]);
     // Inputs outside their declared min/max are errors too (a negative
     // absolute pressure is no operating point), and nothing is written.
     let p = probe_in(State::StepComplete);
     assert_eq!(p.sr(pvr::U, 250.0), Fmi2Status::Error);
-    assert!(
-        p.logged_error(&["'u' = 250", "-100 .. 100"]),
-        "{:?}",
-        p.msgs()
-    );
+    p.assert_logged_error(&["'u' = 250", "-100 .. 100"]);
     let p = probe_in(State::Instantiated);
     assert_eq!(p.si(pvr::N, 11), Fmi2Status::Error);
     assert!(p.logged_error(&["'n' = 11", "allowed 1 .. 10"]));
@@ -210,11 +190,7 @@ fn enumerations_must_name_an_item() {
     for bad in [0, 4, -1] {
         let p = probe_in(State::Instantiated);
         assert_eq!(p.si(pvr::MODE, bad), Fmi2Status::Error);
-        assert!(
-            p.logged_error(&["'mode'", "enumeration 'Mode'", "1 = a, 2 = b, 3 = c"]),
-            "{:?}",
-            p.msgs()
-        );
+        p.assert_logged_error(&["'mode'", "enumeration 'Mode'", "1 = a, 2 = b, 3 = c"]);
     }
     let p = probe_in(State::Instantiated);
     assert_eq!(p.si(pvr::MODE, 2), Fmi2Status::Ok);
@@ -257,11 +233,7 @@ fn what_can_be_set_when() {
                 );
             } else {
                 assert_eq!(s, Fmi2Status::Error, "{name} in {}", state.name());
-                assert!(
-                    p.logged_error(&[&format!("'{name}'"), "cannot be set"]),
-                    "{:?}",
-                    p.msgs()
-                );
+                p.assert_logged_error(&[&format!("'{name}'"), "cannot be set"]);
             }
         }
     }
@@ -318,11 +290,7 @@ fn setup_experiment_checks_its_arguments() {
             )
         };
         assert_eq!(s, Fmi2Status::Error);
-        assert!(
-            p.logged_error(&["fmi2SetupExperiment", needle]),
-            "{:?}",
-            p.msgs()
-        );
+        p.assert_logged_error(&["fmi2SetupExperiment", needle]);
     }
     // Start time and stop time are honoured.
     let p = probe();
