@@ -12,13 +12,8 @@ use crate::input::{Blob, Size};
 impl Harness {
     /// `fmi2GetFMUstate` into table entry `st` (or a NULL slot).
     pub fn get_state(&mut self, slot: u8, st: u8, null: bool) {
-        let Some((i, c, _)) = self.slot(slot) else {
-            return;
-        };
-        let k = st as usize % STATES;
-        let p = self.state_slot(k, null);
-        let s = unsafe { fmi2GetFMUstate(c, p) };
-        self.after(i, "fmi2GetFMUstate", s);
+        let got = self.with_state_slot(slot, st, null, "fmi2GetFMUstate", fmi2GetFMUstate);
+        let Some((i, k, s)) = got else { return };
         if s == Fmi2Status::Ok {
             assert!(!self.states[k].is_null(), "fmi2GetFMUstate OK but no state");
             self.from_bytes[k] = self.tainted(i);
@@ -41,19 +36,33 @@ impl Harness {
 
     /// `fmi2FreeFMUstate` of table entry `st` (or a NULL slot).
     pub fn free_state(&mut self, slot: u8, st: u8, null: bool) {
-        let Some((i, c, _)) = self.slot(slot) else {
-            return;
-        };
-        let k = st as usize % STATES;
-        let p = self.state_slot(k, null);
-        let s = unsafe { fmi2FreeFMUstate(c, p) };
-        self.after(i, "fmi2FreeFMUstate", s);
+        let got = self.with_state_slot(slot, st, null, "fmi2FreeFMUstate", fmi2FreeFMUstate);
+        let Some((_, k, s)) = got else { return };
         if s == Fmi2Status::Ok && !null {
             assert!(
                 self.states[k].is_null(),
                 "fmi2FreeFMUstate OK but the pointer is not NULL"
             );
         }
+    }
+
+    /// `f` (named `name`) on the op's slot with a pointer to table entry
+    /// `st` (or NULL), then the common checks: (slot index, entry, status),
+    /// None if the slot is empty.
+    fn with_state_slot(
+        &mut self,
+        slot: u8,
+        st: u8,
+        null: bool,
+        name: &str,
+        f: unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status,
+    ) -> Option<(usize, usize, Fmi2Status)> {
+        let (i, c, _) = self.slot(slot)?;
+        let k = st as usize % STATES;
+        let p = self.state_slot(k, null);
+        let s = unsafe { f(c, p) };
+        self.after(i, name, s);
+        Some((i, k, s))
     }
 
     /// `fmi2SerializedFMUstateSize` of table entry `st` (or into NULL).

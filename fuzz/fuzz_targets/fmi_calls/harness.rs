@@ -112,14 +112,14 @@ impl Harness {
             } => self.do_step(slot, t, h, no_prior),
             Op::Steps { slot, n, h } => self.steps(slot, n, h),
             Op::SetInputs { slot, vals } => self.set_inputs(slot, &vals),
-            op @ (Op::GetReal { .. }
-            | Op::GetInteger { .. }
-            | Op::GetBoolean { .. }
-            | Op::GetString { .. }) => self.get(op),
-            op @ (Op::SetReal { .. }
-            | Op::SetInteger { .. }
-            | Op::SetBoolean { .. }
-            | Op::SetString { .. }) => self.set(op),
+            Op::GetReal(a) => self.get_real(&a),
+            Op::GetInteger(a) => self.get_only(&a, 0, "fmi2GetInteger", fmi2GetInteger),
+            Op::GetBoolean(a) => self.get_only(&a, 0, "fmi2GetBoolean", fmi2GetBoolean),
+            Op::GetString(a) => self.get_string(&a),
+            Op::SetReal(a) => self.set(&a, "fmi2SetReal", fmi2SetReal, |x| x.get()),
+            Op::SetInteger(a) => self.set(&a, "fmi2SetInteger", fmi2SetInteger, |&x| x),
+            Op::SetBoolean(a) => self.set(&a, "fmi2SetBoolean", fmi2SetBoolean, |&x| x),
+            Op::SetString(a) => self.set_string(&a),
             Op::GetState { slot, st, null } => self.get_state(slot, st, null),
             Op::SetState { slot, st } => self.set_state(slot, st),
             Op::FreeState { slot, st, null } => self.free_state(slot, st, null),

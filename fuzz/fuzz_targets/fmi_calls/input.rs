@@ -2,7 +2,9 @@
 //! the edges (NaN, infinities, value references out of range, NULL
 //! pointers, corrupt FMU states). The derived `Arbitrary` reads the
 //! variants and fields in declaration order: reordering them changes what
-//! every saved corpus input means.
+//! every saved corpus input means. A variant holding a struct ([`Get`],
+//! [`Set`]) reads the struct's fields in order, exactly as if they were
+//! written in the variant.
 
 use std::ffi::CString;
 
@@ -220,6 +222,25 @@ pub enum Cat {
     Null,
 }
 
+/// The arguments of a getter: value references (the first `MAX_ARRAY` are
+/// sent) and whether to pass NULL for the `vr` and `value` arrays.
+#[derive(Arbitrary, Debug, Clone)]
+pub struct Get {
+    pub slot: u8,
+    pub vrs: Vec<Vr>,
+    pub null_vr: bool,
+    pub null_val: bool,
+}
+
+/// The arguments of a setter: value references with values of type `V`.
+#[derive(Arbitrary, Debug, Clone)]
+pub struct Set<V> {
+    pub slot: u8,
+    pub items: Vec<(Vr, V)>,
+    pub null_vr: bool,
+    pub null_val: bool,
+}
+
 #[derive(Arbitrary, Debug, Clone)]
 pub enum Op {
     Instantiate {
@@ -280,54 +301,14 @@ pub enum Op {
         slot: u8,
         vals: Vec<Real>,
     },
-    GetReal {
-        slot: u8,
-        vrs: Vec<Vr>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    GetInteger {
-        slot: u8,
-        vrs: Vec<Vr>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    GetBoolean {
-        slot: u8,
-        vrs: Vec<Vr>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    GetString {
-        slot: u8,
-        vrs: Vec<Vr>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    SetReal {
-        slot: u8,
-        items: Vec<(Vr, Real)>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    SetInteger {
-        slot: u8,
-        items: Vec<(Vr, i32)>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    SetBoolean {
-        slot: u8,
-        items: Vec<(Vr, i32)>,
-        null_vr: bool,
-        null_val: bool,
-    },
-    SetString {
-        slot: u8,
-        items: Vec<(Vr, Str)>,
-        null_vr: bool,
-        null_val: bool,
-    },
+    GetReal(Get),
+    GetInteger(Get),
+    GetBoolean(Get),
+    GetString(Get),
+    SetReal(Set<Real>),
+    SetInteger(Set<i32>),
+    SetBoolean(Set<i32>),
+    SetString(Set<Str>),
     GetState {
         slot: u8,
         st: u8,

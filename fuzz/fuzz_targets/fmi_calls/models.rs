@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use axial_piston_fmu::description::{guid_of, Description};
-use axial_piston_fmu::registry::{Causality, Store};
+use axial_piston_fmu::fmi2::uri::percent_encode_path;
+use axial_piston_fmu::registry::{Causality, Registry, Store};
 
 const LAG_JSON: &str = r#"{"kind":"test_lag","model_identifier":"TestLag","parameters":{"tau":{"value":0.1,"unit":"s","provenance":"assumed"},"y0":{"value":0.0,"provenance":"assumed"}}}"#;
 
@@ -38,19 +39,6 @@ pub struct Env {
 
 static ENV: OnceLock<Env> = OnceLock::new();
 
-fn encode(path: &Path) -> String {
-    use std::os::unix::ffi::OsStrExt;
-    let mut s = String::new();
-    for &b in path.as_os_str().as_bytes() {
-        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
-            s.push(b as char);
-        } else {
-            s.push_str(&format!("%{b:02X}"));
-        }
-    }
-    s
-}
-
 const TMP_PREFIX: &str = "apfmu fuzz 100% ";
 
 /// Remove the temporary folders of fuzz processes that are gone.
@@ -67,6 +55,15 @@ fn remove_stale(tmp: &Path) {
     }
 }
 
+/// The value references of the Real variables of this causality.
+fn real_vrs(reg: &Registry, causality: Causality) -> Vec<u32> {
+    reg.variables
+        .iter()
+        .filter(|v| v.causality == causality && v.var_type.store() == Store::Real)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
 /// Lay out `<dir>/resources` for a description: model.json and the files
 /// it names (from `machines/resources`).
 fn model(dir: &Path, json: &[u8], machines: &Path) -> Model {
@@ -81,25 +78,15 @@ fn model(dir: &Path, json: &[u8], machines: &Path) -> Model {
             .unwrap_or_else(|e| panic!("cannot copy {}: {e}", from.display()));
     }
     let reg = axial_piston_fmu::models::registry_for(&desc, Some(&res)).expect("registry builds");
-    let enc = encode(&res);
+    let enc = percent_encode_path(&res);
     Model {
         guid: CString::new(guid_of(json)).unwrap(),
         uri3: CString::new(format!("file://{enc}/")).unwrap(),
         uri1: CString::new(format!("file:{enc}")).unwrap(),
         plain: CString::new(res.to_string_lossy().into_owned()).unwrap(),
         n_vars: reg.variables.len() as u32,
-        real_outputs: reg
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.var_type.store() == Store::Real)
-            .map(|v| v.value_reference)
-            .collect(),
-        real_inputs: reg
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Input && v.var_type.store() == Store::Real)
-            .map(|v| v.value_reference)
-            .collect(),
+        real_outputs: real_vrs(&reg, Causality::Output),
+        real_inputs: real_vrs(&reg, Causality::Input),
         vars: reg.variables.iter().map(|v| v.value_reference).collect(),
     }
 }
