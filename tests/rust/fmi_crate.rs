@@ -219,59 +219,54 @@ fn check_parameters(fmu: &Fmu, inst: &mut InstanceCS, phase: &str) -> (usize, Ve
         let at = format!("{phase}: parameter {name} (vr {vr})");
         let xml = fmu.xml.get(name);
         let xml_start = xml.and_then(|x| x.start.clone());
-        let r: Result<(), String> = (|| {
-            match &sv.elem {
-                ScalarVariableElement::Real(r) => {
-                    let start = r.start.ok_or("Real parameter without a start value")?;
-                    let got = get_real(inst, vr)?;
-                    if !same_real(got, start) {
-                        return Err(format!("fmi2GetReal = {got:?}, XML start = {start:?}"));
-                    }
-                }
-                ScalarVariableElement::Integer(i) => {
-                    let start = i.start.ok_or("Integer parameter without a start value")?;
-                    let got = get_integer(inst, vr)?;
-                    if got != start {
-                        return Err(format!("fmi2GetInteger = {got}, XML start = {start}"));
-                    }
-                }
-                ScalarVariableElement::Boolean(b) => {
-                    let start = b.start.ok_or("Boolean parameter without a start value")?;
-                    let got = get_boolean(inst, vr)?;
-                    if got != start {
-                        return Err(format!("fmi2GetBoolean = {got}, XML start = {start}"));
-                    }
-                }
-                ScalarVariableElement::String => {
-                    check_xml_type(xml, "String")?;
-                    let start = xml_start.ok_or("String parameter without a start value")?;
-                    let got = get_string(inst, vr)?;
-                    if got != start {
-                        return Err(format!("fmi2GetString = {got:?}, XML start = {start:?}"));
-                    }
-                }
-                ScalarVariableElement::Enumeration => {
-                    check_xml_type(xml, "Enumeration")?;
-                    let text = xml_start.ok_or("Enumeration parameter without a start value")?;
-                    let start: i32 = text
-                        .trim()
-                        .parse()
-                        .map_err(|e| format!("Enumeration start {text:?} is not an int: {e}"))?;
-                    let got = get_integer(inst, vr)?;
-                    if got != start {
-                        return Err(format!(
-                            "fmi2GetInteger (enumeration) = {got}, XML start = {start}"
-                        ));
-                    }
-                }
+        let r: Result<(), String> = (|| match &sv.elem {
+            ScalarVariableElement::Real(r) => {
+                let start = r.start.ok_or("Real parameter without a start value")?;
+                let got = get_real(inst, vr)?;
+                agree("fmi2GetReal", same_real(got, start), got, start)
             }
-            Ok(())
+            ScalarVariableElement::Integer(i) => {
+                let start = i.start.ok_or("Integer parameter without a start value")?;
+                let got = get_integer(inst, vr)?;
+                agree("fmi2GetInteger", got == start, got, start)
+            }
+            ScalarVariableElement::Boolean(b) => {
+                let start = b.start.ok_or("Boolean parameter without a start value")?;
+                let got = get_boolean(inst, vr)?;
+                agree("fmi2GetBoolean", got == start, got, start)
+            }
+            ScalarVariableElement::String => {
+                check_xml_type(xml, "String")?;
+                let start = xml_start.ok_or("String parameter without a start value")?;
+                let got = get_string(inst, vr)?;
+                agree("fmi2GetString", got == start, got, start)
+            }
+            ScalarVariableElement::Enumeration => {
+                check_xml_type(xml, "Enumeration")?;
+                let text = xml_start.ok_or("Enumeration parameter without a start value")?;
+                let start: i32 = text
+                    .trim()
+                    .parse()
+                    .map_err(|e| format!("Enumeration start {text:?} is not an int: {e}"))?;
+                let got = get_integer(inst, vr)?;
+                agree("fmi2GetInteger (enumeration)", got == start, got, start)
+            }
         })();
         if let Err(e) = r {
             bad.push(format!("{at}: {e}"));
         }
     }
     (n, bad)
+}
+
+/// Ok if `same`, else "`what` = got, XML start = start" (Debug: for
+/// integers and booleans the same text as Display, strings quoted).
+fn agree<T: std::fmt::Debug>(what: &str, same: bool, got: T, start: T) -> Result<(), String> {
+    if same {
+        Ok(())
+    } else {
+        Err(format!("{what} = {got:?}, XML start = {start:?}"))
+    }
 }
 
 /// The crate's element type must agree with the raw XML (sanity check of
