@@ -11,7 +11,7 @@
 //!   registry and the FMU states it owns;
 //! - [`logger`]: forwarding to the importer's printf-style logger;
 //! - [`fmu_state`]: FMU state snapshots and their serialized form;
-//! - [`uri`]: `fmuResourceLocation` parsing.
+//! - [`uri`]: `fmuResourceLocation` parsing (and percent-encoding a path).
 //!
 //! Rules kept here: no global mutable state (every instance owns all it
 //! needs, so instances run on different threads independently), no
