@@ -124,31 +124,29 @@ fn ok(what: &str, r: Result<Fmi2Res, Fmi2Error>) -> Result<(), String> {
     }
 }
 
-fn get_real(inst: &mut InstanceCS, vr: u32) -> Result<f64, String> {
-    let mut v = [0.0];
-    ok(
-        &format!("fmi2GetReal(vr {vr})"),
-        inst.get_real(&[vr], &mut v),
-    )?;
+/// One value through `get` (a getter of the `fmi` crate), named `fname` in
+/// the error.
+fn get1<T: Copy + Default>(
+    fname: &str,
+    vr: u32,
+    get: impl FnOnce(&[u32], &mut [T]) -> Result<Fmi2Res, Fmi2Error>,
+) -> Result<T, String> {
+    let mut v = [T::default()];
+    ok(&format!("{fname}(vr {vr})"), get(&[vr], &mut v))?;
     Ok(v[0])
+}
+
+fn get_real(inst: &mut InstanceCS, vr: u32) -> Result<f64, String> {
+    get1("fmi2GetReal", vr, |vr, v| inst.get_real(vr, v))
 }
 
 fn get_integer(inst: &mut InstanceCS, vr: u32) -> Result<i32, String> {
-    let mut v = [0];
-    ok(
-        &format!("fmi2GetInteger(vr {vr})"),
-        inst.get_integer(&[vr], &mut v),
-    )?;
-    Ok(v[0])
+    get1("fmi2GetInteger", vr, |vr, v| inst.get_integer(vr, v))
 }
 
 fn get_boolean(inst: &mut InstanceCS, vr: u32) -> Result<bool, String> {
-    let mut v = [0];
-    ok(
-        &format!("fmi2GetBoolean(vr {vr})"),
-        inst.get_boolean(&[vr], &mut v),
-    )?;
-    Ok(v[0] != 0)
+    let b: i32 = get1("fmi2GetBoolean", vr, |vr, v| inst.get_boolean(vr, v))?;
+    Ok(b != 0)
 }
 
 fn get_string(inst: &mut InstanceCS, vr: u32) -> Result<String, String> {
@@ -168,6 +166,15 @@ fn set_real(inst: &mut InstanceCS, vr: u32, x: f64) -> Result<(), String> {
 /// setup_experiment (default-experiment tolerance, start 0, no stop time),
 /// enter and exit initialization mode.
 fn initialize(fmu: &Fmu, inst: &mut InstanceCS) -> Result<(), String> {
+    initialize_with(fmu, inst, |_| {})
+}
+
+/// [`initialize`], running `in_init` in initialization mode.
+fn initialize_with(
+    fmu: &Fmu,
+    inst: &mut InstanceCS,
+    in_init: impl FnOnce(&mut InstanceCS),
+) -> Result<(), String> {
     let tol = fmu
         .md()
         .default_experiment
@@ -178,6 +185,7 @@ fn initialize(fmu: &Fmu, inst: &mut InstanceCS) -> Result<(), String> {
         "fmi2EnterInitializationMode",
         inst.enter_initialization_mode(),
     )?;
+    in_init(inst);
     ok(
         "fmi2ExitInitializationMode",
         inst.exit_initialization_mode(),
@@ -211,59 +219,54 @@ fn check_parameters(fmu: &Fmu, inst: &mut InstanceCS, phase: &str) -> (usize, Ve
         let at = format!("{phase}: parameter {name} (vr {vr})");
         let xml = fmu.xml.get(name);
         let xml_start = xml.and_then(|x| x.start.clone());
-        let r: Result<(), String> = (|| {
-            match &sv.elem {
-                ScalarVariableElement::Real(r) => {
-                    let start = r.start.ok_or("Real parameter without a start value")?;
-                    let got = get_real(inst, vr)?;
-                    if !same_real(got, start) {
-                        return Err(format!("fmi2GetReal = {got:?}, XML start = {start:?}"));
-                    }
-                }
-                ScalarVariableElement::Integer(i) => {
-                    let start = i.start.ok_or("Integer parameter without a start value")?;
-                    let got = get_integer(inst, vr)?;
-                    if got != start {
-                        return Err(format!("fmi2GetInteger = {got}, XML start = {start}"));
-                    }
-                }
-                ScalarVariableElement::Boolean(b) => {
-                    let start = b.start.ok_or("Boolean parameter without a start value")?;
-                    let got = get_boolean(inst, vr)?;
-                    if got != start {
-                        return Err(format!("fmi2GetBoolean = {got}, XML start = {start}"));
-                    }
-                }
-                ScalarVariableElement::String => {
-                    check_xml_type(xml, "String")?;
-                    let start = xml_start.ok_or("String parameter without a start value")?;
-                    let got = get_string(inst, vr)?;
-                    if got != start {
-                        return Err(format!("fmi2GetString = {got:?}, XML start = {start:?}"));
-                    }
-                }
-                ScalarVariableElement::Enumeration => {
-                    check_xml_type(xml, "Enumeration")?;
-                    let text = xml_start.ok_or("Enumeration parameter without a start value")?;
-                    let start: i32 = text
-                        .trim()
-                        .parse()
-                        .map_err(|e| format!("Enumeration start {text:?} is not an int: {e}"))?;
-                    let got = get_integer(inst, vr)?;
-                    if got != start {
-                        return Err(format!(
-                            "fmi2GetInteger (enumeration) = {got}, XML start = {start}"
-                        ));
-                    }
-                }
+        let r: Result<(), String> = (|| match &sv.elem {
+            ScalarVariableElement::Real(r) => {
+                let start = r.start.ok_or("Real parameter without a start value")?;
+                let got = get_real(inst, vr)?;
+                agree("fmi2GetReal", same_real(got, start), got, start)
             }
-            Ok(())
+            ScalarVariableElement::Integer(i) => {
+                let start = i.start.ok_or("Integer parameter without a start value")?;
+                let got = get_integer(inst, vr)?;
+                agree("fmi2GetInteger", got == start, got, start)
+            }
+            ScalarVariableElement::Boolean(b) => {
+                let start = b.start.ok_or("Boolean parameter without a start value")?;
+                let got = get_boolean(inst, vr)?;
+                agree("fmi2GetBoolean", got == start, got, start)
+            }
+            ScalarVariableElement::String => {
+                check_xml_type(xml, "String")?;
+                let start = xml_start.ok_or("String parameter without a start value")?;
+                let got = get_string(inst, vr)?;
+                agree("fmi2GetString", got == start, got, start)
+            }
+            ScalarVariableElement::Enumeration => {
+                check_xml_type(xml, "Enumeration")?;
+                let text = xml_start.ok_or("Enumeration parameter without a start value")?;
+                let start: i32 = text
+                    .trim()
+                    .parse()
+                    .map_err(|e| format!("Enumeration start {text:?} is not an int: {e}"))?;
+                let got = get_integer(inst, vr)?;
+                agree("fmi2GetInteger (enumeration)", got == start, got, start)
+            }
         })();
         if let Err(e) = r {
             bad.push(format!("{at}: {e}"));
         }
     }
     (n, bad)
+}
+
+/// Ok if `same`, else "`what` = got, XML start = start" (Debug: for
+/// integers and booleans the same text as Display, strings quoted).
+fn agree<T: std::fmt::Debug>(what: &str, same: bool, got: T, start: T) -> Result<(), String> {
+    if same {
+        Ok(())
+    } else {
+        Err(format!("{what} = {got:?}, XML start = {start:?}"))
+    }
 }
 
 /// The crate's element type must agree with the raw XML (sanity check of
@@ -319,17 +322,10 @@ fn exercise(fmu: &Fmu) -> Result<(), String> {
     }
 
     let mut inst = fmu.instantiate("exercise");
-    let tol = md.default_experiment.as_ref().and_then(|d| d.tolerance);
-    ok("fmi2SetupExperiment", inst.setup_experiment(tol, 0.0, None))?;
-    ok(
-        "fmi2EnterInitializationMode",
-        inst.enter_initialization_mode(),
-    )?;
-    let (n, mut bad) = check_parameters(fmu, &mut inst, "initialization mode");
-    ok(
-        "fmi2ExitInitializationMode",
-        inst.exit_initialization_mode(),
-    )?;
+    let (mut n, mut bad) = (0, Vec::new());
+    initialize_with(fmu, &mut inst, |inst| {
+        (n, bad) = check_parameters(fmu, inst, "initialization mode");
+    })?;
     let (_, bad_after) = check_parameters(fmu, &mut inst, "after initialization");
     bad.extend(bad_after);
     if n == 0 {
