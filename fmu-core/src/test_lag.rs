@@ -3,8 +3,6 @@
 //! Not a product FMU: it exists so the FMI layer (call sequences, value
 //! dispatch, state snapshots, fuzzing) can be tested apart from the physics.
 
-use std::any::Any;
-
 use crate::description::{BuildError, Description};
 use crate::params::{ParamReader, ParamSpec};
 use crate::registry::{Registry, Values, VarSpec};

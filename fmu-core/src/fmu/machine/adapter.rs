@@ -12,7 +12,7 @@ use crate::fmu::machine::declarations::{
     output_names, parameter_specs, write_outputs, Choice, OutputCtx,
 };
 use crate::model::machine::{Inputs, Machine, Tables};
-use crate::model::swivel::{at_rest_mode, reactions, SwivelMode};
+use crate::model::swivel::{at_rest_mode, SwivelMode};
 use crate::registry::{Registry, Values};
 use crate::sim::coupled::CoupledMachineModel;
 use crate::sim::machine_piece::{pstate, snap_to_stops, Piece, IB, IP, IPHI, IV};
