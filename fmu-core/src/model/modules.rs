@@ -6,12 +6,12 @@
 
 use std::sync::Arc;
 
-use crate::model::mechanism::ball_joint_pair::BallJointPiston;
+use crate::model::mechanism::ball_joint::BallJoint;
 use crate::model::mechanism::chain_link::ChainLink;
 use crate::model::mechanism::direct_piston::DirectPiston;
 use crate::model::mechanism::double_spring::DoubleSpring;
 use crate::model::mechanism::inclined_spring::InclinedSpring;
-use crate::model::mechanism::p2_inclined_chain::{P2Chain, P2ChainParams as P2Geometry};
+use crate::model::mechanism::p2_chain::{P2Chain, P2ChainParams as P2Geometry};
 use crate::model::mechanism::pin_slider::PinSlider;
 use crate::model::mechanism::spring_pin::SpringPin;
 use crate::model::mechanism::Mechanism;
@@ -358,12 +358,12 @@ pub const SETTING_MODULES: &[SettingModule] = &[
         choice: "ball_joint",
         specs: BallJointParams::specs,
         build: |g, at| {
-            use crate::model::mechanism::ball_joint_pair::Side;
+            use crate::model::mechanism::ball_joint::Side;
             // Piston A pushes towards negative beta (retracted at the max
             // angle), piston B towards positive beta (retracted at the min).
             let q = BallJointParams::read(g, at.prefix);
             let side = if at.lower { Side::B } else { Side::A };
-            Ok(Arc::new(BallJointPiston::new(
+            Ok(Arc::new(BallJoint::new(
                 at.prefix,
                 side,
                 q.l1,

@@ -15,13 +15,13 @@
 //! (more displacement) and turns swash-plate points by `-beta` (clockwise in
 //! the drawing): `P(beta) = (x0 cos b + y0 sin b, -x0 sin b + y0 cos b)`.
 
-pub mod ball_joint_pair;
+pub mod ball_joint;
 pub mod chain_link;
 pub mod direct_piston;
 pub mod double_spring;
 pub mod geometry;
 pub mod inclined_spring;
-pub mod p2_inclined_chain;
+pub mod p2_chain;
 pub mod pin_slider;
 pub mod spring_pin;
 

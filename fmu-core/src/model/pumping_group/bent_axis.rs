@@ -8,7 +8,7 @@
 //! shaft axis in the plane of the flange ball centres: `x` along the shaft
 //! axis towards the barrel, `y` along the swivel axis, `z` up (the project's
 //! 2D mechanism frame is `x`-`z`). The barrel turns with the yoke by
-//! `Ry(beta)` (see [`crate::model::mechanism::ball_joint_pair`]): barrel axis
+//! `Ry(beta)` (see [`crate::model::mechanism::ball_joint`]): barrel axis
 //! `d = (cos b, 0, -sin b)`, its "up" `n = (sin b, 0, cos b)`.
 //!
 //! - Ball centre (thesis: piston base, ball socket) of a piston at shaft angle

@@ -56,7 +56,7 @@
 //!   (thesis: "setting piston stroke xmin"; take `beta_ref` where the piston
 //!   is most retracted and `xmin = 0` for the travel from there);
 //! - `R1` (thesis: distance from C to the head centre at the max swivel angle)
-//!   is not needed by the exact closure; it is derived, [`BallJointPiston::r1`],
+//!   is not needed by the exact closure; it is derived, [`BallJoint::r1`],
 //!   and can be checked against CAD.
 //!
 //! Piston B is piston A turned by 180 deg about the shaft axis (`y -> -y`,
@@ -156,7 +156,7 @@ impl Side {
 
 /// One C24 setting piston: rod on a housing ball joint, head in a yoke bore.
 #[derive(Debug, Clone)]
-pub struct BallJointPiston {
+pub struct BallJoint {
     /// A or B (B is A turned by 180 deg about the shaft axis).
     pub side: Side,
     /// Rod length, ball centre to head centre [m].
@@ -198,7 +198,7 @@ struct Closure {
     valid: bool,
 }
 
-impl BallJointPiston {
+impl BallJoint {
     /// Builds piston `side` and checks that it assembles at `beta_ref` (the
     /// whole swivel range is checked by [`super::check_range`] when the
     /// machine is built). `prefix` (with its trailing dot, e.g.
@@ -217,7 +217,7 @@ impl BallJointPiston {
         b: f64,
         xmin: f64,
         beta_ref: f64,
-    ) -> Result<BallJointPiston, String> {
+    ) -> Result<BallJoint, String> {
         let pre = prefix;
         for (n, v) in [
             ("l1", l1),
@@ -250,7 +250,7 @@ impl BallJointPiston {
                 l5 * 1e3
             ));
         }
-        let mut m = BallJointPiston {
+        let mut m = BallJoint {
             side,
             l1,
             l3,
@@ -419,9 +419,9 @@ impl BallJointPiston {
     }
 }
 
-impl Mechanism for BallJointPiston {
+impl Mechanism for BallJoint {
     fn kind(&self) -> &'static str {
-        "ball_joint_piston"
+        "ball_joint"
     }
 
     fn kinematics(&self, beta: f64) -> Kinematics {
@@ -496,13 +496,13 @@ mod tests {
     /// Sample end stops (assumed): -40 .. +40 deg.
     pub(crate) const C24_BETA: (f64, f64) = (-40.0 * DEG, 40.0 * DEG);
 
-    fn sample(side: Side) -> BallJointPiston {
+    fn sample(side: Side) -> BallJoint {
         let p = C24_195;
         let bref = match side {
             Side::A => C24_BETA.1,
             Side::B => C24_BETA.0,
         };
-        BallJointPiston::new(
+        BallJoint::new(
             side.default_prefix(),
             side,
             p[0],
@@ -521,7 +521,7 @@ mod tests {
 
     /// The samples and variants: inclined chamber, ball off the swivel
     /// height, rod inclined in the side view (3D), nonzero xmin.
-    fn cases() -> Vec<BallJointPiston> {
+    fn cases() -> Vec<BallJoint> {
         let mut v = vec![sample(Side::A), sample(Side::B)];
         for side in [Side::A, Side::B] {
             for (l1, l3, l4, l5, l6, l6c, a, b, xmin) in [
@@ -534,7 +534,7 @@ mod tests {
                 ),
             ] {
                 v.push(
-                    BallJointPiston::new(
+                    BallJoint::new(
                         side.default_prefix(),
                         side,
                         l1,
@@ -565,7 +565,7 @@ mod tests {
     }
 
     impl Indep {
-        fn of(m: &BallJointPiston) -> Indep {
+        fn of(m: &BallJoint) -> Indep {
             let g = m.side.sign();
             // B is A turned by 180 deg about the x axis
             let flip = Rotation3::from_axis_angle(
@@ -607,7 +607,7 @@ mod tests {
         }
     }
 
-    fn x_indep(m: &BallJointPiston, ind: &Indep, beta: f64) -> f64 {
+    fn x_indep(m: &BallJoint, ind: &Indep, beta: f64) -> f64 {
         ind.s(beta) - ind.s(m.beta_ref) + m.xmin
     }
 
@@ -789,7 +789,7 @@ mod tests {
     fn validation_names_the_parameter() {
         let p = C24_195;
         let mk = |l1: f64, a: f64, l3: f64| {
-            BallJointPiston::new(
+            BallJoint::new(
                 "setting_piston_A.",
                 Side::A,
                 l1,
@@ -818,7 +818,7 @@ mod tests {
         );
         let e = mk(p[0], 0.0, p[7]).unwrap_err();
         assert!(e.contains("undefined"), "{e}");
-        let e = BallJointPiston::new(
+        let e = BallJoint::new(
             "setting_piston_B.",
             Side::B,
             p[0],
@@ -838,7 +838,7 @@ mod tests {
         let m = sample(Side::A);
         assert!(!m.kinematics(130.0 * DEG).valid);
         let err = super::super::check_range(&m, 0.0, 130.0 * DEG, "setting piston A").unwrap_err();
-        assert!(err.contains("ball_joint_piston"), "{err}");
+        assert!(err.contains("ball_joint"), "{err}");
     }
 
     #[test]
@@ -850,6 +850,6 @@ mod tests {
         let p = m.head(0.3);
         assert_eq!(pts[2].1, [p[0], p[2]]);
         assert!(m.equations_html().contains("My = F dx/d&beta;"));
-        assert_eq!(m.kind(), "ball_joint_piston");
+        assert_eq!(m.kind(), "ball_joint");
     }
 }

@@ -303,7 +303,7 @@ impl P2Chain {
 
 impl Mechanism for P2Chain {
     fn kind(&self) -> &'static str {
-        "p2_inclined_chain"
+        "p2_chain"
     }
 
     fn kinematics(&self, beta: f64) -> Kinematics {
