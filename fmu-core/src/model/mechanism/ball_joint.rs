@@ -56,7 +56,7 @@
 //!   (thesis: "setting piston stroke xmin"; take `beta_ref` where the piston
 //!   is most retracted and `xmin = 0` for the travel from there);
 //! - `R1` (thesis: distance from C to the head centre at the max swivel angle)
-//!   is not needed by the exact closure; it is derived, [`BallJointPiston::r1`],
+//!   is not needed by the exact closure; it is derived, [`BallJoint::r1`],
 //!   and can be checked against CAD.
 //!
 //! Piston B is piston A turned by 180 deg about the shaft axis (`y -> -y`,
@@ -156,7 +156,7 @@ impl Side {
 
 /// One C24 setting piston: rod on a housing ball joint, head in a yoke bore.
 #[derive(Debug, Clone)]
-pub struct BallJointPiston {
+pub struct BallJoint {
     /// A or B (B is A turned by 180 deg about the shaft axis).
     pub side: Side,
     /// Rod length, ball centre to head centre [m].
@@ -198,7 +198,7 @@ struct Closure {
     valid: bool,
 }
 
-impl BallJointPiston {
+impl BallJoint {
     /// Builds piston `side` and checks that it assembles at `beta_ref` (the
     /// whole swivel range is checked by [`super::check_range`] when the
     /// machine is built). `prefix` (with its trailing dot, e.g.
@@ -217,7 +217,7 @@ impl BallJointPiston {
         b: f64,
         xmin: f64,
         beta_ref: f64,
-    ) -> Result<BallJointPiston, String> {
+    ) -> Result<BallJoint, String> {
         let pre = prefix;
         for (n, v) in [
             ("l1", l1),
@@ -250,7 +250,7 @@ impl BallJointPiston {
                 l5 * 1e3
             ));
         }
-        let mut m = BallJointPiston {
+        let mut m = BallJoint {
             side,
             l1,
             l3,
@@ -419,9 +419,9 @@ impl BallJointPiston {
     }
 }
 
-impl Mechanism for BallJointPiston {
+impl Mechanism for BallJoint {
     fn kind(&self) -> &'static str {
-        "ball_joint_piston"
+        "ball_joint"
     }
 
     fn kinematics(&self, beta: f64) -> Kinematics {
@@ -498,8 +498,8 @@ mod tests {
 
     /// Piston `side` from a geometry `p` (l1, l3, l4, l5, l6, l6c, a, b), its
     /// parameters named with the side's default prefix.
-    fn new(side: Side, p: [f64; 8], xmin: f64, beta_ref: f64) -> Result<BallJointPiston, String> {
-        BallJointPiston::new(
+    fn new(side: Side, p: [f64; 8], xmin: f64, beta_ref: f64) -> Result<BallJoint, String> {
+        BallJoint::new(
             side.default_prefix(),
             side,
             p[0],
@@ -515,7 +515,7 @@ mod tests {
         )
     }
 
-    fn sample(side: Side) -> BallJointPiston {
+    fn sample(side: Side) -> BallJoint {
         let bref = match side {
             Side::A => C24_BETA.1,
             Side::B => C24_BETA.0,
@@ -525,7 +525,7 @@ mod tests {
 
     /// The samples and variants: inclined chamber, ball off the swivel
     /// height, rod inclined in the side view (3D), nonzero xmin.
-    fn cases() -> Vec<BallJointPiston> {
+    fn cases() -> Vec<BallJoint> {
         let mut v = vec![sample(Side::A), sample(Side::B)];
         for side in [Side::A, Side::B] {
             for (p, xmin) in [
@@ -558,7 +558,7 @@ mod tests {
     }
 
     impl Indep {
-        fn of(m: &BallJointPiston) -> Indep {
+        fn of(m: &BallJoint) -> Indep {
             let g = m.side.sign();
             // B is A turned by 180 deg about the x axis
             let flip = Rotation3::from_axis_angle(
@@ -592,7 +592,7 @@ mod tests {
         }
     }
 
-    fn x_indep(m: &BallJointPiston, ind: &Indep, beta: f64) -> f64 {
+    fn x_indep(m: &BallJoint, ind: &Indep, beta: f64) -> f64 {
         ind.s(beta) - ind.s(m.beta_ref) + m.xmin
     }
 
@@ -763,7 +763,7 @@ mod tests {
         assert!(!m.kinematics(130.0 * DEG).valid);
         error_naming(
             super::super::check_range(&m, 0.0, 130.0 * DEG, "setting piston A"),
-            &["ball_joint_piston"],
+            &["ball_joint"],
         );
     }
 
@@ -776,6 +776,6 @@ mod tests {
         let p = m.head(0.3);
         assert_eq!(pts[2].1, [p[0], p[2]]);
         assert!(m.equations_html().contains("My = F dx/d&beta;"));
-        assert_eq!(m.kind(), "ball_joint_piston");
+        assert_eq!(m.kind(), "ball_joint");
     }
 }
