@@ -77,6 +77,56 @@ fn build_model(guid: &str, location: &str) -> Result<Box<dyn SimModel>, String> 
         .map_err(|e| format!("cannot build the model from '{}': {e}", file.display()))
 }
 
+/// The arguments of `fmi2Instantiate` checked in order (name, type, GUID,
+/// location), then the model built: the model and the GUID, or why not.
+fn checked_model(
+    name: Option<String>,
+    fmu_type: Fmi2Type,
+    guid: Option<String>,
+    location: Option<String>,
+) -> Result<(Box<dyn SimModel>, String), String> {
+    let name = name
+        .filter(|n| !n.is_empty())
+        .ok_or("instanceName is NULL or empty")?;
+    if fmu_type != FMI2_CO_SIMULATION {
+        return Err(if fmu_type == FMI2_MODEL_EXCHANGE {
+            format!("instance '{name}': fmuType fmi2ModelExchange is not supported; this FMU is Co-Simulation only")
+        } else {
+            format!(
+                "instance '{name}': fmuType {fmu_type} is not an fmi2Type (1 = fmi2CoSimulation)"
+            )
+        });
+    }
+    let guid = guid.ok_or_else(|| format!("instance '{name}': fmuGUID is NULL"))?;
+    let location =
+        location.ok_or_else(|| format!("instance '{name}': fmuResourceLocation is NULL"))?;
+    let model = build_model(&guid, &location).map_err(|e| format!("instance '{name}': {e}"))?;
+    Ok((model, guid))
+}
+
+/// After a panic in `fmi2Instantiate`: log it through a fresh logger (there
+/// is no instance), itself guarded against panics.
+///
+/// # Safety
+/// `functions` must point to valid callbacks (checked non-NULL before).
+unsafe fn log_instantiate_panic(
+    functions: *const Fmi2CallbackFunctions,
+    payload: Box<dyn std::any::Any + Send>,
+) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        let cb = &*functions;
+        let log = FmiLogger::new(cb.logger, cb.component_environment, "", true);
+        log.emit(
+            Fmi2Status::Fatal,
+            Category::Error,
+            &format!(
+                "fmi2Instantiate: internal error (panic: {})",
+                panic_message(&*payload)
+            ),
+        );
+    }));
+}
+
 /// `fmi2Instantiate`: Co-Simulation only. Returns NULL on any failure,
 /// logged through `functions->logger` when there is one.
 #[no_mangle]
@@ -115,24 +165,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ),
             );
         }
-        let built = (|| {
-            let name = name
-                .filter(|n| !n.is_empty())
-                .ok_or("instanceName is NULL or empty")?;
-            if fmu_type != FMI2_CO_SIMULATION {
-                return Err(if fmu_type == FMI2_MODEL_EXCHANGE {
-                    format!("instance '{name}': fmuType fmi2ModelExchange is not supported; this FMU is Co-Simulation only")
-                } else {
-                    format!("instance '{name}': fmuType {fmu_type} is not an fmi2Type (1 = fmi2CoSimulation)")
-                });
-            }
-            let guid = guid.ok_or_else(|| format!("instance '{name}': fmuGUID is NULL"))?;
-            let location = location
-                .ok_or_else(|| format!("instance '{name}': fmuResourceLocation is NULL"))?;
-            let model =
-                build_model(&guid, &location).map_err(|e| format!("instance '{name}': {e}"))?;
-            Ok::<_, String>((model, guid))
-        })();
+        let built = checked_model(name, fmu_type, guid, location);
         match built {
             Ok((model, guid)) => {
                 Box::into_raw(Box::new(Instance::new(model, guid, log))) as Fmi2Component
@@ -146,18 +179,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     match r {
         Ok(c) => c,
         Err(payload) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                let cb = &*functions;
-                let log = FmiLogger::new(cb.logger, cb.component_environment, "", true);
-                log.emit(
-                    Fmi2Status::Fatal,
-                    Category::Error,
-                    &format!(
-                        "fmi2Instantiate: internal error (panic: {})",
-                        panic_message(&*payload)
-                    ),
-                );
-            }));
+            log_instantiate_panic(functions, payload);
             ptr::null_mut()
         }
     }
