@@ -10,7 +10,7 @@ use axial_piston_fmu::fmi2::*;
 
 use crate::harness::{Harness, Slot, MAX_ARRAY, SLOTS};
 use crate::input::{Callbacks, Cat, FmuType, Guid, Name, Op, Real, Step, Str, Time, Uri};
-use crate::models::env;
+use crate::models::{env, Model};
 use crate::sink::{logger_fn, Sink};
 
 impl Harness {
@@ -38,50 +38,13 @@ impl Harness {
         let m = &e.models[mi];
         let other = &e.models[(mi + 1) % e.models.len()];
         let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
-        let g: *const c_char = match guid {
-            Guid::Right => m.guid.as_ptr(),
-            Guid::OtherModel => other.guid.as_ptr(),
-            Guid::Wrong => wrong.as_ptr(),
-            Guid::Null => ptr::null(),
-        };
-        let random;
-        let http = c"http://example.invalid/resources";
-        let missing = c"file:///nonexistent%20folder/%25s/";
-        let u: *const c_char = match &uri {
-            Uri::File3 => m.uri3.as_ptr(),
-            Uri::File1 => m.uri1.as_ptr(),
-            Uri::Plain => m.plain.as_ptr(),
-            Uri::OtherModel => other.uri3.as_ptr(),
-            Uri::Http => http.as_ptr(),
-            Uri::Missing => missing.as_ptr(),
-            Uri::Random(b) => {
-                random = Str::Bytes(b.clone()).get().unwrap_or_default();
-                random.as_ptr()
-            }
-            Uri::Null => ptr::null(),
-        };
-        let n: *const c_char = match name {
-            Name::Normal => c"fuzz".as_ptr(),
-            Name::Percent => c"fuzz %s %n 100%".as_ptr(),
-            Name::Empty => c"".as_ptr(),
-            Name::Null => ptr::null(),
-        };
-        let t = match fmu_type {
-            FmuType::CoSimulation => FMI2_CO_SIMULATION,
-            FmuType::ModelExchange => FMI2_MODEL_EXCHANGE,
-            FmuType::Raw(x) => x,
-        };
+        let g = guid_ptr(guid, m, other, &wrong);
+        let mut random = CString::default();
+        let u = uri_ptr(&uri, m, other, &mut random);
+        let n = name_ptr(name);
+        let t = type_code(fmu_type);
         let sink = Box::<Sink>::default();
-        let cb = Fmi2CallbackFunctions {
-            logger: match callbacks {
-                Callbacks::NoLogger => None,
-                _ => Some(logger_fn()),
-            },
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: &*sink as *const Sink as *mut c_void,
-        };
+        let cb = callbacks_for(callbacks, &sink);
         let cbp: *const Fmi2CallbackFunctions = match callbacks {
             Callbacks::NullStruct => ptr::null(),
             _ => &cb,
@@ -249,5 +212,68 @@ impl Harness {
         let x: Vec<f64> = vals.iter().take(n).map(|r| r.get()).collect();
         let s = unsafe { fmi2SetReal(c, m.real_inputs.as_ptr(), n, x.as_ptr()) };
         self.after(i, "fmi2SetReal(inputs)", s);
+    }
+}
+
+/// The fmuGUID: this model's, the other model's, `wrong` or NULL.
+fn guid_ptr(guid: Guid, m: &Model, other: &Model, wrong: &CString) -> *const c_char {
+    match guid {
+        Guid::Right => m.guid.as_ptr(),
+        Guid::OtherModel => other.guid.as_ptr(),
+        Guid::Wrong => wrong.as_ptr(),
+        Guid::Null => ptr::null(),
+    }
+}
+
+/// The fmuResourceLocation; `random` keeps the string of `Uri::Random`.
+fn uri_ptr(uri: &Uri, m: &Model, other: &Model, random: &mut CString) -> *const c_char {
+    let http = c"http://example.invalid/resources";
+    let missing = c"file:///nonexistent%20folder/%25s/";
+    match uri {
+        Uri::File3 => m.uri3.as_ptr(),
+        Uri::File1 => m.uri1.as_ptr(),
+        Uri::Plain => m.plain.as_ptr(),
+        Uri::OtherModel => other.uri3.as_ptr(),
+        Uri::Http => http.as_ptr(),
+        Uri::Missing => missing.as_ptr(),
+        Uri::Random(b) => {
+            *random = Str::Bytes(b.clone()).get().unwrap_or_default();
+            random.as_ptr()
+        }
+        Uri::Null => ptr::null(),
+    }
+}
+
+/// The instanceName.
+fn name_ptr(name: Name) -> *const c_char {
+    match name {
+        Name::Normal => c"fuzz".as_ptr(),
+        Name::Percent => c"fuzz %s %n 100%".as_ptr(),
+        Name::Empty => c"".as_ptr(),
+        Name::Null => ptr::null(),
+    }
+}
+
+/// The fmuType.
+fn type_code(fmu_type: FmuType) -> Fmi2Type {
+    match fmu_type {
+        FmuType::CoSimulation => FMI2_CO_SIMULATION,
+        FmuType::ModelExchange => FMI2_MODEL_EXCHANGE,
+        FmuType::Raw(x) => x,
+    }
+}
+
+/// The callbacks, with the capturing logger writing into `sink` or none
+/// (`Callbacks::NullStruct` passes NULL instead of these).
+fn callbacks_for(callbacks: Callbacks, sink: &Sink) -> Fmi2CallbackFunctions {
+    Fmi2CallbackFunctions {
+        logger: match callbacks {
+            Callbacks::NoLogger => None,
+            _ => Some(logger_fn()),
+        },
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: sink as *const Sink as *mut c_void,
     }
 }
