@@ -357,16 +357,25 @@ fn exercise(fmu: &Fmu) -> Result<(), String> {
     ok("fmi2Terminate", inst.terminate())
 }
 
-#[test]
-fn every_fmu_loads_initializes_with_xml_start_values_and_steps() {
+/// `check` on every built FMU in turn, collecting what it reports: the
+/// failures and the FMU files.
+fn on_every_fmu(mut check: impl FnMut(&Fmu, &mut Vec<String>)) -> (Vec<String>, Vec<PathBuf>) {
     let files = fmu_files();
     let mut failures = Vec::new();
     for path in &files {
         let fmu = Fmu::load(path);
-        if let Err(e) = exercise(&fmu) {
+        check(&fmu, &mut failures);
+    }
+    (failures, files)
+}
+
+#[test]
+fn every_fmu_loads_initializes_with_xml_start_values_and_steps() {
+    let (failures, files) = on_every_fmu(|fmu, failures| {
+        if let Err(e) = exercise(fmu) {
             failures.push(format!("{}: {e}", fmu.name()));
         }
-    }
+    });
     assert!(
         failures.is_empty(),
         "{} of {} FMUs failed:\n{}",
@@ -665,44 +674,45 @@ fn first_difference(fmu: &Fmu, a: &Trace, b: &Trace) -> Option<String> {
     None
 }
 
-#[test]
-fn two_interleaved_instances_match_runs_alone() {
-    let files = fmu_files();
-    let mut failures = Vec::new();
-    for path in &files {
-        let fmu = Fmu::load(path);
-        let [a, b] = configs(&fmu);
-        // each configuration alone
-        let alone: Vec<Trace> = [&a, &b]
-            .into_iter()
-            .map(|cfg| {
-                let mut r = Run::start(&fmu, cfg, "alone");
-                for k in 0..INDEPENDENCE_STEPS {
-                    r.step(k);
-                }
-                r.finish()
-            })
-            .collect();
-        // both at once, from the same import (same loaded library), interleaved
-        let mut ra = Run::start(&fmu, &a, "first");
-        let mut rb = Run::start(&fmu, &b, "second");
-        for k in 0..INDEPENDENCE_STEPS {
-            ra.step(k);
-            rb.step(k);
-        }
-        let together = [ra.finish(), rb.finish()];
-        if alone[0] == alone[1] {
-            failures.push(format!(
-                "{}: the two configurations give the same trace, the test would prove nothing",
-                fmu.name()
-            ));
-        }
-        for (i, (x, y)) in alone.iter().zip(&together).enumerate() {
-            if let Some(d) = first_difference(&fmu, x, y) {
-                failures.push(format!("{}: instance {}: {d}", fmu.name(), i + 1));
+/// Both configurations of [`configs`] alone, then both at once on two
+/// interleaved instances: each instance must give its lone trace.
+fn independence_failures(fmu: &Fmu, failures: &mut Vec<String>) {
+    let [a, b] = configs(fmu);
+    // each configuration alone
+    let alone: Vec<Trace> = [&a, &b]
+        .into_iter()
+        .map(|cfg| {
+            let mut r = Run::start(fmu, cfg, "alone");
+            for k in 0..INDEPENDENCE_STEPS {
+                r.step(k);
             }
+            r.finish()
+        })
+        .collect();
+    // both at once, from the same import (same loaded library), interleaved
+    let mut ra = Run::start(fmu, &a, "first");
+    let mut rb = Run::start(fmu, &b, "second");
+    for k in 0..INDEPENDENCE_STEPS {
+        ra.step(k);
+        rb.step(k);
+    }
+    let together = [ra.finish(), rb.finish()];
+    if alone[0] == alone[1] {
+        failures.push(format!(
+            "{}: the two configurations give the same trace, the test would prove nothing",
+            fmu.name()
+        ));
+    }
+    for (i, (x, y)) in alone.iter().zip(&together).enumerate() {
+        if let Some(d) = first_difference(fmu, x, y) {
+            failures.push(format!("{}: instance {}: {d}", fmu.name(), i + 1));
         }
     }
+}
+
+#[test]
+fn two_interleaved_instances_match_runs_alone() {
+    let (failures, _) = on_every_fmu(independence_failures);
     assert!(
         failures.is_empty(),
         "interleaved instances are not independent:\n{}",

@@ -38,8 +38,7 @@ fn instance_name_and_environment_are_kept() {
 fn wrong_guid_gives_null_and_names_both() {
     let fmu = Fmu::new("guid");
     let bad = c"{00000000-0000-0000-0000-000000000000}";
-    let h = instantiate("x", FMI2_CO_SIMULATION, bad, &fmu.uri1, false);
-    assert!(h.c.is_null());
+    let h = refused("x", FMI2_CO_SIMULATION, bad, &fmu.uri1);
     h.assert_logged_error(&[
         "GUID mismatch",
         bad.to_str().unwrap(),
@@ -65,27 +64,16 @@ fn null_callbacks_give_null() {
 #[test]
 fn model_exchange_and_bad_arguments_give_null_with_reason() {
     let fmu = Fmu::new("args");
-    let h = instantiate("x", FMI2_MODEL_EXCHANGE, &fmu.guid, &fmu.uri1, false);
-    assert!(h.c.is_null());
+    let h = refused("x", FMI2_MODEL_EXCHANGE, &fmu.guid, &fmu.uri1);
     assert!(h.logged_error(&["fmi2Instantiate", "fmi2ModelExchange", "Co-Simulation only"]));
-    let h = instantiate("x", 7, &fmu.guid, &fmu.uri1, false);
-    assert!(h.c.is_null());
+    let h = refused("x", 7, &fmu.guid, &fmu.uri1);
     assert!(h.logged_error(&["fmuType 7"]));
-    let h = instantiate("", FMI2_CO_SIMULATION, &fmu.guid, &fmu.uri1, false);
-    assert!(h.c.is_null());
+    let h = refused("", FMI2_CO_SIMULATION, &fmu.guid, &fmu.uri1);
     assert!(h.logged_error(&["instanceName"]));
-    let h = instantiate(
-        "x",
-        FMI2_CO_SIMULATION,
-        &fmu.guid,
-        c"http://example.com/r",
-        false,
-    );
-    assert!(h.c.is_null());
+    let h = refused("x", FMI2_CO_SIMULATION, &fmu.guid, c"http://example.com/r");
     assert!(h.logged_error(&["http://example.com/r", "not a file: URI"]));
     let missing = CString::new(format!("{}/nowhere", fmu.uri3.to_str().unwrap())).unwrap();
-    let h = instantiate("x", FMI2_CO_SIMULATION, &fmu.guid, &missing, false);
-    assert!(h.c.is_null());
+    let h = refused("x", FMI2_CO_SIMULATION, &fmu.guid, &missing);
     h.assert_logged_error(&["cannot read", "nowhere/model.json"]);
     // NULL GUID and location.
     let sink = Sink::default();
@@ -105,8 +93,7 @@ fn model_exchange_and_bad_arguments_give_null_with_reason() {
 fn log_messages_are_printf_escaped() {
     let fmu = Fmu::new("escape");
     let bad = c"{bad%sguid}";
-    let h = instantiate("x", FMI2_CO_SIMULATION, bad, &fmu.uri1, false);
-    assert!(h.c.is_null());
+    let h = refused("x", FMI2_CO_SIMULATION, bad, &fmu.uri1);
     let m = &h.msgs()[0];
     // Every '%' (in the GUID and in the path) doubled, nothing else changed.
     assert!(

@@ -203,6 +203,15 @@ pub fn instantiate(name: &str, kind: Fmi2Type, guid: &CStr, uri: &CStr, logging_
     H { c, sink }
 }
 
+/// [`instantiate`] (logging off) that must fail: the NULL instance and its
+/// sink with the reason.
+#[track_caller]
+pub fn refused(name: &str, kind: Fmi2Type, guid: &CStr, uri: &CStr) -> H {
+    let h = instantiate(name, kind, guid, uri, false);
+    assert!(h.c.is_null());
+    h
+}
+
 pub fn lag(fmu: &Fmu) -> H {
     let h = instantiate(
         "lag inst ü %s",
