@@ -967,18 +967,20 @@ static fmi2Status c_get_out_der(Cell *x) {
 }
 static fmi2Status c_do_step(Cell *x) { return x->a->DoStep(x->c, x->t, H, 1); }
 static fmi2Status c_cancel(Cell *x) { return x->a->CancelStep(x->c); }
-static fmi2Status c_status(Cell *x) {
-    fmi2Status v;
-    return x->a->GetStatus(x->c, fmi2DoStepStatus, &v);
+/* fmi2GetStatus and fmi2GetIntegerStatus: both write an int. */
+typedef fmi2Status (*IntStatusFn)(fmi2Component, int, int *);
+static fmi2Status int_status(Cell *x, IntStatusFn f, int kind) {
+    int v;
+    return f(x->c, kind, &v);
 }
+static fmi2Status c_status(Cell *x) { return int_status(x, x->a->GetStatus, fmi2DoStepStatus); }
 static fmi2Status c_real_status(Cell *x) {
     fmi2Real v = -1;
     fmi2Status r = x->a->GetRealStatus(x->c, fmi2LastSuccessfulTime, &v);
     return (r == fmi2OK && fabs(v - x->t) > 1e-12) ? 99 : r;
 }
 static fmi2Status c_int_status(Cell *x) {
-    fmi2Integer v;
-    return x->a->GetIntegerStatus(x->c, fmi2DoStepStatus, &v);
+    return int_status(x, x->a->GetIntegerStatus, fmi2DoStepStatus);
 }
 static fmi2Status c_bool_status(Cell *x) {
     fmi2Boolean v = -1;
