@@ -80,7 +80,7 @@
 //! virtual work `My = F dx/dbeta`; it equals the moment of the rod force
 //! `F / cos(tilt)` along `J -> P` (tests).
 
-use super::{Kinematics, Mechanism};
+use super::{require_finite, Kinematics, Mechanism};
 
 type V3 = [f64; 3];
 
@@ -219,22 +219,21 @@ impl BallJoint {
         beta_ref: f64,
     ) -> Result<BallJoint, String> {
         let pre = prefix;
-        for (n, v) in [
-            ("l1", l1),
-            ("l3", l3),
-            ("l4", l4),
-            ("l5", l5),
-            ("l6", l6),
-            ("l6c", l6c),
-            ("a", a),
-            ("b", b),
-            ("xmin", xmin),
-            ("beta_ref", beta_ref),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{pre}{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            pre,
+            &[
+                ("l1", l1),
+                ("l3", l3),
+                ("l4", l4),
+                ("l5", l5),
+                ("l6", l6),
+                ("l6c", l6c),
+                ("a", a),
+                ("b", b),
+                ("xmin", xmin),
+                ("beta_ref", beta_ref),
+            ],
+        )?;
         if l1 <= 0.0 {
             return Err(format!(
                 "{pre}l1 = {:.3} mm: the rod length (ball centre to head centre) must be positive",
@@ -426,12 +425,7 @@ impl Mechanism for BallJoint {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let k = self.closure(beta);
-        Kinematics {
-            x: k.s - self.s_ref + self.xmin,
-            dx: k.ds,
-            ddx: k.dds,
-            valid: k.valid,
-        }
+        Kinematics::new(k.s - self.s_ref + self.xmin, k.ds, k.dds, k.valid)
     }
 
     /// Side view, the `(x, z)` projection: yoke arm from C to the chamber's

@@ -88,12 +88,7 @@ impl Mechanism for ChainLink {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (u, du, ddu, valid) = self.u(beta);
-        Kinematics {
-            x: self.u_ref - u,
-            dx: -du,
-            ddx: -ddu,
-            valid,
-        }
+        Kinematics::new(self.u_ref - u, -du, -ddu, valid)
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

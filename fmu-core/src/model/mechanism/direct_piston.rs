@@ -43,7 +43,7 @@
 //! still `T = F dx/dbeta` for the axial piston force `F`.
 
 use super::geometry::body_point;
-use super::{Kinematics, Mechanism};
+use super::{require_finite, Kinematics, Mechanism};
 
 /// Smallest `|cos|` of the angle between the piston axis and the face normal
 /// for which the contact is accepted (about 89.9 deg).
@@ -151,16 +151,15 @@ impl DirectPiston {
         beta_ref: f64,
     ) -> Result<DirectPiston, String> {
         let pre = prefix;
-        for (n, v) in [
-            ("lact", lact),
-            ("theta", theta),
-            ("dface", dface),
-            ("gamma", gamma),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{pre}{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            pre,
+            &[
+                ("lact", lact),
+                ("theta", theta),
+                ("dface", dface),
+                ("gamma", gamma),
+            ],
+        )?;
         if lact <= 0.0 {
             return Err(format!(
                 "{pre}lact = {:.3} mm: the piston axis must lie at a positive distance from the swivel axis on its side of it",
@@ -251,12 +250,7 @@ impl Mechanism for DirectPiston {
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (s, ds, dds, den) = self.s(beta);
         let valid = -den >= MIN_INCIDENCE && s.is_finite();
-        Kinematics {
-            x: s - self.s_ref,
-            dx: ds,
-            ddx: dds,
-            valid,
-        }
+        Kinematics::new(s - self.s_ref, ds, dds, valid)
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

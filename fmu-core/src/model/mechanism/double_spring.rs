@@ -26,7 +26,7 @@
 //! equals `-dU/dbeta` for `U = (k1 + k2) max(xuncompressed - L, 0)^2 / 2`.
 
 use super::geometry::{body_point, slider};
-use super::{Kinematics, Mechanism};
+use super::{require_finite, Kinematics, Mechanism};
 
 /// VP1 servo spring: two parallel springs on a pin.
 #[derive(Debug, Clone)]
@@ -61,19 +61,18 @@ impl DoubleSpring {
         k1: f64,
         k2: f64,
     ) -> Result<DoubleSpring, String> {
-        for (n, v) in [
-            ("l1", l1),
-            ("l2", l2),
-            ("lspring", lspring),
-            ("l4", l4),
-            ("xuncompressed", xuncompressed),
-            ("k1", k1),
-            ("k2", k2),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("servo_spring.{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            "servo_spring.",
+            &[
+                ("l1", l1),
+                ("l2", l2),
+                ("lspring", lspring),
+                ("l4", l4),
+                ("xuncompressed", xuncompressed),
+                ("k1", k1),
+                ("k2", k2),
+            ],
+        )?;
         if l2 <= 0.0 {
             return Err(format!(
                 "servo_spring.l2 = {:.3} mm: the spring pin length must be positive",
@@ -158,12 +157,7 @@ impl Mechanism for DoubleSpring {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (u, du, ddu, valid) = self.u(beta);
-        Kinematics {
-            x: -u,
-            dx: -du,
-            ddx: -ddu,
-            valid: valid && self.l1 - u > 0.0,
-        }
+        Kinematics::new(-u, -du, -ddu, valid && self.l1 - u > 0.0)
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

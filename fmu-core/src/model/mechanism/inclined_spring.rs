@@ -38,7 +38,7 @@
 
 use super::direct_piston::axis_meets_plate_line;
 use super::geometry::body_point;
-use super::{Kinematics, Mechanism};
+use super::{require_finite, Kinematics, Mechanism};
 
 /// Smallest accepted `cos` of the angle between the spring axis and the
 /// turned face normal (`cos(beta)` here).
@@ -76,18 +76,17 @@ impl InclinedSpring {
         xuncompressed: f64,
         k: f64,
     ) -> Result<InclinedSpring, String> {
-        for (n, v) in [
-            ("l1", l1),
-            ("l3", l3),
-            ("l4", l4),
-            ("alpha", alpha),
-            ("xuncompressed", xuncompressed),
-            ("k", k),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("servo_spring.{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            "servo_spring.",
+            &[
+                ("l1", l1),
+                ("l3", l3),
+                ("l4", l4),
+                ("alpha", alpha),
+                ("xuncompressed", xuncompressed),
+                ("k", k),
+            ],
+        )?;
         if alpha.abs() >= 80f64.to_radians() {
             return Err(format!(
                 "servo_spring.alpha = {:.2} deg: the spring axis inclination must be below 80 deg",
@@ -184,12 +183,12 @@ impl Mechanism for InclinedSpring {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (x, dx, ddx, den) = self.s(beta);
-        Kinematics {
+        Kinematics::new(
             x,
             dx,
             ddx,
-            valid: -den >= MIN_INCIDENCE && x.is_finite() && self.length(x) > 0.0,
-        }
+            -den >= MIN_INCIDENCE && x.is_finite() && self.length(x) > 0.0,
+        )
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

@@ -43,6 +43,14 @@ pub struct Kinematics {
     pub valid: bool,
 }
 
+impl Kinematics {
+    /// Kinematics from `x` [m], `dx/dbeta` [m/rad], `d2x/dbeta2` [m/rad^2] and
+    /// whether the mechanism assembles at this angle.
+    pub fn new(x: f64, dx: f64, ddx: f64, valid: bool) -> Kinematics {
+        Kinematics { x, dx, ddx, valid }
+    }
+}
+
 /// A connection mechanism module.
 pub trait Mechanism: Send + Sync + std::fmt::Debug {
     /// Module name as used in description files.
@@ -59,6 +67,18 @@ pub trait Mechanism: Send + Sync + std::fmt::Debug {
     fn side_moments(&self, _beta: f64, _force: f64) -> Option<(f64, f64)> {
         None
     }
+}
+
+/// Checks module inputs for NaN and infinities: the error names the first
+/// parameter (`prefix` with its trailing dot, then the name) whose value is
+/// not finite.
+pub fn require_finite(prefix: &str, values: &[(&str, f64)]) -> Result<(), String> {
+    for (n, v) in values {
+        if !v.is_finite() {
+            return Err(format!("{prefix}{n} is not a finite number"));
+        }
+    }
+    Ok(())
 }
 
 /// Check that a mechanism assembles over the whole swivel range; the error

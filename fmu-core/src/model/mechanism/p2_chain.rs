@@ -41,7 +41,7 @@
 //!   the piston (`m (dx/dbeta)^2`), not used by the kinematics.
 
 use super::geometry::{body_point, slider};
-use super::{Kinematics, Mechanism};
+use super::{require_finite, Kinematics, Mechanism};
 
 /// Tolerance for the piston end stop lying exactly at `b2` [m].
 const STOP_TOLERANCE: f64 = 1e-6;
@@ -109,24 +109,23 @@ impl P2Chain {
     /// be reached, or the piston would hit its end stop before `b2`.
     pub fn new(prefix: &str, p: P2ChainParams) -> Result<P2Chain, String> {
         let pre = prefix;
-        for (n, v) in [
-            ("b1", p.b1),
-            ("b2", p.b2),
-            ("Lact1", p.lact1),
-            ("Lact2", p.lact2),
-            ("dl2s", p.dl2s),
-            ("dcs", p.dcs),
-            ("Rswash", p.rswash),
-            ("Lchain", p.lchain),
-            ("m", p.m),
-            ("l1", p.l1),
-            ("l2", p.l2),
-            ("alpha", p.alpha),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{pre}{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            pre,
+            &[
+                ("b1", p.b1),
+                ("b2", p.b2),
+                ("Lact1", p.lact1),
+                ("Lact2", p.lact2),
+                ("dl2s", p.dl2s),
+                ("dcs", p.dcs),
+                ("Rswash", p.rswash),
+                ("Lchain", p.lchain),
+                ("m", p.m),
+                ("l1", p.l1),
+                ("l2", p.l2),
+                ("alpha", p.alpha),
+            ],
+        )?;
         if p.b2 <= p.b1 {
             return Err(format!(
                 "{pre}b2 = {:.3} deg must exceed {pre}b1 = {:.3} deg",
@@ -308,12 +307,7 @@ impl Mechanism for P2Chain {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (u, du, ddu, valid) = self.u(beta);
-        Kinematics {
-            x: self.u_stop - u,
-            dx: -du,
-            ddx: -ddu,
-            valid,
-        }
+        Kinematics::new(self.u_stop - u, -du, -ddu, valid)
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

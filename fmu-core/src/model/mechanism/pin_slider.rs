@@ -42,7 +42,7 @@
 //! samples the control force destrokes (`dx/dbeta < 0`).
 
 use super::geometry::{body_point, slider};
-use super::{Kinematics, Mechanism};
+use super::{require_finite, Kinematics, Mechanism};
 
 /// Smallest accepted `|w.e| / lpin`: the pin within 84 deg of the piston
 /// axis (beyond that the lever grows without bound: a toggle position).
@@ -90,19 +90,18 @@ impl PinSlider {
         beta_ref: f64,
     ) -> Result<PinSlider, String> {
         let pre = prefix;
-        for (n, v) in [
-            ("lact", lact),
-            ("thetas", thetas),
-            ("lpin", lpin),
-            ("lyoke", lyoke),
-            ("hyoke", hyoke),
-            ("xmin", xmin),
-            ("beta_ref", beta_ref),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{pre}{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            pre,
+            &[
+                ("lact", lact),
+                ("thetas", thetas),
+                ("lpin", lpin),
+                ("lyoke", lyoke),
+                ("hyoke", hyoke),
+                ("xmin", xmin),
+                ("beta_ref", beta_ref),
+            ],
+        )?;
         if lpin <= 0.0 {
             return Err(format!(
                 "{pre}lpin = {:.3} mm: the pin length must be positive",
@@ -199,12 +198,7 @@ impl Mechanism for PinSlider {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (u, du, ddu, valid) = self.u(beta);
-        Kinematics {
-            x: u - self.u_ref + self.xmin,
-            dx: du,
-            ddx: ddu,
-            valid,
-        }
+        Kinematics::new(u - self.u_ref + self.xmin, du, ddu, valid)
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

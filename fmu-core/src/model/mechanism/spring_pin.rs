@@ -97,12 +97,7 @@ impl Mechanism for SpringPin {
 
     fn kinematics(&self, beta: f64) -> Kinematics {
         let (u, du, ddu, valid) = self.u(beta);
-        Kinematics {
-            x: -u,
-            dx: -du,
-            ddx: -ddu,
-            valid,
-        }
+        Kinematics::new(-u, -du, -ddu, valid)
     }
 
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])> {

@@ -81,6 +81,7 @@
 //! chamber pressures are known.
 
 use super::{PistonKinematics, PumpingGroup};
+use crate::model::mechanism::require_finite;
 
 type V3 = [f64; 3];
 
@@ -162,18 +163,17 @@ impl BentAxisGroup {
         beta_abs_max: f64,
     ) -> Result<BentAxisGroup, String> {
         let pre = prefix;
-        for (n, v) in [
-            ("Rf", rf),
-            ("Rb", rb),
-            ("d_piston", d_piston),
-            ("mp", mp),
-            ("lp", lp),
-            ("cgheight", cgheight),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{pre}{n} is not a finite number"));
-            }
-        }
+        require_finite(
+            pre,
+            &[
+                ("Rf", rf),
+                ("Rb", rb),
+                ("d_piston", d_piston),
+                ("mp", mp),
+                ("lp", lp),
+                ("cgheight", cgheight),
+            ],
+        )?;
         if z == 0 {
             return Err(format!("{pre}z = 0: at least one piston"));
         }
