@@ -203,16 +203,21 @@ impl<const N: usize> Integrator<N> {
         j
     }
 
-    /// One Rosenbrock step of size `h` from the step start `s` (its `y`,
-    /// `f0 = f(y)` and Jacobian `j`); returns the new state, the scaled error
-    /// norm and `f` at the new state.
+    /// One Rosenbrock step of size `h` from `y` (with `f0 = f(y)` and Jacobian
+    /// `j`); returns the new state, the scaled error norm and `f` at the new
+    /// state. The hot path: its arguments are passed one by one (bundled in
+    /// a `StepStart` the callgrind count per doStep rose by 1.4 %).
+    #[allow(clippy::too_many_arguments)]
     fn attempt<S: OdeSystem<N>>(
         &mut self,
         sys: &S,
-        s: &StepStart<N>,
+        y: &State<N>,
+        f0: &State<N>,
+        j: &M<N>,
         h: f64,
+        rtol: f64,
+        n: usize,
     ) -> Option<(State<N>, f64, State<N>)> {
-        let (y, f0, j, rtol, n) = (s.y, s.f0, s.j, s.rtol, s.n);
         let mut w: M<N> = [[0.0; N]; N];
         for r in 0..n {
             for c in 0..n {
@@ -333,17 +338,7 @@ impl<const N: usize> Integrator<N> {
             if last {
                 h = t_end - t;
             }
-            let start = StepStart {
-                y: &*y,
-                f0: &f0,
-                j: &j,
-                g0: &g0,
-                ne,
-                t,
-                rtol,
-                n,
-            };
-            let (ynew, err, fnew) = match self.attempt(sys, &start, h) {
+            let (ynew, err, fnew) = match self.attempt(sys, y, &f0, &j, h, rtol, n) {
                 Some(r) => r,
                 None => {
                     n_fail += 1;
@@ -380,6 +375,16 @@ impl<const N: usize> Integrator<N> {
             let mut g1 = [0.0; NEVENT];
             sys.events(&ynew, &mut g1);
             if let Some(k) = first_crossing(&g0, &g1, ne) {
+                let start = StepStart {
+                    y: &*y,
+                    f0: &f0,
+                    j: &j,
+                    g0: &g0,
+                    ne,
+                    t,
+                    rtol,
+                    n,
+                };
                 let (y_event, t_event, adv) = self.locate(sys, &start, h, k, &g1, &ynew)?;
                 *y = y_event;
                 return Ok((t_event, adv));
@@ -500,12 +505,14 @@ impl<const N: usize> Integrator<N> {
         s: &StepStart<N>,
         h: f64,
     ) -> Result<State<N>, SimError> {
-        self.attempt(sys, s, h).map(|r| r.0).ok_or_else(|| {
-            SimError(format!(
-                "integrator failed locating an event at t = {} s",
-                s.t
-            ))
-        })
+        self.attempt(sys, s.y, s.f0, s.j, h, s.rtol, s.n)
+            .map(|r| r.0)
+            .ok_or_else(|| {
+                SimError(format!(
+                    "integrator failed locating an event at t = {} s",
+                    s.t
+                ))
+            })
     }
 }
 
