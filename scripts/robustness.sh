@@ -20,11 +20,12 @@
 #     errors) on a full PVplus_360 simulation, on the matrix and on the
 #     reload rounds; plus negative controls: a leak and an over-read injected
 #     on the driver's side must be caught.
-#  3. the cargo-fuzz target fuzz/fuzz_targets/fmi_calls.rs for FUZZ_SECONDS
+#  3. the libFuzzer target fuzz/fuzz_targets/fmi_calls.rs (built with plain
+#     cargo and cargo-fuzz's flags, see below) for FUZZ_SECONDS
 #     (default 120) seconds; any crash, timeout (a step > FUZZ_TIMEOUT s,
 #     default 30) or leak fails.
 #
-# Idempotent; installs what it needs (cc, valgrind, cargo-fuzz). Prints one
+# Idempotent; installs what it needs (cc, valgrind). Prints one
 # PASS/FAIL line per check and exits non-zero if any failed. Logs go to
 # build/robustness/.
 #
@@ -215,43 +216,52 @@ fi
 if [ "${SKIP_FUZZ:-0}" = 1 ]; then
   echo "== fuzzing skipped (SKIP_FUZZ=1)"
 else
-  echo "== cargo-fuzz: fuzz/fuzz_targets/fmi_calls.rs for $FUZZ_SECONDS s"
-  export RUSTC_BOOTSTRAP=1 # sanitizer flags are nightly-only
-  if ! cargo fuzz --version >/dev/null 2>&1; then
-    echo "== installing cargo-fuzz"
-    cargo install --locked cargo-fuzz >"$LOGS/cargo-fuzz-install.log" 2>&1 ||
-      { tail -20 "$LOGS/cargo-fuzz-install.log"; fail "cargo install cargo-fuzz"; }
-  fi
-  if cargo fuzz --version >/dev/null 2>&1; then
+  echo "== libFuzzer: fuzz/fuzz_targets/fmi_calls.rs for $FUZZ_SECONDS s"
+  # The flags `cargo fuzz build` (cargo-fuzz 0.13) passes, so the target is
+  # built with plain cargo and no 8-minute `cargo install cargo-fuzz`:
+  # SanitizerCoverage (inline 8-bit counters, PC table, comparison tracing,
+  # stack depth) for libFuzzer's feedback, AddressSanitizer, --cfg fuzzing,
+  # one codegen unit (the sancov passes defeat ThinLTO otherwise).
+  export RUSTC_BOOTSTRAP=1 # -Zsanitizer is nightly-only
+  FUZZ_TRIPLE=$(rustc -vV | sed -n 's/^host: //p')
+  FUZZ_RUSTFLAGS="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4"
+  FUZZ_RUSTFLAGS+=" -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table"
+  FUZZ_RUSTFLAGS+=" -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing"
+  FUZZ_RUSTFLAGS+=" -Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Zsanitizer=address"
+  FUZZ_RUSTFLAGS+=" -Cllvm-args=-sanitizer-coverage-stack-depth -Ccodegen-units=1"
+  FUZZ_BIN=$ROOT/fuzz/target/$FUZZ_TRIPLE/release/fmi_calls
+  t=$SECONDS
+  # --target keeps RUSTFLAGS away from build scripts and proc macros
+  if ! RUSTFLAGS="$FUZZ_RUSTFLAGS" cargo build --manifest-path fuzz/Cargo.toml --target "$FUZZ_TRIPLE" \
+      --release --config 'profile.release.debug="line-tables-only"' --bin fmi_calls \
+      >"$LOGS/fuzz-build.log" 2>&1; then
+    tail -30 "$LOGS/fuzz-build.log"
+    fail "fuzz-build (log: $LOGS/fuzz-build.log)"
+  else
+    echo "   built in $((SECONDS - t)) s"
     t=$SECONDS
-    if ! (cd fuzz && cargo fuzz build fmi_calls) >"$LOGS/fuzz-build.log" 2>&1; then
-      tail -30 "$LOGS/fuzz-build.log"
-      fail "fuzz-build (log: $LOGS/fuzz-build.log)"
+    ART=fuzz/artifacts/fmi_calls
+    mkdir -p fuzz/corpus/fmi_calls "$ART"
+    before=$(ls "$ART" | wc -l)
+    flog="$LOGS/fuzz.log"
+    ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_odr_violation=0 "$FUZZ_BIN" \
+      -artifact_prefix="$ROOT/$ART/" fuzz/corpus/fmi_calls \
+      -max_total_time="$FUZZ_SECONDS" -timeout="$FUZZ_TIMEOUT" -max_len=4096 -len_control=0 \
+      -rss_limit_mb=4096 -print_final_stats=1 >"$flog" 2>&1
+    rc=$?
+    execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$flog" | grep -o '[0-9]*$')
+    last=$(grep -E '^#[0-9]+' "$flog" | tail -1)
+    cov=$(echo "$last" | grep -o 'cov: [0-9]*')
+    ft=$(echo "$last" | grep -o 'ft: [0-9]*')
+    corp=$(echo "$last" | grep -o 'corp: [0-9]*/[0-9]*[a-zA-Z]*')
+    new=$(( $(ls "$ART" | wc -l) - before ))
+    echo "   ${execs:-?} executions in $((SECONDS - t)) s; $cov, $ft, $corp"
+    if [ $rc -eq 0 ] && [ "$new" -eq 0 ]; then
+      pass "fuzz: ${execs:-?} executions of fmi_calls in $FUZZ_SECONDS s, no crash, timeout or leak ($cov, $corp)"
     else
-      echo "   built in $((SECONDS - t)) s"
-      t=$SECONDS
-      ART=fuzz/artifacts/fmi_calls
-      mkdir -p fuzz/corpus/fmi_calls "$ART"
-      before=$(ls "$ART" | wc -l)
-      flog="$LOGS/fuzz.log"
-      (cd fuzz && cargo fuzz run fmi_calls corpus/fmi_calls -- \
-        -max_total_time="$FUZZ_SECONDS" -timeout="$FUZZ_TIMEOUT" -max_len=4096 -len_control=0 \
-        -rss_limit_mb=4096 -print_final_stats=1) >"$flog" 2>&1
-      rc=$?
-      execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$flog" | grep -o '[0-9]*$')
-      last=$(grep -E '^#[0-9]+' "$flog" | tail -1)
-      cov=$(echo "$last" | grep -o 'cov: [0-9]*')
-      ft=$(echo "$last" | grep -o 'ft: [0-9]*')
-      corp=$(echo "$last" | grep -o 'corp: [0-9]*/[0-9]*[a-zA-Z]*')
-      new=$(( $(ls "$ART" | wc -l) - before ))
-      echo "   ${execs:-?} executions in $((SECONDS - t)) s; $cov, $ft, $corp"
-      if [ $rc -eq 0 ] && [ "$new" -eq 0 ]; then
-        pass "fuzz: ${execs:-?} executions of fmi_calls in $FUZZ_SECONDS s, no crash, timeout or leak ($cov, $corp)"
-      else
-        grep -E -B2 -A30 'panicked|ERROR: AddressSanitizer|ERROR: libFuzzer|ALARM|LeakSanitizer|deadly signal' "$flog" | head -80
-        ls -l "$ART"
-        fail "fuzz (exit $rc, $new new artifact(s) in $ROOT/$ART; log: $flog; reproduce: cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run fmi_calls <artifact>)"
-      fi
+      grep -E -B2 -A30 'panicked|ERROR: AddressSanitizer|ERROR: libFuzzer|ALARM|LeakSanitizer|deadly signal' "$flog" | head -80
+      ls -l "$ART"
+      fail "fuzz (exit $rc, $new new artifact(s) in $ROOT/$ART; log: $flog; reproduce: ASAN_OPTIONS=detect_odr_violation=0 $FUZZ_BIN <artifact>)"
     fi
   fi
 fi

@@ -3,12 +3,12 @@
 # venv if needed, builds the FMUs and SSP files (cargo xtask build-fmus), runs
 # the study through fmpy's SSP runner at its documented step and writes
 # build/studies/<study>_ssp.csv and .png. For `regeneration` it then runs
-# scripts/regeneration.py (SSP runner, documented step): the energy balance
+# regeneration (SSP runner, documented step): the energy balance
 # (energy in, recovered, every loss) beside the monolithic reference's.
 #
-#   bash scripts/study.sh STUDY [run_ssp.py options]
+#   bash scripts/study.sh STUDY [run_ssp options]
 #   STUDY: mmc_load_steps | c24_over_centre | regeneration
-#   options (scripts/run_ssp.py --help): --step S, --stop S,
+#   options (.venv/bin/run_ssp --help): --step S, --stop S,
 #   --set inst.var=value, --out DIR
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,9 +26,9 @@ if [ ! -f "studies/$study.json" ]; then
 fi
 # shellcheck source=scripts/venv.sh
 source scripts/venv.sh
-ensure_venv "fmpy, numpy, matplotlib"
+ensure_venv ""
 cargo xtask build-fmus
-"$VENV/bin/python" scripts/run_ssp.py "$study" "$@"
+"$VENV/bin/run_ssp" "$study" "$@"
 if [ "$study" = regeneration ]; then
-  "$VENV/bin/python" scripts/regeneration.py --runner ssp --monolithic
+  "$VENV/bin/regeneration" --runner ssp --monolithic
 fi

@@ -1,11 +1,17 @@
 # Sourced by demo.sh, study.sh and test.sh (from the repository root):
-# ensure_venv "mod, mod, ..." makes .venv a Python venv with
-# scripts/requirements.txt unless it already imports every listed module;
-# installs python3-venv with apt-get first on a machine without it.
+# `ensure_venv EXTRAS` makes .venv a Python venv with this repository's
+# package installed editable (`pip install -e ".[EXTRAS]"`, pinned in
+# pyproject.toml; EXTRAS "" for the demo, "validation,test" for the tests).
+# Nothing is installed when the venv already holds that install of the
+# current pyproject.toml (a stamp file records it). Installs python3-venv with
+# apt-get first on a machine without it. Sets VENV.
 ensure_venv() {
-  local modules="$1"
+  local extras="$1" stamp want
   VENV="$(pwd)/.venv"
-  if [ -x "$VENV/bin/python" ] && "$VENV/bin/python" -c "import $modules" >/dev/null 2>&1; then
+  want="$(sha256sum pyproject.toml | cut -c1-16) [$extras]"
+  stamp="$VENV/.axial-piston-fmus-install"
+  # an install with more extras serves one with fewer
+  if [ -x "$VENV/bin/python" ] && [ -f "$stamp" ] && grep -qxF "$want" "$stamp"; then
     return 0
   fi
   if ! python3 -c "import venv, ensurepip" >/dev/null 2>&1; then
@@ -14,8 +20,16 @@ ensure_venv() {
     apt-get update -qq
     apt-get install -y -qq python3-venv >/dev/null
   fi
-  echo "== creating Python venv in .venv"
-  python3 -m venv "$VENV"
-  "$VENV/bin/pip" install -q --upgrade pip
-  "$VENV/bin/pip" install -q -r scripts/requirements.txt
+  if [ ! -x "$VENV/bin/python" ]; then
+    echo "== creating Python venv in .venv"
+    python3 -m venv "$VENV"
+    "$VENV/bin/pip" install -q --upgrade pip
+  fi
+  echo "== installing the Python package into .venv: pip install -e \".${extras:+[$extras]}\""
+  "$VENV/bin/pip" install -q --progress-bar off -e ".${extras:+[$extras]}"
+  # record this install and every smaller set of extras it covers
+  {
+    echo "$want"
+    echo "$(sha256sum pyproject.toml | cut -c1-16) []"
+  } >"$stamp"
 }

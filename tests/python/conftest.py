@@ -1,15 +1,26 @@
 """Shared fixtures: the FMUs built by `cargo xtask build-fmus`."""
+
 from __future__ import annotations
 
-import os
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-FMU_DIR = Path(os.environ.get("FMU_DIR", ROOT / "build" / "fmus"))
+from axial_piston_fmus.paths import fmu_dir
+
+FMU_DIR = fmu_dir()
+
+
+def command(name: str) -> list[str]:
+    """The argv prefix of a console command of the package, as installed in
+    this venv by `pip install -e .` (so a test of it also tests the entry point)."""
+    exe = Path(sys.executable).parent / name
+    if not exe.is_file():
+        raise RuntimeError(f"console command {name} is not installed in {exe.parent}; run 'pip install -e .'")
+    return [str(exe)]
 
 
 def all_fmus() -> list[Path]:
@@ -29,6 +40,7 @@ def pv360() -> Path:
 @pytest.fixture()
 def unzipped(pv360: Path):
     from fmpy import extract
+
     d = tempfile.mkdtemp(prefix="fmu test ünï %20 ")
     extract(str(pv360), d)
     yield Path(d)

@@ -2,24 +2,21 @@
 (scripts/c24_over_centre.py; thesis 7.6 test 2): from +40 deg as a motor,
 over centre, to rest at -10 deg as a pump. Port A 200 bar, port B 5 bar,
 1500 rpm, communication step 1e-4 s, module.pulsation = mean."""
+
 from __future__ import annotations
 
 import functools
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import c24_over_centre as co  # noqa: E402
-from conftest import FMU_DIR  # noqa: E402
-
-DEG = math.pi / 180
+from axial_piston_fmus import c24_over_centre as co
+from axial_piston_fmus.units import DEG
+from conftest import FMU_DIR
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def result() -> dict:
     return co.run(t_end=0.8, fmu_dir=FMU_DIR)
 

@@ -3,20 +3,17 @@ flow vs command monotonic with the configured overlap, square-root law
 around 5 bar per metering edge, saturation at the E01H flow limit. The
 Rust tests (fmu-core components::tests::d1fb_*) check the same physics in
 more detail; these check it through the built FMU's C interface."""
+
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import d1fb_characteristics as dc  # noqa: E402
-from conftest import FMU_DIR  # noqa: E402
-
-BAR, LPM = 1e5, 1 / 6e4
+from axial_piston_fmus import d1fb_characteristics as dc
+from axial_piston_fmus.units import BAR
+from conftest import FMU_DIR
 
 
 @pytest.mark.parametrize("overlap_mm", [0.0, 0.3, -0.1])

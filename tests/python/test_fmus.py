@@ -1,4 +1,5 @@
 """Every FMU validates, simulates on its defaults, and reads back its start values."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -6,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from conftest import all_fmus
@@ -32,7 +34,9 @@ def test_parameters_read_back_as_start_values(fmu: Path, tmp_path: Path) -> None
 
     md = read_model_description(str(fmu))
     d = extract(str(fmu), str(tmp_path / "x"))
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="defaults")
+    s = FMU2Slave(
+        guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="defaults"
+    )
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -67,8 +71,10 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
     md = read_model_description(str(fmu))
     d = extract(str(fmu), str(tmp_path / "x"))
     out = next(v for v in md.modelVariables if v.causality == "output" and v.type == "Real")
-    fixed = next((v for v in md.modelVariables if v.causality == "parameter" and v.variability == "fixed"
-                  and v.type == "Real"), None)
+    fixed = next(
+        (v for v in md.modelVariables if v.causality == "parameter" and v.variability == "fixed" and v.type == "Real"),
+        None,
+    )
     h = 1e-3
 
     def legal_run(s: FMU2Slave) -> float:
@@ -99,15 +105,21 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
         ("enterInitializationMode twice", init, lambda s: s.enterInitializationMode()),
     ]
     if fixed is not None:
-        cases.append(("set a fixed parameter after initialization", running,
-                      lambda s: s.setReal([fixed.valueReference], [fixed.start or 0.0])))
+        cases.append(
+            (
+                "set a fixed parameter after initialization",
+                running,
+                lambda s: s.setReal([fixed.valueReference], [fixed.start or 0.0]),
+            )
+        )
     ref = None
     for what, prepare, call in cases:
-        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName="seq")
+        s = FMU2Slave(
+            guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="seq"
+        )
         s.instantiate()
         prepare(s)
-        with pytest.raises(Exception):
+        with pytest.raises(FMICallException):
             call(s)
             pytest.fail(f"{fmu.stem}: {what} was accepted")
         s.reset()
@@ -120,8 +132,9 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("fmu", all_fmus(), ids=lambda p: p.stem)
-def test_bad_input_values_are_refused_with_the_variable_named(fmu: Path, tmp_path: Path,
-                                                             capfd: pytest.CaptureFixture) -> None:
+def test_bad_input_values_are_refused_with_the_variable_named(
+    fmu: Path, tmp_path: Path, capfd: pytest.CaptureFixture
+) -> None:
     """NaN and values outside an input's declared min/max give fmi2Error with a
     log line naming the variable; the instance recovers after fmi2Reset."""
     from fmpy import extract, read_model_description
@@ -131,8 +144,7 @@ def test_bad_input_values_are_refused_with_the_variable_named(fmu: Path, tmp_pat
     d = extract(str(fmu), str(tmp_path / "x"))
     inputs = [v for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
     assert inputs, f"{fmu.stem} has no Real input"
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="bad")
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad")
     s.instantiate(loggingOn=True)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -140,7 +152,7 @@ def test_bad_input_values_are_refused_with_the_variable_named(fmu: Path, tmp_pat
     v = next((x for x in inputs if x.max is not None), inputs[0])
     for bad in [float("nan")] + ([float(v.max) * 2 + 1] if v.max is not None else []):
         capfd.readouterr()
-        with pytest.raises(Exception):
+        with pytest.raises(FMICallException):
             s.setReal([v.valueReference], [bad])
         log = capfd.readouterr()
         assert v.name in log.out + log.err, f"{fmu.stem}: the error log must name '{v.name}'"

@@ -8,28 +8,26 @@ Limits: breakpoints within +/-1 bar of the threshold and of threshold +
 range; linearity within 2 % of the maximum displacement; flat at maximum
 below the threshold and at the geometric minimum beyond; curves move as the
 parameters are changed."""
+
 from __future__ import annotations
 
 import functools
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import hp_characteristics as hc  # noqa: E402
-from conftest import FMU_DIR  # noqa: E402
+from axial_piston_fmus import hp_characteristics as hc
+from axial_piston_fmus.units import BAR
+from conftest import FMU_DIR
 
-BAR = 1e5
 SETTINGS = [(15 * BAR, 25 * BAR), (10 * BAR, 35 * BAR)]
 # the V14-110 stops (machines/v14_110.json): displacement ~ sin(beta) for a bent-axis machine
 D_MIN = math.sin(math.radians(6.5)) / math.sin(math.radians(35.0))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def curve(p_th: float, p_range: float) -> hc.Characteristic:
     return hc.characteristic(p_th, p_range, fmu_dir=FMU_DIR)
 
@@ -43,7 +41,7 @@ def test_displacement_vs_pilot_pressure(p_th: float, p_range: float) -> None:
     below = c.pilot < p_th - 1 * BAR
     beyond = c.pilot > p_th + p_range + 1 * BAR
     assert below.sum() >= 5 and beyond.sum() >= 5
-    np.testing.assert_allclose(c.disp[below], 1.0, atol=1e-3)      # held on the max stop
+    np.testing.assert_allclose(c.disp[below], 1.0, atol=1e-3)  # held on the max stop
     np.testing.assert_allclose(c.disp[beyond], D_MIN, rtol=1e-3)  # on the min stop
     # monotonic on the way up (small stick-slip steps allowed: 0.2 %)
     assert np.all(np.diff(c.disp[c.up]) <= 2e-3)
@@ -72,8 +70,9 @@ def test_fit_finds_known_breakpoints_of_an_exact_piecewise_line() -> None:
 
 
 def test_script_writes_plot_and_csv(tmp_path: Path) -> None:
-    rc = hc.main(["--fmu-dir", str(FMU_DIR), "--out", str(tmp_path), "--setting", "20:10", "--level-step", "2",
-                  "--hold", "0.1"])
+    rc = hc.main(
+        ["--fmu-dir", str(FMU_DIR), "--out", str(tmp_path), "--setting", "20:10", "--level-step", "2", "--hold", "0.1"]
+    )
     assert rc == 0
     assert (tmp_path / "hp_displacement_vs_pilot.png").read_bytes()[:4] == b"\x89PNG"
     rows = (tmp_path / "hp_displacement_vs_pilot.csv").read_text().splitlines()

@@ -1,4 +1,5 @@
 """Machine FMU physics and FMI behaviour through fmpy."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -6,23 +7,33 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 
-DEG = np.pi / 180
+from axial_piston_fmus.units import DEG
 
 
 def step_inputs(stop: float, t_step: float = 0.05) -> np.ndarray:
     t = np.array([0.0, t_step, t_step, stop])
-    return np.array(list(zip(t, [30e5, 30e5, 75e5, 75e5], [200e5] * 4)),
-                    dtype=[("time", np.float64), ("chamber_A.p_measured", np.float64), ("p_B", np.float64)])
+    return np.array(
+        list(zip(t, [30e5, 30e5, 75e5, 75e5], [200e5] * 4)),
+        dtype=[("time", np.float64), ("chamber_A.p_measured", np.float64), ("p_B", np.float64)],
+    )
 
 
 def test_step_response_independent_of_communication_step(pv360: Path) -> None:
     stop = 0.3
     runs = {}
     for h in (1e-4, 1e-3):
-        r = simulate_fmu(str(pv360), stop_time=stop, step_size=h, output_interval=1e-3, input=step_inputs(stop),
-                         output=["swivel_angle"], relative_tolerance=1e-7)
+        r = simulate_fmu(
+            str(pv360),
+            stop_time=stop,
+            step_size=h,
+            output_interval=1e-3,
+            input=step_inputs(stop),
+            output=["swivel_angle"],
+            relative_tolerance=1e-7,
+        )
         runs[h] = np.interp(np.arange(0, stop, 1e-3), r["time"], r["swivel_angle"])
     span = runs[1e-3].max() - runs[1e-3].min()
     assert span > 3 * DEG, "the step must move the swash plate"
@@ -32,8 +43,13 @@ def test_step_response_independent_of_communication_step(pv360: Path) -> None:
 
 def test_power_balance_at_communication_points(pv360: Path) -> None:
     stop = 0.2
-    r = simulate_fmu(str(pv360), stop_time=stop, step_size=1e-3, input=step_inputs(stop),
-                     output=["shaft_torque", "Q_A", "Q_B", "Q_case", "power.loss"])
+    r = simulate_fmu(
+        str(pv360),
+        stop_time=stop,
+        step_size=1e-3,
+        input=step_inputs(stop),
+        output=["shaft_torque", "Q_A", "Q_B", "Q_case", "power.loss"],
+    )
     w = 1500 * 2 * np.pi / 60
     pin = r["shaft_torque"] * w + 1e5 * r["Q_A"] + 200e5 * r["Q_B"] + 1e5 * r["Q_case"]
     assert np.all(r["power.loss"] >= 0)
@@ -42,8 +58,12 @@ def test_power_balance_at_communication_points(pv360: Path) -> None:
 
 def _slave(unzipped: Path, guid: str | None = None) -> tuple[FMU2Slave, object]:
     md = read_model_description(str(unzipped))
-    s = FMU2Slave(guid=guid or md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="seq")
+    s = FMU2Slave(
+        guid=guid or md.guid,
+        unzipDirectory=str(unzipped),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="seq",
+    )
     return s, md
 
 
@@ -51,25 +71,26 @@ def test_illegal_call_sequence_returns_error(unzipped: Path) -> None:
     s, md = _slave(unzipped)
     vr = next(v.valueReference for v in md.modelVariables if v.name == "swivel_angle")
     s.instantiate()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.getReal([vr])  # before initialization mode: not allowed for an output in FMI 2.0 CS
     s.freeInstance()
     s, _ = _slave(unzipped)
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)  # before exitInitializationMode
     s.freeInstance()
 
 
 def test_wrong_guid_and_model_exchange_give_no_instance(unzipped: Path) -> None:
     s, md = _slave(unzipped, guid="{00000000-0000-0000-0000-000000000000}")
-    with pytest.raises(Exception):
+    with pytest.raises(Exception, match="Failed to instantiate"):
         s.instantiate()
-    m = FMU2Model(guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="me")
-    with pytest.raises(Exception):
+    m = FMU2Model(
+        guid=md.guid, unzipDirectory=str(unzipped), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="me"
+    )
+    with pytest.raises(Exception, match="Failed to instantiate"):
         m.instantiate()
 
 
@@ -100,13 +121,13 @@ def _initialized(unzipped: Path):
 
 def test_negative_absolute_pressure_and_nan_are_errors(unzipped: Path) -> None:
     s, vr = _initialized(unzipped)
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.setReal([vr["p_B"]], [-1e5])
     s.reset()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     s.exitInitializationMode()
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         s.setReal([vr["shaft_speed"]], [float("nan")])
     s.freeInstance()
 
@@ -129,13 +150,22 @@ def test_huge_step_is_discarded_with_time_reached(unzipped: Path) -> None:
 def test_generic_fmu_reproduces_a_machine_fmu_and_transforms(pv360: Path) -> None:
     generic = pv360.parent / "Generic.fmu"
     stop = 0.2
-    ra = simulate_fmu(str(pv360), stop_time=stop, step_size=1e-3, input=step_inputs(stop), output=["swivel_angle", "Q_B"])
-    rb = simulate_fmu(str(generic), stop_time=stop, step_size=1e-3, input=step_inputs(stop), output=["swivel_angle", "Q_B"])
+    ra = simulate_fmu(
+        str(pv360), stop_time=stop, step_size=1e-3, input=step_inputs(stop), output=["swivel_angle", "Q_B"]
+    )
+    rb = simulate_fmu(
+        str(generic), stop_time=stop, step_size=1e-3, input=step_inputs(stop), output=["swivel_angle", "Q_B"]
+    )
     np.testing.assert_allclose(rb["swivel_angle"], ra["swivel_angle"], rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(rb["Q_B"], ra["Q_B"], rtol=1e-9, atol=1e-12)
     # transformation without rebuilding: add setting piston B under system pressure
-    rc = simulate_fmu(str(generic), stop_time=stop, step_size=1e-3, input=step_inputs(stop),
-                      start_values={"module.setting_piston_B": 2, "module.setting_piston_B_pressure": 2},
-                      output=["swivel_angle", "setting_piston_B.torque"])
+    rc = simulate_fmu(
+        str(generic),
+        stop_time=stop,
+        step_size=1e-3,
+        input=step_inputs(stop),
+        start_values={"module.setting_piston_B": 2, "module.setting_piston_B_pressure": 2},
+        output=["swivel_angle", "setting_piston_B.torque"],
+    )
     assert np.all(rc["setting_piston_B.torque"][1:] > 0), "piston B strokes up"
     assert np.max(np.abs(rc["swivel_angle"] - ra["swivel_angle"])) > 1e-3

@@ -12,46 +12,44 @@ Stated limits (README "Controllers and circuit components"):
   (upstroke) and 300 ms (downstroke).
 Communication step 2e-4 s; the machine runs with module.pulsation = mean.
 """
+
 from __future__ import annotations
 
 import csv
 import functools
 import math
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import read_model_description
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import mmc_characteristics as mc  # noqa: E402
-from cosim import CoSim, parse_connection, piecewise_linear  # noqa: E402
+from axial_piston_fmus import mmc_characteristics as mc
+from axial_piston_fmus.cosim import CoSim, parse_connection, piecewise_linear
+from axial_piston_fmus.units import BAR, LPM
+from conftest import command
 
-BAR, LPM = 1e5, 1 / 6e4
 SETTINGS = [100 * BAR, 200 * BAR, 300 * BAR]
 BAND = (-1 * BAR, 2 * BAR)
 H = 2e-4
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def sweep(p_set: float) -> mc.Sweep:
     return mc.sweep(p_set, H)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def steps(p_set: float, h: float = H) -> mc.Steps:
     return mc.steps(p_set, h)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def pump_data() -> dict:
     """Parameters of the PVplus 360 FMU (start values of its XML)."""
     md = read_model_description(str(mc.FMU_DIR / "PVplus_360.fmu"))
-    return {v.name: float(v.start) for v in md.modelVariables
-            if v.start is not None and v.type == "Real"}
+    return {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
 
 
 def leakage(p_b: float, p_a: float = 1e5, p_case: float = 1e5) -> float:
@@ -59,9 +57,11 @@ def leakage(p_b: float, p_a: float = 1e5, p_case: float = 1e5) -> float:
     cross-port laminar leakage, compression loss, external leakage."""
     d = pump_data()
     w = d["shaft_speed"]
-    return (d["losses.leak_internal"] * (p_b - p_a)
-            + d["losses.compression_volume"] * (p_b - p_a) / d["chamber.bulk_modulus"] * abs(w) / (2 * math.pi)
-            + d["losses.leak_external"] * (p_b - p_case))
+    return (
+        d["losses.leak_internal"] * (p_b - p_a)
+        + d["losses.compression_volume"] * (p_b - p_a) / d["chamber.bulk_modulus"] * abs(w) / (2 * math.pi)
+        + d["losses.leak_external"] * (p_b - p_case)
+    )
 
 
 @pytest.mark.parametrize("p_set", SETTINGS, ids=lambda p: f"{p / BAR:.0f}bar")
@@ -88,10 +88,12 @@ def test_deadhead_holds_the_band_and_the_pump_delivers_only_its_leakage(p_set: f
     s = sweep(p_set)
     lo, hi = s.p_dead_span
     assert p_set + BAND[0] <= lo and hi <= p_set + BAND[1], (
-        f"deadhead pressure {lo / BAR:.2f} .. {hi / BAR:.2f} bar, band {p_set / BAR - 1:.0f} .. {p_set / BAR + 2:.0f} bar")
+        f"deadhead pressure {lo / BAR:.2f} .. {hi / BAR:.2f} bar, band {p_set / BAR - 1:.0f} .. {p_set / BAR + 2:.0f} bar"
+    )
     leak = leakage(s.p_dead)
     assert abs(s.q_geo_dead - leak) < 0.5 * LPM, (
-        f"displacement flow {s.q_geo_dead / LPM:.2f} L/min vs leakage {leak / LPM:.2f} L/min at {s.p_dead / BAR:.1f} bar")
+        f"displacement flow {s.q_geo_dead / LPM:.2f} L/min vs leakage {leak / LPM:.2f} L/min at {s.p_dead / BAR:.1f} bar"
+    )
     assert abs(s.q_b_dead) < 0.5 * LPM, f"net delivery {-s.q_b_dead / LPM:.2f} L/min at deadhead"
     assert 0.002 < s.disp_dead < 0.04, "held at a small angle, not on the stop"
 
@@ -128,11 +130,26 @@ def test_circuit_energy_balance_closes() -> None:
     """Shaft power = machine loss + orifice loss + d(line energy)/dt + power
     to tank + control power, over the step test at 200 bar."""
     p_set = 200 * BAR
-    area = piecewise_linear([(0, mc.area_for(100 * LPM, p_set)), (0.1, mc.area_for(100 * LPM, p_set)),
-                             (0.1, mc.area_for(350 * LPM, p_set)), (0.25, mc.area_for(350 * LPM, p_set)),
-                             (0.25, mc.area_for(100 * LPM, p_set))])
-    rec = ["pump.shaft_torque", "pump.Q_A", "pump.Q_case", "pump.power.loss", "pump.valve.Q_supply",
-           "line.pressure", "line.energy.stored", "load.power.loss", "load.Q"]
+    area = piecewise_linear(
+        [
+            (0, mc.area_for(100 * LPM, p_set)),
+            (0.1, mc.area_for(100 * LPM, p_set)),
+            (0.1, mc.area_for(350 * LPM, p_set)),
+            (0.25, mc.area_for(350 * LPM, p_set)),
+            (0.25, mc.area_for(100 * LPM, p_set)),
+        ]
+    )
+    rec = [
+        "pump.shaft_torque",
+        "pump.Q_A",
+        "pump.Q_case",
+        "pump.power.loss",
+        "pump.valve.Q_supply",
+        "line.pressure",
+        "line.energy.stored",
+        "load.power.loss",
+        "load.Q",
+    ]
     with mc.circuit(p_set, H, area0=area(0)) as sim:
         r = {k: np.asarray(v) for k, v in sim.run(0.4, rec, inputs={"load.area": area}).items()}
         w, p_low = sim.get("pump.shaft_speed"), sim.get("pump.p_A")
@@ -161,17 +178,44 @@ def test_mmc_fmu_reports_the_control_position_of_its_force_balance(tmp_path: Pat
 
 
 def test_cosim_cli_explains_its_options_and_writes_csv(tmp_path: Path) -> None:
-    script = ROOT / "scripts" / "cosim.py"
-    h = subprocess.run([sys.executable, str(script), "--help"], capture_output=True, text=True, check=True).stdout
-    for opt in ("--fmu", "--connect", "--connections", "--set", "--input", "--start", "--stop", "--step",
-                "--tolerance", "--record", "--every", "--output"):
+    h = subprocess.run([*command("cosim"), "--help"], capture_output=True, text=True, check=True).stdout
+    for opt in (
+        "--fmu",
+        "--connect",
+        "--connections",
+        "--set",
+        "--input",
+        "--start",
+        "--stop",
+        "--step",
+        "--tolerance",
+        "--record",
+        "--every",
+        "--output",
+    ):
         assert opt in h, opt
     out = tmp_path / "run.csv"
-    args = [sys.executable, str(script), "--fmu", f"line={mc.FMU_DIR / 'Volume.fmu'}",
-            "--fmu", f"load={mc.FMU_DIR / 'Orifice.fmu'}", "--set", "line.volume.p_start=100bar",
-            "--connect", "line.pressure -> load.p_1", "--connect", "-load.Q -> line.Q_in_1",
-            "--input", "load.area=0:10mm2,0.05:10mm2,0.05:20mm2", "--stop", "0.1", "--step", "1e-3",
-            "--output", str(out)]
+    args = [
+        *command("cosim"),
+        "--fmu",
+        f"line={mc.FMU_DIR / 'Volume.fmu'}",
+        "--fmu",
+        f"load={mc.FMU_DIR / 'Orifice.fmu'}",
+        "--set",
+        "line.volume.p_start=100bar",
+        "--connect",
+        "line.pressure -> load.p_1",
+        "--connect",
+        "-load.Q -> line.Q_in_1",
+        "--input",
+        "load.area=0:10mm2,0.05:10mm2,0.05:20mm2",
+        "--stop",
+        "0.1",
+        "--step",
+        "1e-3",
+        "--output",
+        str(out),
+    ]
     subprocess.run(args, capture_output=True, text=True, check=True)
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 101
@@ -181,8 +225,9 @@ def test_cosim_cli_explains_its_options_and_writes_csv(tmp_path: Path) -> None:
     q = np.array([float(r["load.Q"]) for r in rows])
     qin = np.array([float(r["line.Q_in_1"]) for r in rows])
     np.testing.assert_array_equal(qin, -q)
-    bad = subprocess.run(args[:-2] + ["--connect", "load.Q -> line.pressure", "--output", str(out)],
-                         capture_output=True, text=True)
+    bad = subprocess.run(
+        args[:-2] + ["--connect", "load.Q -> line.pressure", "--output", str(out)], capture_output=True, text=True
+    )
     assert bad.returncode != 0 and "not an input" in bad.stderr
     with pytest.raises(ValueError):
         parse_connection("line.pressure load.p_1")

@@ -4,26 +4,22 @@ accelerates while the C24 motors, the C24 goes over centre with the sign of
 its flow at A changing, the flywheel decelerates while the accumulator takes
 the energy back, and the energy balance from the FMUs' loss and storage
 outputs closes within 1 % of the energy put in."""
+
 from __future__ import annotations
 
 import functools
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import regeneration as rg  # noqa: E402
-import run_ssp  # noqa: E402
-import study_errors  # noqa: E402
-
-BAR, DEG = 1e5, math.pi / 180
+from axial_piston_fmus import regeneration as rg
+from axial_piston_fmus import run_ssp, study_errors
+from axial_piston_fmus.units import BAR, DEG
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def result() -> dict:
     return run_ssp.run("regeneration")
 
@@ -84,9 +80,9 @@ def test_pump_motor_against_an_ideal_motor_and_an_ideal_pump() -> None:
     t = r["time"]
     w, disp = r["fly.speed"], r["motor.displacement"]
     dp = r["acc.pressure"] - 1 * BAR  # port A (accumulator) over port B (tank)
-    t_ideal = disp * dp / (2 * math.pi)   # torque an ideal machine gives the shaft (motor > 0)
-    q_ideal = disp * w / (2 * math.pi)    # flow into A of an ideal machine
-    torque = -r["motor.shaft_torque"]     # torque the C24 applies to the flywheel
+    t_ideal = disp * dp / (2 * math.pi)  # torque an ideal machine gives the shaft (motor > 0)
+    q_ideal = disp * w / (2 * math.pi)  # flow into A of an ideal machine
+    torque = -r["motor.shaft_torque"]  # torque the C24 applies to the flywheel
     motor = (t > 0.5) & (t < rg.T_BRAKE - 0.05)
     pump = t > rg.T_BRAKE + 0.4
     assert np.all(np.abs(r["motor.swivel_angle"][motor] - 40 * DEG) < 0.05 * DEG), "held at +40 deg"
@@ -97,7 +93,7 @@ def test_pump_motor_against_an_ideal_motor_and_an_ideal_pump() -> None:
     assert np.all((eff_m > 0.9) & (eff_m < 1.0)), (eff_m.min(), eff_m.max())
     assert np.all((vol_m > 0.9) & (vol_m < 1.0)), (vol_m.min(), vol_m.max())
     # pump: more torque absorbed than ideal, less flow delivered into A
-    eff_p = t_ideal[pump] / torque[pump]       # both negative: braking torque
+    eff_p = t_ideal[pump] / torque[pump]  # both negative: braking torque
     vol_p = r["motor.Q_A"][pump] / q_ideal[pump]
     assert np.all((eff_p > 0.9) & (eff_p < 1.0)), (eff_p.min(), eff_p.max())
     assert np.all((vol_p > 0.85) & (vol_p < 1.0)), (vol_p.min(), vol_p.max())

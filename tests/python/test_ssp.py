@@ -3,31 +3,27 @@ studies/*.json) run through fmpy's SSP runner (scripts/run_ssp.py):
 schema-valid, self-contained, and the physics of each study as numbers;
 the co-simulation error at the documented step against a fine-step
 reference (scripts/study_errors.py)."""
+
 from __future__ import annotations
 
 import csv
 import functools
 import json
-import math
-import sys
 import zipfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import run_ssp  # noqa: E402
-import study_errors  # noqa: E402
-from conftest import FMU_DIR  # noqa: E402
+from axial_piston_fmus import run_ssp, study_errors
+from axial_piston_fmus.paths import ROOT, SSP_DIR
+from axial_piston_fmus.units import BAR, DEG, LPM
+from conftest import FMU_DIR
 
-SSP_DIR = ROOT / "build" / "ssp"
 STUDIES = sorted(p.stem for p in (ROOT / "studies").glob("*.json"))
-BAR, DEG, LPM = 1e5, math.pi / 180, 1 / 6e4
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def ssp_run(name: str) -> dict:
     return run_ssp.run(name, ssp_dir=SSP_DIR)
 
@@ -35,12 +31,13 @@ def ssp_run(name: str) -> dict:
 @pytest.mark.parametrize("name", STUDIES)
 def test_ssp_is_schema_valid_and_self_contained(name: str) -> None:
     from fmpy.ssp.ssd import read_ssd
+
     ssp = SSP_DIR / f"{name}.ssp"
     ssd = read_ssd(str(ssp), validate=True)  # raises on a schema violation
     study = run_ssp.load_study(name)
     with zipfile.ZipFile(ssp) as z:
         names = set(z.namelist())
-        for inst, model in study["components"].items():
+        for _inst, model in study["components"].items():
             entry = f"resources/{model}.fmu"
             assert entry in names
             # the FMU inside is the one the build wrote
@@ -108,6 +105,7 @@ def test_a_study_of_your_own_as_docs_studies_md_describes(tmp_path: Path) -> Non
     point, built by fmu-export build-ssp and run by run_ssp.py from folders of
     its own; the C24 settles at the new set point, pumping into A."""
     import subprocess
+
     exe = ROOT / "target" / "release" / "fmu-export"
     if not exe.exists():
         pytest.skip("fmu-export binary not built")
@@ -118,11 +116,28 @@ def test_a_study_of_your_own_as_docs_studies_md_describes(tmp_path: Path) -> Non
     d = tmp_path / "my_studies"
     d.mkdir()
     (d / "c24_to_minus5.json").write_text(json.dumps(study, indent=2))
-    out = subprocess.run([str(exe), "build-ssp", str(d / "c24_to_minus5.json"), "--fmu-dir", str(FMU_DIR),
-                          "--out", str(d / "ssp")], capture_output=True, text=True)
+    out = subprocess.run(
+        [str(exe), "build-ssp", str(d / "c24_to_minus5.json"), "--fmu-dir", str(FMU_DIR), "--out", str(d / "ssp")],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stderr
-    assert run_ssp.main(["c24_to_minus5", "--study-dir", str(d), "--ssp-dir", str(d / "ssp"),
-                         "--stop", "0.6", "--out", str(d / "out")]) == 0
+    assert (
+        run_ssp.main(
+            [
+                "c24_to_minus5",
+                "--study-dir",
+                str(d),
+                "--ssp-dir",
+                str(d / "ssp"),
+                "--stop",
+                "0.6",
+                "--out",
+                str(d / "out"),
+            ]
+        )
+        == 0
+    )
     with (d / "out" / "c24_to_minus5_ssp.csv").open() as f:
         rows = list(csv.DictReader(f))
     t = np.array([float(r["time"]) for r in rows])
@@ -135,19 +150,24 @@ def test_a_study_of_your_own_as_docs_studies_md_describes(tmp_path: Path) -> Non
 
 def test_study_script_names_the_studies_when_given_a_wrong_one() -> None:
     import subprocess
+
     r = subprocess.run(["bash", str(ROOT / "scripts" / "study.sh"), "no_such_study"], capture_output=True, text=True)
     assert r.returncode == 2
-    assert "no_such_study" in r.stderr and all(n in r.stderr for n in ("mmc_load_steps", "c24_over_centre", "regeneration"))
+    assert "no_such_study" in r.stderr and all(
+        n in r.stderr for n in ("mmc_load_steps", "c24_over_centre", "regeneration")
+    )
     r = subprocess.run(["bash", str(ROOT / "scripts" / "study.sh"), "--help"], capture_output=True, text=True)
     assert r.returncode == 2 and "STUDY" in r.stdout
 
 
 def test_study_errors_redraws_its_plot_from_a_csv(tmp_path: Path) -> None:
     csv_path = tmp_path / "e.csv"
-    csv_path.write_text("study,runner,step,angle_rms_pct,pressure_rms_pct,stable,wall_s,error\n"
-                        "mmc_load_steps,ssp,0.0001,0.48,0.25,True,1.0,\n"
-                        "mmc_load_steps,ssp,0.002,28,16,False,1.0,\n"
-                        "c24_over_centre,cosim,0.0001,1.4,nan,True,1.0,\n")
+    csv_path.write_text(
+        "study,runner,step,angle_rms_pct,pressure_rms_pct,stable,wall_s,error\n"
+        "mmc_load_steps,ssp,0.0001,0.48,0.25,True,1.0,\n"
+        "mmc_load_steps,ssp,0.002,28,16,False,1.0,\n"
+        "c24_over_centre,cosim,0.0001,1.4,nan,True,1.0,\n"
+    )
     assert study_errors.main(["--from-csv", str(csv_path)]) == 0
     assert (tmp_path / "e.png").read_bytes()[:4] == b"\x89PNG"
     (tmp_path / "bad.csv").write_text("a,b\n1,2\n")
@@ -165,6 +185,7 @@ def test_run_ssp_cli_writes_csv_and_png(tmp_path: Path) -> None:
 def test_study_files_name_their_errors(tmp_path: Path) -> None:
     """A wrong study description is refused by the packer with the entry named."""
     import subprocess
+
     bad = json.loads((ROOT / "studies" / "c24_over_centre.json").read_text())
     bad["connections"].append("c24.no_such_output -> valve.p_T")
     bad["connections"].append("ctl.error -> valve.command")  # valve.command is already fed by ctl.command
@@ -175,8 +196,11 @@ def test_study_files_name_their_errors(tmp_path: Path) -> None:
     exe = ROOT / "target" / "release" / "fmu-export"
     if not exe.exists():
         pytest.skip("fmu-export binary not built")
-    out = subprocess.run([str(exe), "build-ssp", str(d / "bad.json"), "--fmu-dir", str(FMU_DIR), "--out",
-                          str(tmp_path / "o")], capture_output=True, text=True)
+    out = subprocess.run(
+        [str(exe), "build-ssp", str(d / "bad.json"), "--fmu-dir", str(FMU_DIR), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode != 0
     assert "no_such_output" in out.stderr and "bad.json" in out.stderr
     assert "valve.command" in out.stderr and "fed twice" in out.stderr

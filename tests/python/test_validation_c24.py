@@ -1,18 +1,16 @@
 """C24 + D1FB preset: data mapping (always) and the co-simulation (skipped until D1FB.fmu exists)."""
+
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-
-from conftest import FMU_DIR  # noqa: E402
-from validation.data import read_test  # noqa: E402
-from validation.preprocess import PreprocessSettings, preprocess  # noqa: E402
-from validation.simulate import Evaluator, build_setup, compare, machine_inputs  # noqa: E402
+from axial_piston_fmus.validation.data import read_test
+from axial_piston_fmus.validation.preprocess import PreprocessSettings, preprocess
+from axial_piston_fmus.validation.simulate import Evaluator, build_setup, compare, machine_inputs
+from conftest import FMU_DIR
 
 C24_FILE = """# axial-piston-measured-data: 1
 # preset: c24_d1fb

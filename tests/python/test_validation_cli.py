@@ -1,29 +1,32 @@
 """Command-line tools: exit status and message on bad data, the tuned description file, sweeps."""
+
 from __future__ import annotations
 
 import json
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-PY = sys.executable
-EXAMPLE = ROOT / "scripts" / "validation" / "examples" / "pvplus_360_synthetic_test1.csv"
-sys.path.insert(0, str(ROOT / "scripts"))
+from axial_piston_fmus.paths import EXAMPLES_DIR, ROOT
+from conftest import command
+
+EXAMPLE = EXAMPLES_DIR / "pvplus_360_synthetic_test1.csv"
 
 
 def run(args: list[str], fmu_dir: Path) -> subprocess.CompletedProcess:
+    """Run a console command of the package (args[0]) with FMU_DIR set."""
     env = {**os.environ, "FMU_DIR": str(fmu_dir)}
-    return subprocess.run([PY, *args], capture_output=True, text=True, env=env, cwd=ROOT, timeout=300)
+    return subprocess.run(
+        [*command(args[0]), *args[1:]], capture_output=True, text=True, env=env, cwd=ROOT, timeout=300
+    )
 
 
-@pytest.mark.parametrize("script", ["validate.py", "tune.py", "appendix_a_sweeps.py", "bench_ga.py"])
+@pytest.mark.parametrize("script", ["validate", "tune", "appendix_a_sweeps", "bench_ga"])
 def test_help_explains_options(script: str, pv360: Path) -> None:
-    r = run([f"scripts/{script}", "--help"], pv360.parent)
+    r = run([script, "--help"], pv360.parent)
     assert r.returncode == 0
     assert "--out" in r.stdout or "--workers" in r.stdout
 
@@ -31,16 +34,16 @@ def test_help_explains_options(script: str, pv360: Path) -> None:
 def test_bad_file_exits_1_with_the_place(tmp_path: Path, pv360: Path) -> None:
     bad = tmp_path / "bad.csv"
     lines = EXAMPLE.read_text().splitlines()
-    i = next(k for k, l in enumerate(lines) if l.startswith("time,"))
+    i = next(k for k, line in enumerate(lines) if line.startswith("time,"))
     lines[i + 5] = lines[i + 5].replace(lines[i + 5].split(",")[0], "0", 1)  # time goes back
     bad.write_text("\n".join(lines) + "\n")
-    r = run(["scripts/validate.py", str(bad), "--out", str(tmp_path / "o")], pv360.parent)
+    r = run(["validate", str(bad), "--out", str(tmp_path / "o")], pv360.parent)
     assert r.returncode == 1
     assert f"line {i + 6}" in r.stderr and "column 1 (time)" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_validate_writes_report(tmp_path: Path, pv360: Path) -> None:
-    r = run(["scripts/validate.py", str(EXAMPLE), "--out", str(tmp_path)], pv360.parent)
+    r = run(["validate", str(EXAMPLE), "--out", str(tmp_path)], pv360.parent)
     assert r.returncode == 0, r.stderr
     html = (tmp_path / "report.html").read_text()
     assert html.count("data:image/png;base64,") == 3
@@ -48,8 +51,23 @@ def test_validate_writes_report(tmp_path: Path, pv360: Path) -> None:
 
 
 def test_tune_small_ga_writes_description_the_packer_accepts(tmp_path: Path, pv360: Path) -> None:
-    r = run(["scripts/tune.py", str(EXAMPLE), "--method", "ga", "--pop", "8", "--generations", "2", "--seeds", "1",
-             "--out", str(tmp_path)], pv360.parent)
+    r = run(
+        [
+            "tune",
+            str(EXAMPLE),
+            "--method",
+            "ga",
+            "--pop",
+            "8",
+            "--generations",
+            "2",
+            "--seeds",
+            "1",
+            "--out",
+            str(tmp_path),
+        ],
+        pv360.parent,
+    )
     assert r.returncode == 0, r.stderr
     assert "gen   2/2" in r.stdout and "evals/s" in r.stdout
     out = json.loads((tmp_path / "tuned.json").read_text())
@@ -75,10 +93,15 @@ def test_tune_small_ga_writes_description_the_packer_accepts(tmp_path: Path, pv3
     exe = ROOT / "target" / "release" / "fmu-export"
     if not exe.exists():
         pytest.skip("fmu-export binary not built")
-    b = subprocess.run([str(exe), "build-one", str(tmp_path / "pvplus_360_tuned.json"), "--out", str(tmp_path / "fmu")],
-                       capture_output=True, text=True, cwd=ROOT)
+    b = subprocess.run(
+        [str(exe), "build-one", str(tmp_path / "pvplus_360_tuned.json"), "--out", str(tmp_path / "fmu")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert b.returncode == 0, b.stderr
     from fmpy import read_model_description
+
     fmu = next((tmp_path / "fmu").glob("*.fmu"))
     starts = {v.name: v.start for v in read_model_description(str(fmu)).modelVariables}
     for name in ("friction.viscous", "friction.coulomb", "friction.stiction"):
@@ -86,7 +109,7 @@ def test_tune_small_ga_writes_description_the_packer_accepts(tmp_path: Path, pv3
 
 
 def test_mass_sweep_is_linear_and_orifice_sweep_follows_the_orifice_area(tmp_path: Path, pv360: Path) -> None:
-    r = run(["scripts/appendix_a_sweeps.py", "mass", "--fmu", str(pv360), "--out", str(tmp_path)], pv360.parent)
+    r = run(["appendix_a_sweeps", "mass", "--fmu", str(pv360), "--out", str(tmp_path)], pv360.parent)
     assert r.returncode == 0, r.stderr
     d = np.loadtxt(tmp_path / "mass.csv", delimiter=",", skiprows=1)
     slope, icpt = np.polyfit(d[:, 0], d[:, 1], 1)
@@ -97,6 +120,7 @@ def test_mass_sweep_is_linear_and_orifice_sweep_follows_the_orifice_area(tmp_pat
     # the orifice alone, so the time falls with the area (about 1/d^2 while the
     # orifice dominates the small laminar clearance leakage)
     import appendix_a_sweeps as sw
+
     ds = [0.7, 1.0, 1.4, 2.0]
     ts = np.array(sw.study_orifice(pv360, tmp_path, ds))
     assert np.all(np.isfinite(ts)) and np.all(np.diff(ts) < 0), ts

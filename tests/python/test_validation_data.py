@@ -1,15 +1,13 @@
 """Measured-data format: good files parse into SI, every bad file gets an error naming the place."""
+
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-
-from validation.data import DataError, read_test  # noqa: E402
+from axial_piston_fmus.validation.data import DataError, read_test
 
 HEAD = "# axial-piston-measured-data: 1\n# preset: pvplus\n"
 COLS = "time,shaft_speed,p_control,p_high,lvdt\n"
@@ -24,9 +22,13 @@ def write(tmp_path: Path, text: str, name: str = "t.csv") -> Path:
 
 
 def test_good_file_converts_units_and_aligns_delays(tmp_path: Path) -> None:
-    p = write(tmp_path, HEAD + "# delay.p_control: 1 ms\n# sensor.lvdt.gain: 1.01\n# sensor.lvdt.offset: 0.2 mm\n"
-              + "time,shaft_speed,p_control,p_high,lvdt\nms,rad/s,MPa,bar(g),m\n"
-              + "0,157,4.8,199,0\n1,157,4.8,199,1e-4\n2,157,5.8,199,2e-4\n3,157,5.8,199,3e-4\n")
+    p = write(
+        tmp_path,
+        HEAD
+        + "# delay.p_control: 1 ms\n# sensor.lvdt.gain: 1.01\n# sensor.lvdt.offset: 0.2 mm\n"
+        + "time,shaft_speed,p_control,p_high,lvdt\nms,rad/s,MPa,bar(g),m\n"
+        + "0,157,4.8,199,0\n1,157,4.8,199,1e-4\n2,157,5.8,199,2e-4\n3,157,5.8,199,3e-4\n",
+    )
     t = read_test(p)
     np.testing.assert_allclose(t.time, [0, 1e-3, 2e-3, 3e-3])
     np.testing.assert_allclose(t.channels["p_high"], 199e5 + 101325)
@@ -38,32 +40,52 @@ def test_good_file_converts_units_and_aligns_delays(tmp_path: Path) -> None:
     np.testing.assert_allclose(rpm.channels["lvdt"][-1], 0.3e-3)
 
 
-@pytest.mark.parametrize("text, must", [
-    (HEAD + "time,shaft_speed,p_high,lvdt\ns,rpm,bar,mm\n0,1500,200,0\n0.1,1500,200,0\n0.2,1500,200,0\n",
-     ["line 3", "channel 'p_control' missing", "compensator"]),
-    (HEAD + COLS + UNITS + "0.000,1500,48,200,0\n0.002,1500,48,200,0\n0.001,1500,48,200,0\n",
-     ["line 7", "column 1 (time)", "earlier than 0.002", "sorted"]),
-    (HEAD + COLS + UNITS + "0.000,1500,48,200,0\n0.001,1500,48,200,0\n0.001,1500,48,200,0\n",
-     ["line 7", "repeats the time of line 6"]),
-    (HEAD + COLS + UNITS + "0.000,1500,48,200,0\n0.001,1500,nan,200,0\n0.002,1500,48,200,0\n",
-     ["line 6", "column 3 (channel 'p_control')", "nan", "finite"]),
-    (HEAD + COLS + "s,rpm,psig,bar,mm\n" + ROWS,
-     ["line 4", "column 3 (channel 'p_control')", "unit 'psig' not allowed", "bar", "MPa"]),
-    (HEAD + COLS + "s,rpm,bar,MPa,mm\n" + ROWS,
-     ["line 5", "column 4 (channel 'p_high')", "200 MPa", "plausible range 0 .. 100 MPa", "is the unit right"]),
-    (HEAD + COLS + "s,rpm,bar,bar,mm\n" + ROWS.replace("0.2\n", "900\n"),
-     ["line 7", "column 5 (channel 'lvdt')", "900 mm", "plausible range"]),
-    (HEAD + COLS + UNITS + "0.000,1500,48,200\n" + ROWS,
-     ["line 5", "4 values", "5 columns"]),
-    (HEAD + COLS + UNITS + "0.000,1500,abc,200,0\n" + ROWS,
-     ["line 5", "column 3 (channel 'p_control')", "'abc' is not a number"]),
-    (HEAD + "time,shaft_speed,p_control,p_high,lvdt,flow\ns,rpm,bar,bar,mm,L/min\n" + ROWS,
-     ["line 3", "column 6", "'flow' is not a channel of preset 'pvplus'"]),
-    ("# preset: pvplus\n" + COLS + UNITS + ROWS, ["line 1", "axial-piston-measured-data"]),
-    (HEAD + "# delay.p_low: 1 ms\n" + COLS + UNITS + ROWS, ["line 3", "delay.p_low", "no channel 'p_low'"]),
-    (HEAD + "# sensor.lvdt.gian: 1\n" + COLS + UNITS + ROWS, ["line 3", "sensor.lvdt.gian", "gain"]),
-    (HEAD + "# sensor.lvdt.delay: 2 parsecs\n" + COLS + UNITS + ROWS, ["line 3", "sensor.lvdt.delay", "ms"]),
-])
+@pytest.mark.parametrize(
+    "text, must",
+    [
+        (
+            HEAD + "time,shaft_speed,p_high,lvdt\ns,rpm,bar,mm\n0,1500,200,0\n0.1,1500,200,0\n0.2,1500,200,0\n",
+            ["line 3", "channel 'p_control' missing", "compensator"],
+        ),
+        (
+            HEAD + COLS + UNITS + "0.000,1500,48,200,0\n0.002,1500,48,200,0\n0.001,1500,48,200,0\n",
+            ["line 7", "column 1 (time)", "earlier than 0.002", "sorted"],
+        ),
+        (
+            HEAD + COLS + UNITS + "0.000,1500,48,200,0\n0.001,1500,48,200,0\n0.001,1500,48,200,0\n",
+            ["line 7", "repeats the time of line 6"],
+        ),
+        (
+            HEAD + COLS + UNITS + "0.000,1500,48,200,0\n0.001,1500,nan,200,0\n0.002,1500,48,200,0\n",
+            ["line 6", "column 3 (channel 'p_control')", "nan", "finite"],
+        ),
+        (
+            HEAD + COLS + "s,rpm,psig,bar,mm\n" + ROWS,
+            ["line 4", "column 3 (channel 'p_control')", "unit 'psig' not allowed", "bar", "MPa"],
+        ),
+        (
+            HEAD + COLS + "s,rpm,bar,MPa,mm\n" + ROWS,
+            ["line 5", "column 4 (channel 'p_high')", "200 MPa", "plausible range 0 .. 100 MPa", "is the unit right"],
+        ),
+        (
+            HEAD + COLS + "s,rpm,bar,bar,mm\n" + ROWS.replace("0.2\n", "900\n"),
+            ["line 7", "column 5 (channel 'lvdt')", "900 mm", "plausible range"],
+        ),
+        (HEAD + COLS + UNITS + "0.000,1500,48,200\n" + ROWS, ["line 5", "4 values", "5 columns"]),
+        (
+            HEAD + COLS + UNITS + "0.000,1500,abc,200,0\n" + ROWS,
+            ["line 5", "column 3 (channel 'p_control')", "'abc' is not a number"],
+        ),
+        (
+            HEAD + "time,shaft_speed,p_control,p_high,lvdt,flow\ns,rpm,bar,bar,mm,L/min\n" + ROWS,
+            ["line 3", "column 6", "'flow' is not a channel of preset 'pvplus'"],
+        ),
+        ("# preset: pvplus\n" + COLS + UNITS + ROWS, ["line 1", "axial-piston-measured-data"]),
+        (HEAD + "# delay.p_low: 1 ms\n" + COLS + UNITS + ROWS, ["line 3", "delay.p_low", "no channel 'p_low'"]),
+        (HEAD + "# sensor.lvdt.gian: 1\n" + COLS + UNITS + ROWS, ["line 3", "sensor.lvdt.gian", "gain"]),
+        (HEAD + "# sensor.lvdt.delay: 2 parsecs\n" + COLS + UNITS + ROWS, ["line 3", "sensor.lvdt.delay", "ms"]),
+    ],
+)
 def test_bad_file_error_names_the_place(tmp_path: Path, text: str, must: list[str]) -> None:
     p = write(tmp_path, text)
     with pytest.raises(DataError) as e:

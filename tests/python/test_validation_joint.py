@@ -8,26 +8,27 @@ stiction 23). Leave-one-out folds (one test each, less information, more
 local optima): trf from that point and from the library values (2, 15, 25),
 the better fit wins.
 """
+
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-
-from validation.crosscheck import evaluate, leave_one_out  # noqa: E402
-from validation.data import read_test  # noqa: E402
-from validation.preprocess import PreprocessSettings, preprocess  # noqa: E402
-from validation.simulate import build_setup  # noqa: E402
-from validation.synthetic import TRUE_FRICTION, make_pvplus_test  # noqa: E402
-from validation.tuning import ParamSpec, Pool, run_gradient, run_multistart  # noqa: E402
+from axial_piston_fmus.validation.crosscheck import evaluate, leave_one_out
+from axial_piston_fmus.validation.data import read_test
+from axial_piston_fmus.validation.preprocess import PreprocessSettings, preprocess
+from axial_piston_fmus.validation.simulate import build_setup
+from axial_piston_fmus.validation.synthetic import TRUE_FRICTION, make_pvplus_test
+from axial_piston_fmus.validation.tuning import ParamSpec, Pool, run_gradient, run_multistart
 
 # the twin experiment's bounds (library friction /x 2.5)
-SPECS = [ParamSpec("friction.viscous", 0.8, 5.0, "N.m.s/rad"), ParamSpec("friction.coulomb", 6.0, 37.5, "N.m"),
-         ParamSpec("friction.stiction", 10.0, 62.5, "N.m")]
+SPECS = [
+    ParamSpec("friction.viscous", 0.8, 5.0, "N.m.s/rad"),
+    ParamSpec("friction.coulomb", 6.0, 37.5, "N.m"),
+    ParamSpec("friction.stiction", 10.0, 62.5, "N.m"),
+]
 TRUE = np.array([TRUE_FRICTION[s.name] for s in SPECS])
 START = np.array([3.6, 13.8, 23.0])
 LIBRARY = {"friction.viscous": 2.0, "friction.coulomb": 15.0, "friction.stiction": 25.0}  # machines/pvplus_360.json
@@ -36,8 +37,10 @@ LIBRARY = {"friction.viscous": 2.0, "friction.coulomb": 15.0, "friction.stiction
 @pytest.fixture(scope="module")
 def setups(pv360: Path, tmp_path_factory):
     d = tmp_path_factory.mktemp("joint")
-    files = [make_pvplus_test(d / "a.csv", pv360, seed=2, label="synthetic test A"),
-             make_pvplus_test(d / "b.csv", pv360, seed=3, delay_p_control=3e-3, label="synthetic test B")]
+    files = [
+        make_pvplus_test(d / "a.csv", pv360, seed=2, label="synthetic test A"),
+        make_pvplus_test(d / "b.csv", pv360, seed=3, delay_p_control=3e-3, label="synthetic test B"),
+    ]
     st = PreprocessSettings(dt=1e-3, cutoff=40.0, cutoff_per_channel=(("p_control", 150.0),))
     return [build_setup(preprocess(read_test(f), st)[0], pv360.parent, fmu=pv360) for f in files]
 

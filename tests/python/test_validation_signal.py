@@ -1,17 +1,13 @@
 """Preprocessing keeps a step's shape and removes noise; metrics against closed forms; sensor models."""
-from __future__ import annotations
 
-import sys
-from pathlib import Path
+from __future__ import annotations
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-
-from validation import metrics  # noqa: E402
-from validation.preprocess import lowpass, resample, smooth  # noqa: E402
-from validation.sensors import Sensor, align, estimate_delay, first_order_lag  # noqa: E402
+from axial_piston_fmus.validation import metrics
+from axial_piston_fmus.validation.preprocess import lowpass, resample, smooth
+from axial_piston_fmus.validation.sensors import Sensor, align, estimate_delay, first_order_lag
 
 
 def first_order(t: np.ndarray, t0: float, tau: float, y0: float = 0.0, y1: float = 1.0) -> np.ndarray:

@@ -18,25 +18,26 @@ viscous/Coulomb valley (see docs/validation.md). Gradient method trf from
 viscous 3.6, Coulomb 13.8, stiction 23 (+20 %, +15 %, +15 %).
 Goal: every tuned value within 5 % of the known one.
 """
+
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+from axial_piston_fmus.validation.data import read_test
+from axial_piston_fmus.validation.preprocess import PreprocessSettings, preprocess
+from axial_piston_fmus.validation.sensitivity import sensitivity_at
+from axial_piston_fmus.validation.simulate import build_setup
+from axial_piston_fmus.validation.synthetic import TRUE_FRICTION, make_pvplus_test
+from axial_piston_fmus.validation.tuning import GASettings, ParamSpec, Pool, run_ga, run_gradient
 
-from validation.data import read_test  # noqa: E402
-from validation.preprocess import PreprocessSettings, preprocess  # noqa: E402
-from validation.sensitivity import sensitivity_at  # noqa: E402
-from validation.simulate import build_setup  # noqa: E402
-from validation.synthetic import TRUE_FRICTION, make_pvplus_test  # noqa: E402
-from validation.tuning import GASettings, ParamSpec, Pool, run_ga, run_gradient  # noqa: E402
-
-SPECS = [ParamSpec("friction.viscous", 0.8, 5.0, "N.m.s/rad"), ParamSpec("friction.coulomb", 6.0, 37.5, "N.m"),
-         ParamSpec("friction.stiction", 10.0, 62.5, "N.m")]
+SPECS = [
+    ParamSpec("friction.viscous", 0.8, 5.0, "N.m.s/rad"),
+    ParamSpec("friction.coulomb", 6.0, 37.5, "N.m"),
+    ParamSpec("friction.stiction", 10.0, 62.5, "N.m"),
+]
 TRUE = np.array([TRUE_FRICTION[s.name] for s in SPECS])
 START = np.array([3.6, 13.8, 23.0])
 
@@ -45,7 +46,9 @@ START = np.array([3.6, 13.8, 23.0])
 def pool(pv360: Path, tmp_path_factory):
     d = tmp_path_factory.mktemp("twin")
     p = make_pvplus_test(d / "twin.csv", pv360, seed=1)
-    tp, _ = preprocess(read_test(p), PreprocessSettings(dt=1e-3, cutoff=40.0, cutoff_per_channel=(("p_control", 150.0),)))
+    tp, _ = preprocess(
+        read_test(p), PreprocessSettings(dt=1e-3, cutoff=40.0, cutoff_per_channel=(("p_control", 150.0),))
+    )
     s = build_setup(tp, pv360.parent, fmu=pv360)
     with Pool([s], SPECS, n_workers=2) as pl:
         yield pl
@@ -57,7 +60,8 @@ def _errors(x: np.ndarray) -> np.ndarray:
 
 def test_profile_has_stick_phases_and_both_directions(pool) -> None:
     s = pool.setups[0]
-    from validation.simulate import Evaluator
+    from axial_piston_fmus.validation.simulate import Evaluator
+
     ev = Evaluator(s)
     r = ev.simulate(TRUE_FRICTION)
     ev.close()
@@ -87,7 +91,8 @@ def test_gradient_recovers_known_friction_from_start_point(pool) -> None:
 
 def test_snapshot_start_equals_full_run(pool) -> None:
     """A run from the warm-up FMU state gives the run from t = 0 (and the warm-up check found it valid)."""
-    from validation.simulate import Evaluator
+    from axial_piston_fmus.validation.simulate import Evaluator
+
     s = pool.setups[0]
     full, snap = Evaluator(s), Evaluator(s, snapshot=True)
     for prm in (TRUE_FRICTION, {"friction.viscous": 4.0, "friction.coulomb": 10.0, "friction.stiction": 30.0}):
