@@ -47,6 +47,31 @@ failures=()
 pass() { passed=$((passed + 1)); echo "PASS $*"; }
 fail() { failed=$((failed + 1)); failures+=("$1"); echo "FAIL $*"; }
 
+# ----- the libFuzzer target -----------------------------------------------------------
+# The flags `cargo fuzz build` (cargo-fuzz 0.13) passes, so the target is
+# built with plain cargo and no 8-minute `cargo install cargo-fuzz`:
+# SanitizerCoverage (inline 8-bit counters, PC table, comparison tracing,
+# stack depth) for libFuzzer's feedback, AddressSanitizer, --cfg fuzzing, one
+# codegen unit (the sancov passes defeat ThinLTO otherwise). --target keeps
+# RUSTFLAGS away from build scripts and proc macros.
+export RUSTC_BOOTSTRAP=1 # -Zsanitizer is nightly-only
+FUZZ_TRIPLE=$(rustc -vV | sed -n 's/^host: //p')
+FUZZ_BIN=$ROOT/fuzz/target/$FUZZ_TRIPLE/release/fmi_calls
+build_fuzz() {
+  local flags="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4"
+  flags+=" -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table"
+  flags+=" -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing"
+  flags+=" -Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Zsanitizer=address"
+  flags+=" -Cllvm-args=-sanitizer-coverage-stack-depth -Ccodegen-units=1"
+  RUSTFLAGS="$flags" cargo build --manifest-path fuzz/Cargo.toml --target "$FUZZ_TRIPLE" \
+    --release --config 'profile.release.debug="line-tables-only"' --bin fmi_calls >"$LOGS/fuzz-build.log" 2>&1
+}
+if [ "${1:-}" = --build-fuzz-only ]; then # scripts/test.sh's build phase
+  build_fuzz || { tail -30 "$LOGS/fuzz-build.log"; exit 1; }
+  echo "built $FUZZ_BIN"
+  exit 0
+fi
+
 # ----- prerequisites ------------------------------------------------------------
 
 need_apt=()
@@ -217,24 +242,8 @@ if [ "${SKIP_FUZZ:-0}" = 1 ]; then
   echo "== fuzzing skipped (SKIP_FUZZ=1)"
 else
   echo "== libFuzzer: fuzz/fuzz_targets/fmi_calls.rs for $FUZZ_SECONDS s"
-  # The flags `cargo fuzz build` (cargo-fuzz 0.13) passes, so the target is
-  # built with plain cargo and no 8-minute `cargo install cargo-fuzz`:
-  # SanitizerCoverage (inline 8-bit counters, PC table, comparison tracing,
-  # stack depth) for libFuzzer's feedback, AddressSanitizer, --cfg fuzzing,
-  # one codegen unit (the sancov passes defeat ThinLTO otherwise).
-  export RUSTC_BOOTSTRAP=1 # -Zsanitizer is nightly-only
-  FUZZ_TRIPLE=$(rustc -vV | sed -n 's/^host: //p')
-  FUZZ_RUSTFLAGS="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4"
-  FUZZ_RUSTFLAGS+=" -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table"
-  FUZZ_RUSTFLAGS+=" -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing"
-  FUZZ_RUSTFLAGS+=" -Cllvm-args=-simplifycfg-branch-fold-threshold=0 -Zsanitizer=address"
-  FUZZ_RUSTFLAGS+=" -Cllvm-args=-sanitizer-coverage-stack-depth -Ccodegen-units=1"
-  FUZZ_BIN=$ROOT/fuzz/target/$FUZZ_TRIPLE/release/fmi_calls
   t=$SECONDS
-  # --target keeps RUSTFLAGS away from build scripts and proc macros
-  if ! RUSTFLAGS="$FUZZ_RUSTFLAGS" cargo build --manifest-path fuzz/Cargo.toml --target "$FUZZ_TRIPLE" \
-      --release --config 'profile.release.debug="line-tables-only"' --bin fmi_calls \
-      >"$LOGS/fuzz-build.log" 2>&1; then
+  if ! build_fuzz; then
     tail -30 "$LOGS/fuzz-build.log"
     fail "fuzz-build (log: $LOGS/fuzz-build.log)"
   else
