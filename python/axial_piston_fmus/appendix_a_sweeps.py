@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .paths import fmu_dir
+from .plots import pyplot, save
 from .units import BAR
 
 
@@ -46,17 +47,8 @@ def _sim(
     )
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def study_chain(fmu: Path, out: Path, values_mm: list[float]) -> None:
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     rows = []
     for length in values_mm:
@@ -88,8 +80,7 @@ def study_chain(fmu: Path, out: Path, values_mm: list[float]) -> None:
     ax.grid(True)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(out / "chain.png", dpi=100)
-    plt.close(fig)
+    save(fig, out / "chain.png", dpi=100)
     with (out / "chain.csv").open("w") as f:
         f.write("lchain_mm,angle_target_deg,angle_deg,lever_arm_mm,torque_Nm\n")
         for row in rows:
@@ -101,7 +92,7 @@ def study_chain(fmu: Path, out: Path, values_mm: list[float]) -> None:
 
 
 def study_mass(fmu: Path, out: Path, masses: list[float], speed_rpm: float) -> tuple[float, float]:
-    plt = _plt()
+    plt = pyplot()
     w = speed_rpm * 2 * np.pi / 60
     tq = []
     for mp in masses:
@@ -131,8 +122,7 @@ def study_mass(fmu: Path, out: Path, masses: list[float], speed_rpm: float) -> t
     ax.grid(True)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(out / "mass.png", dpi=100)
-    plt.close(fig)
+    save(fig, out / "mass.png", dpi=100)
     with (out / "mass.csv").open("w") as f:
         f.write("mp_kg,torque_pumping_group_Nm\n")
         for a, b in zip(x, y):
@@ -165,7 +155,7 @@ def study_orifice(fmu: Path, out: Path, diameters_mm: list[float]) -> list[float
     if par not in names:
         have = sorted(n for n in names if n.startswith("chamber_A."))
         raise MissingParameter(f"{fmu.name} has no parameter '{par}' (chamber_A parameters: {', '.join(have)})")
-    plt = _plt()
+    plt = pyplot()
     from .validation.metrics import step_response
 
     ts = []
@@ -200,8 +190,7 @@ def study_orifice(fmu: Path, out: Path, diameters_mm: list[float]) -> list[float
     ax.set_title("PVplus 360: stroke-up through the lubrication orifice alone (200 bar)")
     ax.grid(True)
     fig.tight_layout()
-    fig.savefig(out / "orifice.png", dpi=100)
-    plt.close(fig)
+    save(fig, out / "orifice.png", dpi=100)
     print(f"wrote {out / 'orifice.png'}")
     return ts
 

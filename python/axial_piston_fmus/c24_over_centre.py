@@ -31,6 +31,7 @@ import numpy as np
 
 from .cosim import CoSim, piecewise_linear
 from .paths import FMU_DIR, OUT_DIR
+from .plots import pyplot, save
 from .units import BAR, DEG, LPM, RPM
 
 PULSATION = {"off": 1, "mean": 2, "table": 3}
@@ -100,10 +101,7 @@ def crossing_time(r: dict[str, np.ndarray]) -> float:
 
 
 def plot(r: dict[str, np.ndarray], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     t = r["time"]
     fig, ax = plt.subplots(3, 1, figsize=(8, 7.5), sharex=True)
@@ -132,8 +130,7 @@ def plot(r: dict[str, np.ndarray], path: Path) -> None:
     fig.suptitle("C24-195 + D1FB + angle controller: motor at +40 deg over centre to a pump")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -31,6 +31,7 @@ import numpy as np
 
 from .cosim import CoSim
 from .paths import FMU_DIR, OUT_DIR
+from .plots import pyplot, save
 from .units import BAR, LPM
 
 P_TANK = 1 * BAR
@@ -114,10 +115,7 @@ def table_limit(c: DpCurve, dp: np.ndarray) -> np.ndarray:
 
 
 def plot_command(curves: list[CommandCurve], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
     for c in curves:
@@ -131,15 +129,11 @@ def plot_command(curves: list[CommandCurve], path: Path) -> None:
     ax.legend(fontsize=7)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def plot_dp(c: DpCurve, path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
     law = c.q_nom * np.sqrt(c.dp / c.dp_nom)
@@ -154,8 +148,7 @@ def plot_dp(c: DpCurve, path: Path) -> None:
     ax.legend(fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -33,6 +33,7 @@ import numpy as np
 
 from .cosim import CoSim
 from .paths import FMU_DIR, OUT_DIR
+from .plots import pyplot, save
 from .units import BAR, RPM
 
 PULSATION = {"off": 1, "mean": 2, "table": 3}
@@ -164,10 +165,7 @@ def fit(pilot: np.ndarray, disp: np.ndarray, up: np.ndarray, p_threshold: float,
 
 
 def plot(cs: list[Characteristic], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
     for c in cs:
@@ -191,8 +189,7 @@ def plot(cs: list[Characteristic], path: Path) -> None:
     ax.legend(fontsize=7)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def write_csv(cs: list[Characteristic], path: Path) -> None:

@@ -36,6 +36,7 @@ import numpy as np
 
 from .cosim import CoSim, piecewise_linear
 from .paths import FMU_DIR, OUT_DIR
+from .plots import pyplot, save
 from .units import BAR, LPM
 
 CD, RHO = 0.7, 870.0  # the load orifice (machines/orifice.json)
@@ -250,10 +251,7 @@ def steps(
 
 
 def plot(sweeps: list[Sweep], step_runs: list[Steps], out: Path) -> list[Path]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     out.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -270,8 +268,7 @@ def plot(sweeps: list[Sweep], step_runs: list[Steps], out: Path) -> list[Path]:
     ax.set_ylim(bottom=-10)
     p = out / "mmc_flow_pressure.png"
     fig.tight_layout()
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
+    save(fig, p, dpi=110)
     paths.append(p)
 
     fig, axs = plt.subplots(3, len(step_runs), figsize=(5 * len(step_runs), 9), sharex=True, squeeze=False)
@@ -303,8 +300,7 @@ def plot(sweeps: list[Sweep], step_runs: list[Steps], out: Path) -> list[Path]:
     fig.suptitle("PVplus 360 + MMC: load orifice steps (100 -> 350 L/min -> 100 L/min)")
     fig.tight_layout()
     p = out / "mmc_steps.png"
-    fig.savefig(p, dpi=100)
-    plt.close(fig)
+    save(fig, p, dpi=100)
     paths.append(p)
     return paths
 

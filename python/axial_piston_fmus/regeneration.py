@@ -40,6 +40,7 @@ import numpy as np
 
 from . import run_ssp
 from .paths import OUT_DIR
+from .plots import pyplot, save
 
 P_TANK = 1e5
 T_BRAKE = 2.5
@@ -125,10 +126,7 @@ def balance(r: dict[str, np.ndarray], p_tank: float = P_TANK) -> Balance:
 
 
 def plot(r: dict[str, np.ndarray], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     t = r["time"]
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
@@ -153,8 +151,7 @@ def plot(r: dict[str, np.ndarray], path: Path) -> None:
     fig.suptitle("Regeneration: PVplus 360 + MMC, C24-195 pump-motor with D1FB, flywheel, accumulator", fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, path, dpi=110)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -17,7 +17,6 @@ variables). --help explains every option.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import sys
@@ -30,6 +29,7 @@ import numpy as np
 from .cosim import piecewise_linear
 from .paths import FMU_DIR, OUT_DIR, SSP_DIR
 from .paths import STUDIES_DIR as STUDY_DIR
+from .plots import DisplayUnit, axis_label, display_units, pyplot, save, write_columns
 
 
 def load_study(name: str, study_dir: Path = STUDY_DIR) -> dict:
@@ -134,24 +134,48 @@ def run_cosim(
     return {k: np.asarray(v) for k, v in r.items()}
 
 
-def plot(name: str, r: dict[str, np.ndarray], record: list[str], path: Path, title: str) -> None:
-    import matplotlib
+def study_units(study: dict, fmu_dir: Path = FMU_DIR) -> dict[str, DisplayUnit]:
+    """{"instance.variable": DisplayUnit} of every component of a study, from
+    the FMUs' model descriptions (system inputs take their unit from the study)."""
+    out: dict[str, DisplayUnit] = {}
+    for inst, model in study["components"].items():
+        fmu = fmu_dir / f"{model}.fmu"
+        if fmu.is_file():
+            out.update({f"{inst}.{v}": u for v, u in display_units(fmu).items()})
+    for name, i in study.get("inputs", {}).items():
+        u = next((out[t] for t in i.get("to", []) if t in out), None)
+        if u is not None:
+            out[name] = u
+    return out
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
+def plot(r: dict[str, np.ndarray], record: list[str], units: dict[str, DisplayUnit], path: Path, title: str) -> Path:
+    """One panel per recorded variable, in its display unit (bar, L/min, deg, rpm)."""
+    plt = pyplot()
     cols = [c for c in record if c in r]
     fig, axes = plt.subplots(len(cols), 1, figsize=(8, 1.9 * len(cols) + 0.8), sharex=True, squeeze=False)
     for ax, c in zip(axes[:, 0], cols):
-        ax.plot(r["time"], r[c], lw=1)
-        ax.set_ylabel(c.replace(".", ".\n", 1), fontsize=7)
+        u = units.get(c)
+        ax.plot(r["time"], u.show(r[c]) if u else r[c], lw=1)
+        ax.set_ylabel(axis_label(c, u).replace(".", ".\n", 1), fontsize=7)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("time [s]")
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    return save(fig, path)
+
+
+def summary(r: dict[str, np.ndarray], record: list[str], units: dict[str, DisplayUnit]) -> list[str]:
+    """A table of the recorded variables: start, end, min, max in display units."""
+    rows = [f"  {'variable':34s} {'unit':>7s} {'start':>11s} {'end':>11s} {'min':>11s} {'max':>11s}"]
+    for c in (c for c in record if c in r):
+        u = units.get(c)
+        y = np.asarray(u.show(r[c]) if u else r[c], dtype=float)
+        y = np.where(np.abs(y) < 1e-9 * max(np.max(np.abs(y)), 1e-300), 0.0, y)  # no float noise around 0
+        rows.append(
+            f"  {c:34s} {u.name if u else '1':>7s} {y[0]:11.4g} {y[-1]:11.4g} {np.min(y):11.4g} {np.max(y):11.4g}"
+        )
+    return rows
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -193,19 +217,14 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as e:  # fmpy raises its own exception types on FMU errors
         print(f"error: the simulation failed: {e}", file=sys.stderr)
         return 1
-    a.out.mkdir(parents=True, exist_ok=True)
-    keys = list(r)
-    with (a.out / f"{a.study}_ssp.csv").open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(keys)
-        for i in range(len(r["time"])):
-            w.writerow([f"{r[k][i]:.9g}" for k in keys])
-    plot(a.study, r, study.get("record", []), a.out / f"{a.study}_ssp.png", study.get("title", a.study))
-    n = len(r["time"])
-    print(
-        f"{a.study}: {n} steps of {a.step or study['default_experiment']['step_size']:g} s in {wall:.1f} s wall; "
-        f"wrote {a.out / (a.study + '_ssp.csv')} and .png"
-    )
+    csv_path = write_columns(a.out / f"{a.study}_ssp.csv", r)
+    units = study_units(study)
+    record = study.get("record", [])
+    png = plot(r, record, units, a.out / f"{a.study}_ssp.png", study.get("title", a.study))
+    step = a.step or study["default_experiment"]["step_size"]
+    print(f"{a.study}: {len(r['time'])} steps of {step:g} s to {r['time'][-1]:g} s in {wall:.1f} s wall")
+    print("\n".join(summary(r, record, units)))
+    print(f"wrote {csv_path} (every connector, SI units) and {png}")
     return 0
 
 

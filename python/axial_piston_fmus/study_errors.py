@@ -36,6 +36,7 @@ import numpy as np
 from . import run_ssp
 from .paths import OUT_DIR, ROOT
 from .paths import STUDIES_DIR as STUDIES
+from .plots import pyplot, save
 from .units import DEG
 
 OUT = OUT_DIR / "study_errors.csv"
@@ -126,10 +127,7 @@ def documented_step(name: str) -> float:
 
 def plot(rows: list[dict], path: Path) -> None:
     """RMS errors against the communication step, one panel per study."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     names = sorted({r["study"] for r in rows})
     fig, axes = plt.subplots(1, len(names), figsize=(4.6 * len(names), 4.2), squeeze=False)
@@ -161,8 +159,7 @@ def plot(rows: list[dict], path: Path) -> None:
     fig.suptitle("Co-simulation error against the monolithic reference (red x: unstable)", fontsize=10)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, path, dpi=110)
 
 
 def read_csv(path: Path) -> list[dict]:

@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from .paths import ROOT
+from .plots import pyplot, save
 from .validation import metrics
 from .validation.cli import add_data_options, load, run_main
 from .validation.crosscheck import leave_one_out
@@ -346,10 +347,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _history_png(res, path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(8, 4))
     h = res.history
@@ -360,8 +358,7 @@ def _history_png(res, path: Path) -> None:
     ax.grid(True, which="both")
     ax.set_title(res.message, fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    save(fig, path, dpi=100)
 
 
 def cli() -> None:

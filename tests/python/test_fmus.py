@@ -109,7 +109,7 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
             (
                 "set a fixed parameter after initialization",
                 running,
-                lambda s: s.setReal([fixed.valueReference], [fixed.start or 0.0]),
+                lambda s: s.setReal([fixed.valueReference], [float(fixed.start or 0.0)]),
             )
         )
     ref = None

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..plots import pyplot, save
 from .metrics import Metrics
 from .preprocess import PreprocessReport
 from .simulate import TORQUES, Comparison, SimSetup
@@ -20,17 +21,8 @@ from .simulate import TORQUES, Comparison, SimSetup
 DEG = 180 / np.pi
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Path]:
-    plt = _plt()
+    plt = pyplot()
     out.mkdir(parents=True, exist_ok=True)
     t = comp.time
     paths = []
@@ -49,8 +41,7 @@ def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Pat
     ax[-1].set_xlabel("time [s]")
     fig.tight_layout()
     p = out / f"{stem}_inputs.png"
-    fig.savefig(p, dpi=100)
-    plt.close(fig)
+    save(fig, p, dpi=100)
     paths.append(p)
     fig, ax = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True, gridspec_kw={"height_ratios": [2.2, 1]})
     ax[0].plot(t, comp.angle_measured * DEG, "k", lw=1.0, label="measured")
@@ -65,8 +56,7 @@ def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Pat
     ax[1].grid(True)
     fig.tight_layout()
     p = out / f"{stem}_angle.png"
-    fig.savefig(p, dpi=100)
-    plt.close(fig)
+    save(fig, p, dpi=100)
     paths.append(p)
     fig, ax = plt.subplots(figsize=(9, 4.5))
     for n in TORQUES:
@@ -79,8 +69,7 @@ def figures(setup: SimSetup, comp: Comparison, out: Path, stem: str) -> list[Pat
     ax.set_title(f"{setup.test_name}: individual torques (simulated)", fontsize=9)
     fig.tight_layout()
     p = out / f"{stem}_torques.png"
-    fig.savefig(p, dpi=100)
-    plt.close(fig)
+    save(fig, p, dpi=100)
     paths.append(p)
     return paths
 
