@@ -29,6 +29,7 @@ import tempfile
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
@@ -162,7 +163,7 @@ class CoSim:
         inst = _Instance(name, path, md, slave, unzip, {v.name: v for v in md.modelVariables})
         self.inst[name] = inst
 
-    def var(self, ref: str):
+    def var(self, ref: str) -> Any:
         fmu, var = _split_ref(ref)
         if fmu not in self.inst:
             raise KeyError(f"'{ref}': no FMU instance '{fmu}' (instances: {', '.join(self.inst)})")
@@ -196,7 +197,7 @@ class CoSim:
         self._last: dict[tuple[str, int], float] = {}
 
     # ------------------------------------------------------------ value access
-    def set(self, ref: str, value) -> None:
+    def set(self, ref: str, value: float | int | bool | str) -> None:
         v = self.var(ref)
         s = self.inst[_split_ref(ref)[0]].slave
         if v.type == "Real":

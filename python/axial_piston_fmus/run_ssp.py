@@ -23,6 +23,7 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -42,7 +43,7 @@ def load_study(name: str, study_dir: Path = STUDY_DIR) -> dict:
     return json.loads(p.read_text())
 
 
-def parameter_set(ssd, overrides: dict[str, float] | None = None):
+def parameter_set(ssd: Any, overrides: dict[str, float] | None = None) -> Any:
     """The ParameterSet of the system's (first) parameter binding, with
     `overrides` (`instance.variable` -> value) replacing or adding values."""
     from fmpy.ssp.ssd import Parameter, ParameterSet

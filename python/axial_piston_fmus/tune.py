@@ -45,6 +45,7 @@ from .validation.tuning import (
     ParamSpec,
     Pool,
     Progress,
+    TuneResult,
     run_ga,
     run_gradient,
     run_multistart,
@@ -67,7 +68,7 @@ def parse_bounds(items: list[str], specs: list[ParamSpec]) -> list[ParamSpec]:
     return [by[s.name] for s in specs]
 
 
-def tune(pool: Pool, a, progress: Progress):
+def tune(pool: Pool, a: argparse.Namespace, progress: Progress) -> TuneResult:
     if a.method == "ga":
         st = GASettings(
             pop_size=a.pop,
@@ -346,7 +347,7 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _history_png(res, path: Path) -> None:
+def _history_png(res: TuneResult, path: Path) -> None:
     plt = pyplot()
 
     fig, ax = plt.subplots(figsize=(8, 4))

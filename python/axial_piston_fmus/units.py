@@ -13,6 +13,7 @@ receives absolute pressures as its interface requires.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 P_ATM = 101325.0  # Pa, standard atmosphere (gauge -> absolute)
 BAR = 1e5  # Pa per bar
@@ -69,13 +70,13 @@ def si_unit(quantity: str) -> str:
     return QUANTITIES[quantity][0]
 
 
-def to_si(values, quantity: str, unit: str):
+def to_si(values: Any, quantity: str, unit: str) -> Any:
     """``values`` (float or numpy array) in ``unit`` -> SI. KeyError if not allowed."""
     factor, offset = QUANTITIES[quantity][1][unit]
     return values * factor + offset
 
 
-def from_si(values, quantity: str, unit: str):
+def from_si(values: Any, quantity: str, unit: str) -> Any:
     factor, offset = QUANTITIES[quantity][1][unit]
     return (values - offset) / factor
 

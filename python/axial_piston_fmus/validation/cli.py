@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from ..paths import fmu_dir
@@ -105,7 +106,7 @@ def parse_sets(items: list[str]) -> dict[str, float]:
     return out
 
 
-def load(args) -> list[tuple[SimSetup, PreprocessReport]]:
+def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
     extra = parse_sets(args.set)
     over = {}
     for it in args.cutoff_channel:
@@ -141,7 +142,7 @@ def load(args) -> list[tuple[SimSetup, PreprocessReport]]:
     return out
 
 
-def run_main(main) -> None:
+def run_main(main: Callable[[], int]) -> None:
     """Exit 1 with a one-line message on a data/FMU/usage problem, no traceback."""
     try:
         sys.exit(main())

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import units
-from .presets import Preset, get_preset
+from .presets import Channel, Preset, get_preset
 from .sensors import Sensor
 
 FORMAT_KEY = "axial-piston-measured-data"
@@ -94,7 +94,7 @@ def _err(path: Path, line: int | None, msg: str) -> DataError:
     return DataError(f"{where}: {msg}")
 
 
-def _range_text(ch, unit: str) -> str:
+def _range_text(ch: Channel, unit: str) -> str:
     if ch.quantity == "command" and unit in ("A", "mA"):
         return f"{ch.plausible[0]:g} .. {ch.plausible[1]:g} x nominal_current"
     lo, hi = (units.from_si(v, ch.quantity, unit) for v in ch.plausible)

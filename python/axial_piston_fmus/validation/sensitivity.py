@@ -22,6 +22,11 @@ formed (in parallel, see tuning.fd_jacobian). Then:
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .tuning import Pool
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -118,7 +123,7 @@ def analyse(
 
 
 def sensitivity_at(
-    pool, x: np.ndarray, fd_step: float = 0.01, rse_limit: float = 0.05, corr_limit: float = 0.98
+    pool: Pool, x: np.ndarray, fd_step: float = 0.01, rse_limit: float = 0.05, corr_limit: float = 0.98
 ) -> Sensitivity:
     """Jacobian at x (SI) through the pool, then ``analyse``."""
     from .tuning import fd_jacobian

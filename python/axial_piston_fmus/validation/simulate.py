@@ -25,6 +25,7 @@ import tempfile
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -82,7 +83,7 @@ class SimSetup:
         return a
 
 
-def full_input_array(md, time: np.ndarray, inputs: dict[str, np.ndarray]) -> np.ndarray:
+def full_input_array(md: Any, time: np.ndarray, inputs: dict[str, np.ndarray]) -> np.ndarray:
     """fmpy input array with every Real input of the FMU: the given signals, the
     others held at their start values (so fmpy does not warn about them)."""
     names = [v.name for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
@@ -303,7 +304,7 @@ class Evaluator:
         )
         from fmpy.logging import addLoggerProxy
 
-        def _log(component, instance, status, category, message):
+        def _log(component: Any, instance: Any, status: int, category: bytes, message: bytes) -> None:
             self.log.append((int(status), message.decode("utf-8", "replace")))
             del self.log[:-50]
 
@@ -329,7 +330,9 @@ class Evaluator:
     def __del__(self):
         self.close()
 
-    def _run_fmpy(self, start_values: dict[str, float], t0: float, stop: float, state=None, terminate: bool = True):
+    def _run_fmpy(
+        self, start_values: dict[str, float], t0: float, stop: float, state: Any = None, terminate: bool = True
+    ) -> Any:
         from fmpy import simulate_fmu
 
         s = self.setup

@@ -45,6 +45,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TextIO
 
 import numpy as np
 
@@ -195,7 +196,7 @@ class Pool:
         scheduler: str | None = None,
         n_workers: int = 2,
         snapshot: bool = False,
-        client=None,
+        client: Any = None,
         quiet: bool = False,
     ):
         from dask.distributed import Client, LocalCluster
@@ -261,7 +262,7 @@ class Pool:
         self.close()
 
 
-def _upload_package(client) -> None:
+def _upload_package(client: Any) -> None:
     """Make this package importable on the workers of an external cluster."""
     import tempfile
     import zipfile
@@ -276,7 +277,7 @@ def _upload_package(client) -> None:
 
 # --------------------------------------------------------------- progress
 class Progress:
-    def __init__(self, stream=sys.stdout, label: str = ""):
+    def __init__(self, stream: TextIO = sys.stdout, label: str = "") -> None:
         self.stream = stream
         self.t0 = time.time()
         self.label = label
@@ -302,7 +303,7 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
         def __init__(self):
             super().__init__(n_var=len(specs), n_obj=1, xl=xl, xu=xu)
 
-        def _evaluate(self, X, out, *args, **kwargs):
+        def _evaluate(self, X: np.ndarray, out: dict, *args: Any, **kwargs: Any) -> None:
             out["F"] = np.array([[j] for j, _, _ in pool.map(X)])
 
     t0 = time.time()
@@ -320,7 +321,7 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
                 super().__init__()
                 self.seed, self.ts, self.e_start = seed, ts, e_start
 
-            def notify(self, algorithm):
+            def notify(self, algorithm: Any) -> None:
                 seed = self.seed
                 opt = algorithm.opt[0]
                 el = time.time() - self.ts
@@ -356,7 +357,7 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
         if settings.amplitude_final != 1.0:
             base_notify = cb.notify
 
-            def notify(algorithm, _base=base_notify):
+            def notify(algorithm: Any, _base: Any = base_notify) -> None:
                 _base(algorithm)
                 frac = min(1.0, algorithm.n_gen / max(1, settings.generations - 1))
                 from pymoo.core.variable import Real
