@@ -3,7 +3,7 @@
 Generates a synthetic PVplus 360 test-1-like profile (start at max, steps
 down to ~0.1 of max (about 2 deg) and back up, hold phases, a slow ramp;
 2.4 s; model output with known friction read by an LVDT model, with noise -
-not rig data), preprocesses it like tune.py (1 ms grid, 40 Hz zero-phase
+not rig data), preprocesses it like tune (1 ms grid, 40 Hz zero-phase
 low-pass, 150 Hz on the compensator pressure) and runs the GA with the thesis's settings (50 individuals,
 reproduction ratio 75 %, 22 generations, mutation probability 25 %,
 amplitude 0.3) on a dask LocalCluster of --workers processes. Prints a

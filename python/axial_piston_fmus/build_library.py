@@ -4,7 +4,7 @@ reference description and a frame table (machines/families/<series>.json).
 Sizes that share a housing (a frame) share their geometry; between frames the
 geometry is scaled from the reference machine by geometric similarity
 (lengths ~ V^(1/3), areas ~ V^(2/3), masses and torques ~ V, inertias ~
-V^(5/3); see scale_machine.py). Within a frame a smaller size has a smaller
+V^(5/3); see scale_machine). Within a frame a smaller size has a smaller
 maximum swivel angle, chosen so its displacement is the catalogue value:
 tan(beta_max) = (V / V_frame) tan(beta_max,frame). Every value carries its
 provenance and a note saying how it was obtained.

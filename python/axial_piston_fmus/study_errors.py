@@ -86,7 +86,7 @@ def monolithic(name: str, dt: float = 1e-4, rtol: float = 1e-8) -> dict[str, np.
 def reference(name: str, ref_step: float) -> tuple[dict[str, np.ndarray], str]:
     if name in MONOLITHIC:
         return monolithic(name), "monolithic (one solver, rtol 1e-8)"
-    return run_ssp.run_cosim(name, ref_step), f"cosim.py at {ref_step:g} s"
+    return run_ssp.run_cosim(name, ref_step), f"cosim at {ref_step:g} s"
 
 
 def errors(name: str, steps: list[float], ref_step: float) -> list[dict]:
@@ -142,7 +142,7 @@ def plot(rows: list[dict], path: Path) -> None:
                 e = np.array([r[key] for r in rr], dtype=float)
                 if np.all(np.isnan(e)):
                     continue
-                label = f"{'SSP runner' if runner == 'ssp' else 'cosim.py'}, {what}"
+                label = f"{'SSP runner' if runner == 'ssp' else 'cosim'}, {what}"
                 ax.loglog(h, e, ls, color=color, marker="o", ms=3.5, lw=1.2, label=label)
                 bad = ~ok & np.isfinite(e)
                 if bad.any():

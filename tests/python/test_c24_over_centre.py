@@ -1,5 +1,5 @@
 """C24-195 + D1FB + swivel-angle controller in co-simulation
-(scripts/c24_over_centre.py; thesis 7.6 test 2): from +40 deg as a motor,
+(c24_over_centre; thesis 7.6 test 2): from +40 deg as a motor,
 over centre, to rest at -10 deg as a pump. Port A 200 bar, port B 5 bar,
 1500 rpm, communication step 1e-4 s, module.pulsation = mean."""
 

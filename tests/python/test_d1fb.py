@@ -1,4 +1,4 @@
-"""D1FB valve FMU alone on fixed loads through fmpy (scripts/d1fb_characteristics.py):
+"""D1FB valve FMU alone on fixed loads through fmpy (d1fb_characteristics):
 flow vs command monotonic with the configured overlap, square-root law
 around 5 bar per metering edge, saturation at the E01H flow limit. The
 Rust tests (fmu-core components::tests::d1fb_*) check the same physics in

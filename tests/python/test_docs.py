@@ -180,4 +180,7 @@ def test_readme_python_example_runs_without_warnings() -> None:
     assert r.returncode == 0, r.stderr
     out = r.stdout + r.stderr
     assert "arning" not in out, out
-    assert r.stdout.strip(), "the example prints nothing"
+    printed = r.stdout.strip()
+    claim = re.search(r"It prints `([^`]*)`", text)
+    assert claim, "README.md does not say what the example prints"
+    assert printed == claim.group(1), f"the example prints '{printed}', README.md says '{claim.group(1)}'"

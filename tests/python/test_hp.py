@@ -1,7 +1,7 @@
 """HP hydraulic proportional control on the V14-110 in co-simulation
-(scripts/cosim.py, scripts/hp_characteristics.py), thesis 6.3.
+(cosim, hp_characteristics), thesis 6.3.
 
-Stated conditions (README "Controllers and circuit components"): supply
+Stated conditions (docs/controllers.md): supply
 200 bar at port B, 1500 rpm motoring, case 1 bar, communication step 1e-4 s,
 pilot pressure in 1 bar levels held 0.12 s, module.pulsation = mean.
 Limits: breakpoints within +/-1 bar of the threshold and of threshold +

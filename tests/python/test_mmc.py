@@ -1,8 +1,8 @@
 """MMC constant-pressure compensator on the PVplus 360 in co-simulation
-(scripts/cosim.py, scripts/mmc_characteristics.py): the thesis 6.1 behaviour
+(cosim, mmc_characteristics): the thesis 6.1 behaviour
 as numbers that would fail if the physics or the coupling were wrong.
 
-Stated limits (README "Controllers and circuit components"):
+Stated limits (docs/controllers.md):
 - below the setting the delivery is flat within 3 % (0.35 .. 0.95 of the
   setting; the drop is the pump's leakage);
 - cut-off (delivery at 90 % of full flow) within +/-2 bar of the setting;

@@ -1,4 +1,4 @@
-"""Energy regeneration study (studies/regeneration.json, scripts/regeneration.py)
+"""Energy regeneration study (studies/regeneration.json, regeneration)
 through fmpy's SSP runner at its documented step (2e-4 s): the flywheel
 accelerates while the C24 motors, the C24 goes over centre with the sign of
 its flow at A changing, the flywheel decelerates while the accumulator takes

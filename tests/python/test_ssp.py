@@ -1,8 +1,8 @@
 """System studies as SSP 1.0 files (built by `cargo xtask build-fmus` from
-studies/*.json) run through fmpy's SSP runner (scripts/run_ssp.py):
+studies/*.json) run through fmpy's SSP runner (run_ssp):
 schema-valid, self-contained, and the physics of each study as numbers;
 the co-simulation error at the documented step against a fine-step
-reference (scripts/study_errors.py)."""
+reference (study_errors)."""
 
 from __future__ import annotations
 
@@ -102,7 +102,7 @@ def test_coupling_error_at_the_documented_steps() -> None:
 
 def test_a_study_of_your_own_as_docs_studies_md_describes(tmp_path: Path) -> None:
     """docs/studies.md, step by step: a copy of the C24 study with another set
-    point, built by fmu-export build-ssp and run by run_ssp.py from folders of
+    point, built by fmu-export build-ssp and run by run_ssp from folders of
     its own; the C24 settles at the new set point, pumping into A."""
     import subprocess
 
