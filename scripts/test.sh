@@ -82,8 +82,10 @@ rust_tests() {
   cargo test --workspace --release &&
     cargo test --manifest-path tests/Cargo.toml --release --target-dir target
 }
+# --dist loadfile: a file's tests share one worker, so the simulations a file
+# caches (functools.cache, module fixtures) run once, not once per worker
 python_tests() {
-  "$VENV/bin/python" -m pytest -q -n "${PYTEST_WORKERS:-$(nproc)}" --durations=15 tests/python
+  "$VENV/bin/python" -m pytest -q -n "${PYTEST_WORKERS:-$(nproc)}" --dist loadfile --durations=15 tests/python
 }
 robustness() { bash scripts/robustness.sh; }
 
