@@ -22,7 +22,6 @@ the final angle and the flows. Used by tests/python/test_c24_over_centre.py.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import sys
 from pathlib import Path
@@ -31,7 +30,7 @@ import numpy as np
 
 from .cosim import CoSim, piecewise_linear
 from .paths import FMU_DIR, OUT_DIR
-from .plots import pyplot, save
+from .plots import pyplot, save, write_columns
 from .units import BAR, DEG, LPM, RPM
 
 PULSATION = {"off": 1, "mean": 2, "table": 3}
@@ -186,13 +185,7 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"Q_A {r['c24.Q_A'][t < 0.05].mean() / LPM:.1f} L/min before, {r['c24.Q_A'][end].mean() / LPM:.1f} L/min after"
     )
-    a.out.mkdir(parents=True, exist_ok=True)
-    with (a.out / "c24_over_centre.csv").open("w", newline="") as f:
-        w = csv.writer(f)
-        keys = ["time", "angle_set"] + RECORD
-        w.writerow(keys)
-        for i in range(len(t)):
-            w.writerow([f"{r[k][i]:.9g}" for k in keys])
+    write_columns(a.out / "c24_over_centre.csv", {k: r[k] for k in ["time", "angle_set", *RECORD]})
     plot(r, a.out / "c24_over_centre.png")
     print(f"wrote {a.out / 'c24_over_centre.png'} and .csv")
     return 0

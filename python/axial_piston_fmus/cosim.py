@@ -20,7 +20,6 @@ Use it from Python (``CoSim``) or from the command line (``--help``).
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import re
 import shutil
@@ -33,6 +32,8 @@ from typing import Any
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+from .plots import write_csv
 
 __all__ = ["CoSim", "Connection", "parse_connection", "piecewise_linear", "main"]
 
@@ -501,13 +502,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     with sim:
         res = sim.run(a.stop, record=record, inputs=inputs, every=a.every)
     out = Path(a.output)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with out.open("w", newline="") as f:
-        w = csv.writer(f)
-        cols = ["time"] + record
-        w.writerow(cols)
-        for row in zip(*(res[c] for c in cols)):
-            w.writerow([repr(float(x)) for x in row])
+    cols = ["time", *record]
+    write_csv(out, cols, ([repr(float(x)) for x in row] for row in zip(*(res[c] for c in cols))))
     print(
         f"wrote {out} ({len(res['time'])} rows, {len(record)} variables)"
         + (f"; {sim.unsettled} exchanges did not settle (algebraic loop?)" if sim.unsettled else "")

@@ -30,7 +30,6 @@ build/studies/regeneration.png and .csv. --help explains every option.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import sys
 from dataclasses import dataclass
@@ -40,7 +39,7 @@ import numpy as np
 
 from . import run_ssp
 from .paths import OUT_DIR
-from .plots import pyplot, save
+from .plots import pyplot, save, write_columns
 
 P_TANK = 1e5
 T_BRAKE = 2.5
@@ -198,13 +197,7 @@ def main(argv: list[str] | None = None) -> int:
         f"flywheel peak {b.speed_peak * 60 / (2 * math.pi):.0f} rpm; braking: flywheel gave up {b.kinetic_given / 1e3:.1f} kJ, "
         f"accumulator gained {b.recovered / 1e3:.1f} kJ ({100 * b.recovered / b.kinetic_given:.1f} %)"
     )
-    a.out.mkdir(parents=True, exist_ok=True)
-    keys = list(r)
-    with (a.out / "regeneration.csv").open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(keys)
-        for i in range(0, len(r["time"]), 10):
-            w.writerow([f"{r[k][i]:.9g}" for k in keys])
+    write_columns(a.out / "regeneration.csv", {k: v[::10] for k, v in r.items()})  # every 10th row
     plot(r, a.out / "regeneration.png")
     print(f"wrote {a.out / 'regeneration.png'} and .csv")
     return 0
