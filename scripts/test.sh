@@ -63,7 +63,7 @@ echo "== building the Rust tests, fmu-export and the examples (reusing that buil
 rust_build() {
   cargo build --workspace --release --bins --examples &&
     cargo test --workspace --release --no-run &&
-    cargo test --manifest-path tests/Cargo.toml --release --target-dir target --no-run
+    cargo test --manifest-path tests/Cargo.toml --target-dir target --no-run
 }
 timed "build Rust tests" rust_build
 echo "== building the libFuzzer target"
@@ -80,7 +80,7 @@ VENV=$ROOT/.venv
 # ----- run phase: the suites in parallel ------------------------------------------
 rust_tests() {
   cargo test --workspace --release &&
-    cargo test --manifest-path tests/Cargo.toml --release --target-dir target
+    cargo test --manifest-path tests/Cargo.toml --target-dir target
 }
 # --dist loadfile: a file's tests share one worker, so the simulations a file
 # caches (functools.cache, module fixtures) run once, not once per worker
