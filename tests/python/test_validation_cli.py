@@ -119,7 +119,7 @@ def test_mass_sweep_is_linear_and_orifice_sweep_follows_the_orifice_area(tmp_pat
     # setting time vs lubrication orifice diameter: the chamber drains through
     # the orifice alone, so the time falls with the area (about 1/d^2 while the
     # orifice dominates the small laminar clearance leakage)
-    import appendix_a_sweeps as sw
+    from axial_piston_fmus import appendix_a_sweeps as sw
 
     ds = [0.7, 1.0, 1.4, 2.0]
     ts = np.array(sw.study_orifice(pv360, tmp_path, ds))
