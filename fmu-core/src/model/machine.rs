@@ -226,9 +226,18 @@ impl Machine {
         f
     }
 
-    /// Pressure-pulsation torque: pump or motor table by the operating mode,
-    /// read at the shaft angle (port B pressurised) or half a turn later
-    /// (port A pressurised).
+    /// Pressure-pulsation torque [N.m]: pump or motor table by the operating
+    /// mode, read at the shaft angle (port B pressurised) or half a turn
+    /// later with the point of application mirrored (port A pressurised).
+    ///
+    /// Why the mirror: the valve plate is symmetric under a half-turn, so
+    /// the pistons kidney A pressurises at shaft angle `phi` are those kidney
+    /// B pressurises at `phi + pi`, and each one's `cos(phi_i)` changes sign.
+    /// Kidney A's resultant is therefore `(F(phi + pi), -y(phi + pi))`. What
+    /// that does to the torque is the pumping group's business: a term odd in
+    /// `y` (the ideal-axis inline moment, the bent-axis linear term) changes
+    /// sign, a term even in `y` (the inline axis offsets `a`, `e`, which act on
+    /// the whole force, and the bent-axis tilt term in `cos^2`) does not.
     fn pulsation_torque(&self, inp: &Inputs, beta: f64, phi: f64) -> f64 {
         if self.pulsation == PulsationMode::Off {
             return 0.0;
@@ -241,22 +250,21 @@ impl Machine {
         };
         let Some(tab) = tab else { return 0.0 };
         let sc = self.scale[3] * (inp.pb - inp.pa).abs() / tab.dp_ref;
-        if self.pulsation == PulsationMode::Table {
-            let phi_eff = if inp.pb >= inp.pa {
-                phi
-            } else {
-                phi + std::f64::consts::PI
-            };
-            let (f, y) = tab.at(phi_eff);
-            self.group.pressure_torque(beta, sc * f, y)
+        let kidney_a = inp.pb < inp.pa;
+        let (f, y) = if self.pulsation == PulsationMode::Table {
+            let half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
+            tab.at(phi + half_turn)
         } else {
+            // the period mean is the same read at phi or phi + pi
             let y = if tab.mean_force.abs() > 0.0 {
                 tab.mean_moment / tab.mean_force
             } else {
                 0.0
             };
-            self.group.pressure_torque(beta, sc * tab.mean_force, y)
-        }
+            (tab.mean_force, y)
+        };
+        let y = if kidney_a { -y } else { y };
+        self.group.pressure_torque(beta, sc * f, y)
     }
 
     /// Port flows and shaft torque.
@@ -271,5 +279,7 @@ impl Machine {
     }
 }
 
+#[cfg(test)]
+mod kidney_tests;
 #[cfg(test)]
 mod tests;

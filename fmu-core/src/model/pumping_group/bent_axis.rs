@@ -65,7 +65,16 @@
 //!
 //! By virtual work a chamber force `F` (pressure times area, pushing the
 //! piston out of the barrel) gives `Q = -F ds/dbeta` at fixed `phi`,
-//! `ds/dbeta = -Rf cos(b) cos(phi) + (Rb - Rf cos b) Rf sin(b) cos^2(phi) / sqrt(lp^2 - delta^2)`.
+//! `ds/dbeta = -Rf cos(b) cos(phi) - (Rb - Rf cos b) Rf sin(b) cos^2(phi) / sqrt(lp^2 - delta^2)`.
+//! Derivation from `s` above: the first term is `d(-Rf sin b cos phi)/db`;
+//! for the second, `d(delta^2)/db = 2 cos^2(phi) (Rb - Rf cos b) Rf sin b`
+//! (only the `n` semi-axis `Rf cos b` moves), and
+//! `d sqrt(lp^2 - delta^2)/db = -(d(delta^2)/db) / (2 sqrt(lp^2 - delta^2))`,
+//! hence the minus sign (an earlier version of this text had a plus; the
+//! code, [`BentAxisGroup::state`]'s `s_b`, always had the minus, and its
+//! virtual-work and finite-difference tests check it). The torque
+//! `-F ds/dbeta` thus has a linear term `F Rf cos b cos phi` and a tilt term
+//! `+F (Rb - Rf cos b) Rf sin b cos^2 phi / sqrt(lp^2 - delta^2)`.
 //! It depends on `cos(phi) = y / Rb` only, `y` being the bore's coordinate
 //! along `n` (in the plane of the swivel moment, the valve plate's `y`).
 //! [`PumpingGroup::pressure_torque`] takes a resultant `(F, y)` (a valve-plate
@@ -74,7 +83,13 @@
 //! does not carry. It is estimated as `F c2` with `c2 = max(1/2, (y/Rb)^2)`:
 //! `1/2` is the mean of `cos^2` over a pressurised half ring (any timing), and
 //! `(y/Rb)^2` is the least value for positive forces with that resultant
-//! (Jensen), so a single piston at `|y| >= Rb/sqrt(2)` is exact. This tilt
+//! (Jensen), so a single piston at `|y| >= Rb/sqrt(2)` is exact. Error bound:
+//! for positive piston forces both the true `sum F_i cos^2 phi_i` and the
+//! estimate lie in `[0, F]`, and `sqrt(lp^2 - delta^2)` is at least its value
+//! at the largest offset, so the estimate's error is below the tilt term's
+//! largest value `|F (Rb - Rf cos b) Rf sin b| / sqrt(lp^2 - delta_max^2)`
+//! (C24 sample: the bound is about 1.4 % of `F Rf` at 10 deg and 6 % at
+//! 40 deg; the kidney tests check it against a per-piston sum). This tilt
 //! term gives a mean pressure moment even for ideal symmetric timing, where
 //! the linear term averages to zero (C24 sample at 40 deg: about 3 % of
 //! `F Rf`). Use [`BentAxisGroup::piston_pressure_torque`] per piston when the
@@ -428,8 +443,12 @@ head on the circle <code>Rb</code>; the piston tilts by <code>asin(&delta;/lp)</
 (vectors): reflected inertia <code>&Sigma; mp |r<sub>&beta;</sub>|&sup2;</code>, the rest is the pumping-group torque,
 summed over the pistons at the current shaft angle. It is not ripple-free.</p>
 <p>Pressure: a chamber force <code>F</code> gives <code>T = -F &part;s/&part;&beta;</code>,
-<code>&part;s/&part;&beta; = -Rf cos &beta; cos &phi; + (Rb - Rf cos &beta;) Rf sin &beta; cos&sup2;&phi; / sqrt(lp&sup2; - &delta;&sup2;)</code>,
-a function of <code>y = Rb cos &phi;</code>; a table resultant <code>(F, y)</code> is evaluated as one piston at <code>y</code>.</p>"#
+<code>&part;s/&part;&beta; = -Rf cos &beta; cos &phi; - (Rb - Rf cos &beta;) Rf sin &beta; cos&sup2;&phi; / sqrt(lp&sup2; - &delta;&sup2;)</code>
+(the second term from <code>&part;&delta;&sup2;/&part;&beta; = 2 cos&sup2;&phi; (Rb - Rf cos &beta;) Rf sin &beta;</code>), a function of <code>y = Rb cos &phi;</code>.
+A table resultant <code>(F, y)</code> gives the linear term <code>F Rf cos &beta; y/Rb</code> exactly; the tilt term needs
+<code>&Sigma; F<sub>i</sub> cos&sup2;&phi;<sub>i</sub></code>, estimated as <code>F max(1/2, (y/Rb)&sup2;)</code>, with an error below the tilt term's
+largest value <code>|F (Rb - Rf cos &beta;) Rf sin &beta;| / sqrt(lp&sup2; - &delta;<sub>max</sub>&sup2;)</code>.
+Kidney A (the table read half a turn on, <code>y</code> mirrored): the linear term changes sign, the tilt term (even in <code>y</code>) does not.</p>"#
             .to_string()
     }
 }
