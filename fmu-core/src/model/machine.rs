@@ -18,7 +18,7 @@ use crate::model::chamber::orifice_flow;
 use crate::model::losses::{LossModel, PortResult};
 use crate::model::mechanism::Mechanism;
 use crate::model::modules::Spring;
-use crate::model::pulsation::{PulsationMode, PulsationTable};
+use crate::model::pulsation::{MadeFor, PulsationMode, PulsationTable};
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::swivel::Friction;
 
@@ -28,6 +28,29 @@ use crate::model::swivel::Friction;
 pub struct Tables {
     pub pump: Option<Arc<PulsationTable>>,
     pub motor: Option<Arc<PulsationTable>>,
+}
+
+impl Tables {
+    /// The tables matched to `group`'s piston count, piston diameter and
+    /// valve-plate radius ([`PulsationTable::for_group`]: kept, regenerated
+    /// or refused). Why: the torque scales only with the pressure, so a
+    /// table of another machine would carry that machine's moment.
+    pub fn for_group(&self, group: &dyn PumpingGroup) -> Result<Tables, String> {
+        let want = MadeFor {
+            z: group.pistons(),
+            d_piston: (4.0 * group.piston_area() / std::f64::consts::PI).sqrt(),
+            rb: group.valve_plate_radius(),
+        };
+        let fit = |t: &Option<Arc<PulsationTable>>| {
+            t.as_ref()
+                .map(|t| PulsationTable::for_group(t, &want))
+                .transpose()
+        };
+        Ok(Tables {
+            pump: fit(&self.pump)?,
+            motor: fit(&self.motor)?,
+        })
+    }
 }
 
 /// Where a setting piston's pressure comes from.
@@ -281,5 +304,7 @@ impl Machine {
 
 #[cfg(test)]
 mod kidney_tests;
+#[cfg(test)]
+mod table_tests;
 #[cfg(test)]
 mod tests;

@@ -55,7 +55,10 @@ USAGE:
 Copies the machine's description with your changes into a temporary folder (the
 thesis's 'current model' sheet) and packs it into <DIR>/<IDENTIFIER>.fmu. The
 library file is never modified. Each changed value gets provenance 'assumed' with
-the note 'set on the command line'; the FMU's documentation shows it.
+the note 'set on the command line'; the FMU's documentation shows it. Changing
+pumping_group.z, d_piston or Rb regenerates the shipped (generated) pulsation
+table from the new values at initialization; a table that was not generated is
+refused for other values, naming them.
 
 ARGUMENTS:
     <MACHINE>          A model identifier from `fmu-export list` (e.g. PVplus_360),
@@ -119,5 +122,9 @@ OPTIONS:
     -h, --help         Print this help.
 
 Extra resources (the pulsation table) stay listed as in <MACHINE>; they are
-looked up in the folder resources/ beside <FILE>.
+looked up in the folder resources/ beside <FILE>. A pulsation table records the
+pumping-group parameters it was made for (z, d_piston, Rb): when the new
+machine's differ, a generated table (the shipped ones) is regenerated from the
+new machine's own parameters at initialization, and any other table is refused
+with the parameters that differ.
 ";

@@ -94,11 +94,13 @@ fn pulsation_tables(
         .iter()
         .find(|r| r.contains("pulsation") && !r.contains("pulsation_motor"))
         .cloned();
-    let motor_name = desc
-        .resources
-        .iter()
-        .find(|r| r.contains("pulsation_motor"))
-        .cloned();
+    // The motor table belongs to the pump table's machine: the Generic FMU
+    // lists every machine's tables, and the first motor table in its list
+    // (the C24's) would mix machines in its defaults.
+    let motor_name = pump_name
+        .as_ref()
+        .map(|p| p.replacen("pulsation", "pulsation_motor", 1))
+        .filter(|m| desc.resources.contains(m));
     let mut tables = Tables::default();
     let mut problems = Vec::new();
     if choice.of("pulsation") != "off" {
@@ -369,6 +371,13 @@ impl Machine {
         if pulsation != PulsationMode::Off && tables.pump.is_none() {
             return Err("pulsation mode 'mean' or 'table' needs a pulsation table".into());
         }
+        // A table follows the machine's own pumping group (regenerated or
+        // refused when made for other parameters); unused when off.
+        let tables = if pulsation == PulsationMode::Off {
+            tables.clone()
+        } else {
+            tables.for_group(group.as_ref())?
+        };
         let v_max = group.displacement(beta_abs_max).abs();
         let oil = OilParams::read(&lk, "");
         let loss = LossParams::read(&lk, "");
@@ -389,7 +398,7 @@ impl Machine {
             spring,
             group,
             pulsation,
-            tables: tables.clone(),
+            tables,
             losses: LossModel {
                 k_int: loss.leak_internal,
                 k_ext: loss.leak_external,

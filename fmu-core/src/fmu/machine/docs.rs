@@ -4,7 +4,9 @@ use std::path::Path;
 
 use crate::description::Description;
 use crate::fmu::machine::MachineModel;
+use crate::model::machine::Machine;
 use crate::model::mechanism;
+use crate::model::pulsation::PulsationTable;
 
 /// Documentation fragment: sign convention, equations, mechanism drawings.
 pub fn documentation_html(
@@ -14,6 +16,9 @@ pub fn documentation_html(
     let model = MachineModel::new(desc, resource_dir)?;
     let m = model.machine().ok_or("machine not built")?;
     let mut s = String::new();
+    if desc.generic {
+        s += GENERIC_DEFAULTS;
+    }
     s += "<h2>Sign convention</h2><p>Pressures are absolute. Flows are positive <em>into</em> the machine at ports A, B and the case drain. \
           The shaft torque is the torque the shaft applies to the machine, positive in the direction of positive shaft speed. \
           With positive speed and positive swivel angle the pistons carry oil from A to B: as a pump, A is the inlet and B the outlet. \
@@ -48,13 +53,59 @@ pub fn documentation_html(
         );
     }
     s += &m.group.equations_html();
-    s += "<h3>Pressure pulsation</h3><p>Torque <code>T = s_pp (|p_B - p_A|/dp_ref) F(&phi;') (sec&sup2;&beta; (y(&phi;') - e) + a sec &beta; tan &beta;)</code> (inline moment arm) from the table in \
-          <code>resources/</code> (<code>&phi;' = &phi;</code> with port B pressurised, <code>&phi; + &pi;</code> with port A pressurised); the pump table in pump operation, \
-          the motor table in motor operation. The force is linear in the port pressure difference; the point of application does not move with pressure or angle. \
-          <code>module.pulsation</code>: off, mean (period mean only, for long duty cycles) or table.</p>";
+    s += &pulsation_html(m);
     s += "<h3>Ports and losses</h3><p><code>Q_A = V&omega;/2&pi; - Q_x + Q_eA</code>, <code>Q_B = -V&omega;/2&pi; + Q_x + Q_eB</code>, <code>Q_case = -(Q_eA + Q_eB)</code>, \
           <code>Q_x = k_int (p_B - p_A) + V_c (p_B - p_A)/K |&omega;|/2&pi;</code>, <code>Q_e = k_ext (p - p_case)</code>; \
           <code>T = V (p_B - p_A)/2&pi; + c_v &omega; + (T_c0 + C_f V_max |p_B - p_A|/2&pi;) &omega;/sqrt(&omega;&sup2; + &omega;_s&sup2;)</code>. \
           Power balance <code>T&omega; + p_A Q_A + p_B Q_B + p_case Q_case = power.loss &ge; 0</code> in all four quadrants.</p>";
     Ok(s)
+}
+
+/// What the Generic FMU's defaults are, and what does not follow a change.
+const GENERIC_DEFAULTS: &str = "<h2>Defaults of the Generic FMU</h2><p>With nothing set, the Generic FMU is one machine, \
+    the <b>PVplus 360</b>: its modules, geometry, losses, swivel, chambers and its pulsation table (pump and motor operation \
+    alike, <code>pvplus_360_pulsation.csv</code>). The parameters of the modules it does not use (bent-axis flange, piston B, other \
+    mechanisms) hold other library machines' values as starting points (their notes say which); they act only when a \
+    <code>module.*</code> choice selects them, and the shared ones (<code>pumping_group.z</code>, <code>d_piston</code>, <code>Rb</code>, \
+    the swivel range) stay the PVplus 360's until you set them. Set every parameter of the machine you want, as the \
+    library's description files list them. The pulsation tables follow the pumping group (below); the loss coefficients, \
+    inertias, springs and end stops do not: they stay the PVplus 360's on any geometry.</p>";
+
+/// The pulsation section: the table's origin, the kidney rule and what each
+/// pumping group does with a mirrored point of application.
+fn pulsation_html(m: &Machine) -> String {
+    let origin = |t: &Option<std::sync::Arc<PulsationTable>>| {
+        t.as_ref()
+            .and_then(|t| t.made_for)
+            .map(|f| {
+                format!(
+                    "z = {}, d_piston = {:.3} mm, Rb = {:.3} mm",
+                    f.z,
+                    f.d_piston * 1e3,
+                    f.rb * 1e3
+                )
+            })
+            .unwrap_or_else(|| "none (pulsation off)".into())
+    };
+    format!(
+        "<h3>Pressure pulsation</h3><p><b>A representative stand-in.</b> The pulsation tables come from no valve-plate model \
+         or measurement: a step pressure profile with linear ramps on each piston, its timing assumed (5 deg after the dead centres \
+         in pump operation, 5 deg before in motor operation, ramps 15 deg), summed over the pistons; provenance <code>assumed</code>. \
+         Use the pulsation torque for its order of magnitude and its sign, not for a prediction.</p>\
+         <p>Torque <code>T = s_pp (|p_B - p_A|/dp_ref) F(&phi;') arm(&beta;, &plusmn;y(&phi;'))</code>, <code>arm</code> the pumping group's moment arm \
+         (inline: <code>sec&sup2;&beta; (y - e) + a sec &beta; tan &beta;</code>). Port B pressurised: <code>&phi;' = &phi;</code>, <code>+y</code>. \
+         Port A pressurised: <code>&phi;' = &phi; + &pi;</code> and <code>-y</code>: the valve plate is symmetric under a half-turn, so kidney A \
+         pressurises at <code>&phi;</code> the pistons kidney B pressurises at <code>&phi; + &pi;</code>, whose <code>cos &phi;<sub>i</sub></code> have the opposite sign. \
+         For an inline machine with an ideal swivel axis this gives <code>M_A(&phi;) = -M_B(&phi; + &pi;)</code>; the axis-offset terms \
+         (<code>a</code>, <code>e</code>) act on the whole force and keep their sign, as does the bent-axis tilt term (even in <code>y</code>). \
+         The pump table in pump operation, the motor table in motor operation. The force is linear in the port pressure difference; \
+         the point of application does not move with pressure or angle. <code>module.pulsation</code>: off, mean (period mean only, \
+         for long duty cycles) or table.</p>\
+         <p>The tables follow the machine: each records the pumping-group parameters it was made for, and a generated table made for \
+         other ones is regenerated at initialization from this machine's <code>pumping_group.z</code>, <code>d_piston</code> and <code>Rb</code> \
+         with the table's own timing; a table that is not generated is refused, naming the parameters that differ. \
+         In use (pump table): {}; motor table: {}.</p>",
+        origin(&m.tables.pump),
+        origin(&m.tables.motor)
+    )
 }

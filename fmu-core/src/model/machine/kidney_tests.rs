@@ -183,8 +183,7 @@ fn inline_mean_torque_is_the_period_mean_of_the_per_piston_sum() {
 #[test]
 fn bent_axis_table_torque_is_the_per_piston_sum_within_the_tilt_estimate() {
     let m = machine("c24_195.json", None, PulsationMode::Table);
-    let g = BentAxisGroup::new("", 9, 44.336e-3, 39.15e-3, 22e-3, 0.14, 55e-3, 30e-3, 0.7)
-        .unwrap();
+    let g = BentAxisGroup::new("", 9, 44.336e-3, 39.15e-3, 22e-3, 0.14, 55e-3, 30e-3, 0.7).unwrap();
     for beta0 in [10.0 * DEG, 40.0 * DEG] {
         for (inp, beta) in cases(beta0) {
             let dp = (inp.pb - inp.pa).abs();

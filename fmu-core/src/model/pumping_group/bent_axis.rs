@@ -388,6 +388,9 @@ impl PumpingGroup for BentAxisGroup {
     fn piston_area(&self) -> f64 {
         self.area
     }
+    fn valve_plate_radius(&self) -> f64 {
+        self.rb
+    }
 
     fn piston(&self, beta: f64, phi: f64) -> PistonKinematics {
         self.state(beta, phi).kin

@@ -38,6 +38,9 @@ impl PumpingGroup for InlineGroup {
     fn piston_area(&self) -> f64 {
         self.area
     }
+    fn valve_plate_radius(&self) -> f64 {
+        self.r
+    }
 
     fn piston(&self, beta: f64, phi: f64) -> PistonKinematics {
         let (sb, cb) = beta.sin_cos();

@@ -33,6 +33,9 @@ pub trait PumpingGroup: Send + Sync + std::fmt::Debug {
     fn piston_mass(&self) -> f64;
     /// Piston area [m2].
     fn piston_area(&self) -> f64;
+    /// Pitch radius of the bores on the valve plate [m] (`pumping_group.Rb`):
+    /// the radius a pulsation table's `y` is measured on.
+    fn valve_plate_radius(&self) -> f64;
     /// Kinematics of the piston at shaft angle `phi` (from its bottom dead
     /// centre, in the direction of rotation) [rad].
     fn piston(&self, beta: f64, phi: f64) -> PistonKinematics;

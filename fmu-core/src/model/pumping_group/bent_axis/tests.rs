@@ -404,6 +404,9 @@ fn default_axial_inertia_differs_from_exact() {
         fn piston_area(&self) -> f64 {
             self.0.area
         }
+        fn valve_plate_radius(&self) -> f64 {
+            self.0.rb
+        }
         fn piston(&self, b: f64, p: f64) -> PistonKinematics {
             self.0.piston(b, p)
         }
