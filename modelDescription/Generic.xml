@@ -690,7 +690,7 @@
     </ScalarVariable>
     <!-- Index 139 -->
     <ScalarVariable name="pulsation.table_motor" valueReference="138" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="c24_195_pulsation_motor.csv"/>
+      <String start="pvplus_360_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 140 -->
     <ScalarVariable name="machine.displacement_max" valueReference="139" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">

@@ -106,3 +106,39 @@ fn foreign_table_of_another_machine_is_refused() {
         "{e}"
     );
 }
+
+/// With nothing set, the Generic FMU is the PVplus 360 in motor operation
+/// too (its motor table was the C24's): the same pulsation torque as the
+/// library's PVplus 360, motoring on port A at several shaft angles.
+#[test]
+fn generic_defaults_are_the_pvplus_360_in_motor_operation() {
+    let mut g = model("generic.json");
+    let mut p = model("pvplus_360.json");
+    let names = |m: &MachineModel| {
+        ["pulsation.table", "pulsation.table_motor"].map(|n| m.values().strings[slot(m, n)].clone())
+    };
+    assert_eq!(names(&g), names(&p));
+    for m in [&mut g, &mut p] {
+        set(m, "p_A", 201e5);
+        set(m, "p_B", 1e5);
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+    }
+    let (mg, mp) = (g.machine().unwrap(), p.machine().unwrap());
+    let inp = super::Inputs {
+        w: 150.0,
+        pa: 201e5,
+        pb: 1e5,
+        ..super::Inputs::default()
+    };
+    for k in 0..36 {
+        let phi = k as f64 * PI / 18.0;
+        let (a, b) = (
+            mg.pulsation_torque(&inp, 0.3, phi),
+            mp.pulsation_torque(&inp, 0.3, phi),
+        );
+        assert!(
+            b.abs() > 1.0 && a == b,
+            "phi {phi}: Generic {a}, PVplus 360 {b}"
+        );
+    }
+}
