@@ -18,7 +18,7 @@ use crate::model::chamber::orifice_flow;
 use crate::model::losses::{LossModel, PortResult};
 use crate::model::mechanism::Mechanism;
 use crate::model::modules::Spring;
-use crate::model::pulsation::{PulsationMode, PulsationTable};
+use crate::model::pulsation::{MadeFor, PulsationMode, PulsationTable};
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::swivel::Friction;
 
@@ -28,6 +28,29 @@ use crate::model::swivel::Friction;
 pub struct Tables {
     pub pump: Option<Arc<PulsationTable>>,
     pub motor: Option<Arc<PulsationTable>>,
+}
+
+impl Tables {
+    /// The tables matched to `group`'s piston count, piston diameter and
+    /// valve-plate radius ([`PulsationTable::for_group`]: kept, regenerated
+    /// or refused). Why: the torque scales only with the pressure, so a
+    /// table of another machine would carry that machine's moment.
+    pub fn for_group(&self, group: &dyn PumpingGroup) -> Result<Tables, String> {
+        let want = MadeFor {
+            z: group.pistons(),
+            d_piston: (4.0 * group.piston_area() / std::f64::consts::PI).sqrt(),
+            rb: group.valve_plate_radius(),
+        };
+        let fit = |t: &Option<Arc<PulsationTable>>| {
+            t.as_ref()
+                .map(|t| PulsationTable::for_group(t, &want))
+                .transpose()
+        };
+        Ok(Tables {
+            pump: fit(&self.pump)?,
+            motor: fit(&self.motor)?,
+        })
+    }
 }
 
 /// Where a setting piston's pressure comes from.
@@ -226,9 +249,18 @@ impl Machine {
         f
     }
 
-    /// Pressure-pulsation torque: pump or motor table by the operating mode,
-    /// read at the shaft angle (port B pressurised) or half a turn later
-    /// (port A pressurised).
+    /// Pressure-pulsation torque [N.m]: pump or motor table by the operating
+    /// mode, read at the shaft angle (port B pressurised) or half a turn
+    /// later with the point of application mirrored (port A pressurised).
+    ///
+    /// Why the mirror: the valve plate is symmetric under a half-turn, so
+    /// the pistons kidney A pressurises at shaft angle `phi` are those kidney
+    /// B pressurises at `phi + pi`, and each one's `cos(phi_i)` changes sign.
+    /// Kidney A's resultant is therefore `(F(phi + pi), -y(phi + pi))`. What
+    /// that does to the torque is the pumping group's business: a term odd in
+    /// `y` (the ideal-axis inline moment, the bent-axis linear term) changes
+    /// sign, a term even in `y` (the inline axis offsets `a`, `e`, which act on
+    /// the whole force, and the bent-axis tilt term in `cos^2`) does not.
     fn pulsation_torque(&self, inp: &Inputs, beta: f64, phi: f64) -> f64 {
         if self.pulsation == PulsationMode::Off {
             return 0.0;
@@ -241,22 +273,21 @@ impl Machine {
         };
         let Some(tab) = tab else { return 0.0 };
         let sc = self.scale[3] * (inp.pb - inp.pa).abs() / tab.dp_ref;
-        if self.pulsation == PulsationMode::Table {
-            let phi_eff = if inp.pb >= inp.pa {
-                phi
-            } else {
-                phi + std::f64::consts::PI
-            };
-            let (f, y) = tab.at(phi_eff);
-            self.group.pressure_torque(beta, sc * f, y)
+        let kidney_a = inp.pb < inp.pa;
+        let (f, y) = if self.pulsation == PulsationMode::Table {
+            let half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
+            tab.at(phi + half_turn)
         } else {
+            // the period mean is the same read at phi or phi + pi
             let y = if tab.mean_force.abs() > 0.0 {
                 tab.mean_moment / tab.mean_force
             } else {
                 0.0
             };
-            self.group.pressure_torque(beta, sc * tab.mean_force, y)
-        }
+            (tab.mean_force, y)
+        };
+        let y = if kidney_a { -y } else { y };
+        self.group.pressure_torque(beta, sc * f, y)
     }
 
     /// Port flows and shaft torque.
@@ -271,5 +302,9 @@ impl Machine {
     }
 }
 
+#[cfg(test)]
+mod kidney_tests;
+#[cfg(test)]
+mod table_tests;
 #[cfg(test)]
 mod tests;
