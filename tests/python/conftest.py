@@ -45,3 +45,24 @@ def unzipped(pv360: Path):
     extract(str(pv360), d)
     yield Path(d)
     shutil.rmtree(d, ignore_errors=True)
+
+
+# With `pytest -n N --dist loadfile` (scripts/test.sh) the run ends when its
+# last file does: start the longest files first (measured: the GA twin
+# experiment ~6 min, the SSP coupling errors ~5 min, joint tuning ~2.5 min on
+# a loaded 2-core machine). Only the order changes; the order within a file
+# is kept.
+SLOW_FIRST = [
+    "test_validation_twin.py",
+    "test_ssp.py",
+    "test_validation_joint.py",
+    "test_hp.py",
+    "test_regeneration.py",
+    "test_fmus.py",
+    "test_mmc.py",
+]
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    rank = {name: i for i, name in enumerate(SLOW_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))

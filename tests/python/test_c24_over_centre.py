@@ -24,7 +24,9 @@ def result() -> dict:
 def test_goes_over_centre_and_settles_at_the_set_point() -> None:
     r = result()
     t, a = r["time"], r["c24.swivel_angle"]
-    assert np.all(np.abs(a[t < 0.05] - 40 * DEG) < 1e-6), "held at +40 deg before the step"
+    # motoring on A, the pulsation torque pulls the yoke off +40 deg; the angle
+    # controller holds it within its steady offset (0.016 deg measured)
+    assert np.all(np.abs(a[t < 0.05] - 40 * DEG) < 0.05 * DEG), "held at +40 deg before the step"
     tc = co.crossing_time(r)
     assert 0.05 < tc < 0.2, f"crosses zero {tc} s"
     end = t > 0.7

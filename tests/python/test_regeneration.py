@@ -85,7 +85,9 @@ def test_pump_motor_against_an_ideal_motor_and_an_ideal_pump() -> None:
     torque = -r["motor.shaft_torque"]  # torque the C24 applies to the flywheel
     motor = (t > 0.5) & (t < rg.T_BRAKE - 0.05)
     pump = t > rg.T_BRAKE + 0.4
-    assert np.all(np.abs(r["motor.swivel_angle"][motor] - 40 * DEG) < 0.05 * DEG), "held at +40 deg"
+    # the pulsation torque (motoring on A) pulls the yoke off +40 deg by the
+    # angle controller's steady offset (0.06 deg measured)
+    assert np.all(np.abs(r["motor.swivel_angle"][motor] - 40 * DEG) < 0.1 * DEG), "held at +40 deg"
     assert np.all(np.abs(r["motor.swivel_angle"][pump] + 15 * DEG) < 0.2 * DEG), "held at -15 deg"
     # motor: less torque than ideal, more flow than ideal (friction, leakage)
     eff_m = torque[motor] / t_ideal[motor]
