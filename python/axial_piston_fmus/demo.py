@@ -21,16 +21,7 @@ import numpy as np
 from .paths import BUILD_DIR, fmu_dir
 from .plots import pyplot, save, write_columns
 from .units import BAR, DEG, LPM, RPM
-
-TORQUES = [
-    "torque.setting_piston",
-    "torque.servo_spring",
-    "torque.pumping_group",
-    "torque.pulsation",
-    "torque.friction",
-    "torque.stop_reaction",
-    "torque.resultant",
-]
+from .validation.simulate import TORQUES  # numpy only: no validation extras needed
 
 
 def inputs(p_system: float, p_before: float, p_after: float, t_step: float, stop: float, speed: float) -> np.ndarray:
