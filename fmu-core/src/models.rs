@@ -64,3 +64,19 @@ pub fn documentation_html(
         Kind::Component => crate::components::documentation_html(desc, resource_dir),
     }
 }
+
+/// The pulsation tables a machine description's piston model gives:
+/// `(file name, file text)` for each table file the description lists (see
+/// `model::pulsation_derive`); `command` goes into the file headers.
+pub fn derived_pulsation_tables(
+    desc: &Description,
+    resource_dir: &Path,
+    command: &str,
+) -> Result<Vec<(String, String)>, BuildError> {
+    match kind_of(desc).map_err(BuildError::other)? {
+        Kind::Machine => crate::fmu::machine::build::derived_tables(desc, resource_dir, command),
+        _ => Err(BuildError::other(
+            "pulsation tables belong to machines: this description is not a machine",
+        )),
+    }
+}

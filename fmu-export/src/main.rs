@@ -18,6 +18,7 @@ USAGE:
     fmu-export show <MACHINE> [--group <G>] [--units file|display|si]
     fmu-export build-one <MACHINE> --out <DIR> [--set <NAME>=<VALUE>[UNIT]]... [--id <ID>] [--lib <LIB.so>]
     fmu-export transform <MACHINE> --modules <SLOT>=<CHOICE>[,...] --out <FILE> [--id <ID>]
+    fmu-export pulsation-table <MACHINE>... | --all [--check]
     fmu-export build-ssp <STUDY.json>... [--fmu-dir <DIR>] [--out <DIR>]
     fmu-export <COMMAND> --help
     fmu-export --help
@@ -32,6 +33,9 @@ as PVplus_360 or the path of a description file; the library folder is
                 file (<ID>_custom.fmu by default); the library file is never modified.
     transform   Write a description file for a new machine: another machine with its
                 module choices switched, parameters added and dropped to suit.
+    pulsation-table
+                Derive a machine's pulsation tables from its piston model and write
+                them into the library (provenance 'derived').
     Run `fmu-export <COMMAND> --help` for every option of a command.
 
 PACKING:

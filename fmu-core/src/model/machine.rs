@@ -19,7 +19,9 @@ use crate::model::fluid::Fluid;
 use crate::model::losses::{LossModel, PortResult};
 use crate::model::mechanism::Mechanism;
 use crate::model::modules::Spring;
-use crate::model::pulsation::{MadeFor, PulsationMode, PulsationTable};
+use crate::model::pulsation::{derived_difference, MadeFor, PulsationMode, PulsationTable};
+use crate::model::pulsation_derive::TableInputs;
+use crate::model::valve_plate::ValvePlate;
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::swivel::Friction;
 
@@ -51,6 +53,39 @@ impl Tables {
             pump: fit(&self.pump)?,
             motor: fit(&self.motor)?,
         })
+    }
+
+    /// The tables for machine `m`: a table derived from the piston model
+    /// ([`crate::model::pulsation_derive`]) is kept when it records `m`'s
+    /// own inputs and derived anew from them otherwise; any other table is
+    /// matched as in [`Tables::for_group`].
+    pub fn for_machine(&self, m: &Machine) -> Result<Tables, String> {
+        let inputs = m.table_inputs();
+        let want = inputs.fingerprint();
+        let fit = |t: &Option<Arc<PulsationTable>>, motor: bool| -> Result<_, String> {
+            let Some(t) = t else { return Ok(None) };
+            match &t.derived_from {
+                Some(have) if derived_difference(have, &want).is_none() => Ok(Some(t.clone())),
+                Some(_) => inputs
+                    .derive(motor)
+                    .map(|(d, _)| Some(Arc::new(d)))
+                    .map_err(|e| format!("{}: deriving the table for this machine: {e}", t.origin)),
+                None => Tables {
+                    pump: Some(t.clone()),
+                    motor: None,
+                }
+                .for_group(m.group.as_ref())
+                .map(|x| x.pump),
+            }
+        };
+        // the motor table is the pump table when the machine gives one
+        let same = match (&self.pump, &self.motor) {
+            (Some(p), Some(q)) => Arc::ptr_eq(p, q),
+            _ => false,
+        };
+        let pump = fit(&self.pump, false)?;
+        let motor = if same { pump.clone() } else { fit(&self.motor, true)? };
+        Ok(Tables { pump, motor })
     }
 }
 
@@ -103,6 +138,8 @@ pub struct Machine {
     pub group: Arc<dyn PumpingGroup>,
     pub pulsation: PulsationMode,
     pub tables: Tables,
+    /// The valve plate (the derived pulsation tables' geometry).
+    pub valve_plate: ValvePlate,
     pub losses: LossModel,
     pub valve_mode: bool,
     /// The oil of the setting chambers (free air, void below release).
@@ -119,6 +156,28 @@ pub struct Machine {
 }
 
 impl Machine {
+    /// What this machine's derived pulsation tables depend on: the piston
+    /// model at the reference point (largest swivel angle, rated pressure
+    /// and speed), the dead volume and gap leakage from the lumped loss
+    /// coefficients.
+    pub fn table_inputs(&self) -> TableInputs<'_> {
+        let z = self.group.pistons() as f64;
+        TableInputs {
+            group: self.group.as_ref(),
+            plate: self.valve_plate.clone(),
+            fluid: self.fluid.clone(),
+            cd: self.cd,
+            dp_t: self.dp_t,
+            v_dead: self.losses.v_comp / z,
+            k_gap: 2.0 * self.losses.k_ext / z,
+            beta_min: self.beta_min,
+            beta_max: self.beta_max,
+            beta_ref: self.beta_max.abs().max(self.beta_min.abs()),
+            dp_ref: self.p_rated,
+            w_ref: self.w_rated,
+        }
+    }
+
     /// Travel of setting piston A between the stops [m].
     pub fn stroke(&self) -> f64 {
         let m = &self.pistons[0].mechanism;

@@ -6,11 +6,14 @@
 //! values (`machine.rs`), both read from its description file.
 
 pub mod chamber;
+pub mod displacement_chamber;
 pub mod fluid;
 pub mod losses;
 pub mod machine;
 pub mod mechanism;
 pub mod modules;
 pub mod pulsation;
+pub mod pulsation_derive;
 pub mod pumping_group;
 pub mod swivel;
+pub mod valve_plate;

@@ -89,6 +89,10 @@ pub struct PulsationTable {
     /// The step-profile timing `generate` used (header `generator` lines);
     /// `None`: not a generated table, it cannot be regenerated.
     pub timing: Option<ValvePlateTiming>,
+    /// The inputs of the piston model a derived table was made from (header
+    /// `derived_from.*` lines, SI units; see `model::pulsation_derive`);
+    /// `None`: not a derived table.
+    pub derived_from: Option<Vec<(String, f64)>>,
     /// Where the table came from (file name, or `generated`), for messages.
     pub origin: String,
 }
@@ -115,6 +119,9 @@ const TIMING_KEYS: [&str; 3] = [
     "generator.fall_deg",
     "generator.ramp_deg",
 ];
+
+/// Header key prefix of a derived table's inputs.
+const DERIVED_FROM: &str = "derived_from.";
 
 /// Relative tolerance of the `made_for` comparison: the header prints nine
 /// decimals of a metre, far below any geometric difference that matters.
@@ -161,6 +168,7 @@ impl PulsationTable {
         );
         t.made_for = read_made_for(&meta, file)?;
         t.timing = read_timing(&meta, file)?;
+        t.derived_from = read_derived_from(&meta, file)?;
         t.origin = file.to_string();
         Ok(t)
     }
@@ -179,6 +187,7 @@ impl PulsationTable {
             mean_moment,
             made_for: None,
             timing: None,
+            derived_from: None,
             origin: "samples".into(),
         }
     }
@@ -242,6 +251,9 @@ impl PulsationTable {
             s += &format!("# {}: {}\n", MADE_FOR_KEYS[0], m.z);
             s += &format!("# {}: {:.9}\n", MADE_FOR_KEYS[1], m.d_piston);
             s += &format!("# {}: {:.9}\n", MADE_FOR_KEYS[2], m.rb);
+        }
+        for (k, v) in self.derived_from.iter().flatten() {
+            s += &format!("# {DERIVED_FROM}{k}: {v:e}\n");
         }
         if let Some(t) = &self.timing {
             for (k, v) in TIMING_KEYS.iter().zip([t.d1, t.d2, t.ramp]) {
@@ -398,6 +410,40 @@ fn read_made_for(
         d_piston: d,
         rb,
     }))
+}
+
+/// The `derived_from.*` lines in file order (the metadata map is sorted by
+/// key, which is the order `to_csv` writes them in too).
+fn read_derived_from(
+    meta: &BTreeMap<String, (usize, String)>,
+    file: &str,
+) -> Result<Option<Vec<(String, f64)>>, String> {
+    let mut v = Vec::new();
+    for (k, (ln, x)) in meta.range(DERIVED_FROM.to_string()..) {
+        let Some(name) = k.strip_prefix(DERIVED_FROM) else {
+            break;
+        };
+        match x.parse::<f64>() {
+            Ok(x) if x.is_finite() => v.push((name.to_string(), x)),
+            _ => return Err(format!("{file}:{ln}: {k} '{x}' is not a number")),
+        }
+    }
+    Ok((!v.is_empty()).then_some(v))
+}
+
+/// Whether a derived table's recorded inputs are `want` (same names in the
+/// same order, values within 1e-12 relative); the first difference if not.
+pub fn derived_difference(have: &[(String, f64)], want: &[(String, f64)]) -> Option<String> {
+    for (k, x) in want {
+        match have.iter().find(|(h, _)| h == k) {
+            None => return Some(format!("{k} not recorded")),
+            Some((_, y)) if (x - y).abs() > 1e-12 * x.abs().max(y.abs()) => {
+                return Some(format!("{k}: table {y:e}, machine {x:e}"))
+            }
+            _ => {}
+        }
+    }
+    (have.len() != want.len()).then(|| "the table records other inputs".to_string())
 }
 
 fn read_timing(

@@ -128,3 +128,35 @@ machine's differ, a generated table (the shipped ones) is regenerated from the
 new machine's own parameters at initialization, and any other table is refused
 with the parameters that differ.
 ";
+
+pub const PULSATION_TABLE_HELP: &str = "\
+fmu-export pulsation-table: derive a machine's pulsation tables from its piston model
+
+USAGE:
+    fmu-export pulsation-table <MACHINE>... [--check] [--machines <DIR>]
+    fmu-export pulsation-table --all [--check] [--machines <DIR>]
+
+Runs the machine's piston model (one displacement chamber with the valve plate's
+openings, the orifice law, the gap leakage and the fluid model, summed over the
+pistons) to its steady cycle at the reference point - largest swivel angle,
+rated pressure above 1 bar absolute, rated speed - and writes the pump table
+(port B at the high pressure) and, where the description lists one, the motor
+table (port A at the high pressure) into the files the description names in its
+resources folder, with provenance 'derived' and a header that names this
+command and every input. The valve-plate geometry is assumed (no manufacturer
+data): see the valve_plate.* parameters in `fmu-export show <MACHINE>`.
+
+A machine FMU whose parameters differ from those a shipped table records
+derives its table anew at initialization, so changing a valve-plate, fluid or
+pumping-group parameter needs no new table file.
+
+ARGUMENTS:
+    <MACHINE>          A model identifier (e.g. PVplus_360) or a description file.
+
+OPTIONS:
+    --all              Every machine of the library that lists a pulsation table.
+    --check            Write nothing; report each table as up to date or DIFFERS
+                       (exit status 1 when any differs).
+    --machines <DIR>   The library folder (default: <workspace>/machines).
+    -h, --help         Print this help.
+";

@@ -34,6 +34,7 @@ mod build_one;
 mod help;
 mod library;
 mod list;
+mod pulsation_table;
 mod set;
 mod show;
 mod suggest;
@@ -43,7 +44,7 @@ mod values;
 mod write;
 
 use args::{parse_opts, Opts};
-use help::{BUILD_ONE_HELP, LIST_HELP, SHOW_HELP, TRANSFORM_HELP};
+use help::{BUILD_ONE_HELP, LIST_HELP, PULSATION_TABLE_HELP, SHOW_HELP, TRANSFORM_HELP};
 
 fn emit(s: &str) {
     use std::io::Write;
@@ -62,7 +63,7 @@ struct Command {
 }
 
 /// The subcommands this module handles.
-const COMMANDS: [Command; 4] = [
+const COMMANDS: [Command; 5] = [
     Command {
         name: "list",
         with_value: &["--machines"],
@@ -98,6 +99,13 @@ const COMMANDS: [Command; 4] = [
         flags: &["--force"],
         help: TRANSFORM_HELP,
         run: transform::cmd_transform,
+    },
+    Command {
+        name: "pulsation-table",
+        with_value: &["--machines"],
+        flags: &["--all", "--check"],
+        help: PULSATION_TABLE_HELP,
+        run: pulsation_table::cmd_pulsation_table,
     },
 ];
 

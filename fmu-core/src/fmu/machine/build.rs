@@ -17,6 +17,7 @@ use crate::model::mechanism;
 use crate::model::modules::{self, Lookup, PistonBiasParams, SettingPistonParams, Spring, SLOTS};
 use crate::model::pulsation::{PulsationMode, PulsationTable};
 use crate::model::swivel::Friction;
+use crate::model::valve_plate::ValvePlate;
 use crate::params::ParamReader;
 use crate::registry::{Causality, EnumType, Registry, Store, Values, VarSpec, Variability};
 
@@ -371,19 +372,12 @@ impl Machine {
         if pulsation != PulsationMode::Off && tables.pump.is_none() {
             return Err("pulsation mode 'mean' or 'table' needs a pulsation table".into());
         }
-        // A table follows the machine's own pumping group (regenerated or
-        // refused when made for other parameters); unused when off.
-        let tables = if pulsation == PulsationMode::Off {
-            tables.clone()
-        } else {
-            tables.for_group(group.as_ref())?
-        };
         let v_max = group.displacement(beta_abs_max).abs();
         let oil = OilParams::read(&lk, "");
         let loss = LossParams::read(&lk, "");
         let rating = RatingParams::read(&lk, "");
         let scale = ScaleParams::read(&lk, "");
-        Ok(Machine {
+        let mut m = Machine {
             beta_min,
             beta_max,
             j_swivel: sw.j,
@@ -398,7 +392,8 @@ impl Machine {
             spring,
             group,
             pulsation,
-            tables,
+            tables: tables.clone(),
+            valve_plate: ValvePlate::read(&lk, ""),
             losses: LossModel {
                 k_int: loss.leak_internal,
                 k_ext: loss.leak_external,
@@ -425,6 +420,51 @@ impl Machine {
             p_rated: rating.pressure_rated,
             w_rated: rating.speed_rated,
             w_min: rating.speed_min,
-        })
+        };
+        // A table follows the machine (a derived table derived anew from its
+        // inputs, another regenerated or refused when made for other
+        // parameters); unused when off.
+        if pulsation != PulsationMode::Off {
+            m.tables = tables.for_machine(&m)?;
+        }
+        Ok(m)
     }
+}
+
+/// The pulsation tables of a machine description derived from its piston
+/// model ([`crate::model::pulsation_derive`]): `(file name, file text)` for
+/// the pump table and, when the description lists one, the motor table.
+/// `command` is written into the headers (the command that made them).
+pub fn derived_tables(
+    desc: &Description,
+    resource_dir: &Path,
+    command: &str,
+) -> Result<Vec<(String, String)>, BuildError> {
+    let built = build(desc, Some(resource_dir))?;
+    let values = built.registry.start_values();
+    let m = Machine::from_values(&built.registry, &values, &built.tables)
+        .map_err(|e| BuildError::other(format!("inconsistent machine: {e}")))?;
+    let names = |key: &str| {
+        built
+            .registry
+            .by_name(key)
+            .and_then(|v| values.strings.get(v.slot).cloned())
+            .unwrap_or_default()
+    };
+    let (pump, motor) = (names("pulsation.table"), names("pulsation.table_motor"));
+    if pump.is_empty() {
+        return Err(BuildError::other(
+            "the description lists no pulsation table file (field 'resources')",
+        ));
+    }
+    let inputs = m.table_inputs();
+    let mut out = Vec::new();
+    for (name, is_motor) in [(pump.clone(), false), (motor.clone(), true)] {
+        if is_motor && motor == pump {
+            continue;
+        }
+        let (table, err) = inputs.derive(is_motor).map_err(BuildError::other)?;
+        out.push((name, table.to_csv(&inputs.header(is_motor, command, err))));
+    }
+    Ok(out)
 }

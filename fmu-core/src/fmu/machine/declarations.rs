@@ -7,6 +7,7 @@
 
 use crate::description::{Description, DescriptionError, DescriptionErrors};
 use crate::model::fluid::Fluid;
+use crate::model::valve_plate::ValvePlate;
 use crate::model::losses::PortResult;
 use crate::model::machine::{Forces, Inputs, Machine};
 use crate::model::modules::{self, SLOTS};
@@ -235,6 +236,7 @@ pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
     v.extend(OilParams::specs(""));
     v.extend(modules::spring_specs(choice.of("servo_spring")));
     v.extend(modules::group_specs(choice.of("pumping_group")));
+    v.extend(ValvePlate::specs("", G_PULS));
     v.extend(RatingParams::specs(""));
     v.extend(LossParams::specs(""));
     v.extend(ScaleParams::specs(""));

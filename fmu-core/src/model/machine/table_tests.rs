@@ -1,16 +1,12 @@
-//! Pulsation tables follow the machine they act in: the Generic FMU set to
-//! another geometry, and a description whose table was made for other
-//! pumping-group parameters.
-//!
-//! Independent of the table files and of the regeneration: the expected mean
-//! torque is the closed form of the step profile's mean moment
-//! (`pulsation::mean_moment_closed_form`, a formula, not a sum over pistons)
-//! for the machine's own geometry, times the ideal inline moment arm
-//! `1/cos^2 beta`.
+//! Pulsation tables follow the machine they act in: the shipped tables are
+//! what the piston model gives for their machines, the Generic FMU set to
+//! another machine's parameters derives that machine's table, and a table
+//! that records no derivation, made for other pumping-group parameters, is
+//! refused.
 
 use crate::description::Description;
 use crate::fmu::machine::MachineModel;
-use crate::model::pulsation::{mean_moment_closed_form, ValvePlateTiming};
+use crate::model::pulsation::derived_difference;
 use crate::slave::{SimModel, VecLogger};
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -32,52 +28,111 @@ fn slot(m: &MachineModel, n: &str) -> usize {
         .slot
 }
 
-fn get(m: &MachineModel, n: &str) -> f64 {
-    m.values().reals[slot(m, n)]
-}
-
 fn set(m: &mut MachineModel, n: &str, x: f64) {
     let s = slot(m, n);
     m.values_mut().reals[s] = x;
 }
 
-/// The Generic FMU (whose default table is the PVplus 360's) set to the
-/// PVplus 040's geometry gives the mean pulsation torque of that geometry,
-/// not the PVplus 360's scaled by pressure.
+/// Every shipped table is derived (provenance and header) from its own
+/// machine's current parameters; and the PVplus 360's, derived anew by the
+/// command's code path, is the shipped file byte for byte.
 #[test]
-fn generic_fmu_at_another_geometry_gives_that_geometrys_pulsation_torque() {
-    let own = model("pvplus_040.json");
-    let mut g = model("generic.json");
-    for n in [
-        "pumping_group.Rb",
-        "pumping_group.d_piston",
-        "swivel.beta_max",
-        "swivel.beta_start",
-    ] {
-        set(&mut g, n, get(&own, n));
+fn shipped_tables_are_derived_from_their_machines() {
+    let mut checked = 0;
+    for entry in std::fs::read_dir(repo().join("machines")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|x| x != "json") {
+            continue;
+        }
+        let d = Description::parse(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        if d.kind != "machine" || d.generic {
+            continue;
+        }
+        let m = model(path.file_name().unwrap().to_str().unwrap());
+        let mut m = m;
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+        let mach = m.machine().unwrap();
+        let want = mach.table_inputs().fingerprint();
+        for t in [&mach.tables.pump, &mach.tables.motor].into_iter().flatten() {
+            let text = std::fs::read_to_string(&t.origin).unwrap_or_default();
+            assert!(
+                text.starts_with("# provenance: derived\n"),
+                "{}: the table is not from the file, or not derived",
+                t.origin
+            );
+            let have = t.derived_from.as_ref().unwrap();
+            assert_eq!(derived_difference(have, &want), None, "{}", t.origin);
+            checked += 1;
+        }
     }
-    let k = slot(&g, "module.pulsation");
-    g.values_mut().integers[k] = 2; // mean
-    set(&mut g, "p_B", 201e5);
-    set(&mut g, "p_A", 1e5);
-    g.exit_initialization(&mut VecLogger::default()).unwrap();
-    let (d, rb, beta) = (
-        get(&own, "pumping_group.d_piston"),
-        get(&own, "pumping_group.Rb"),
-        get(&own, "swivel.beta_start"),
-    );
-    // the shipped pump timing (header of every pump table)
-    let t = ValvePlateTiming {
-        d1: 5.0 * PI / 180.0,
-        d2: 5.0 * PI / 180.0,
-        ramp: 15.0 * PI / 180.0,
+    assert!(checked >= 29, "checked {checked} tables");
+    let text = std::fs::read_to_string(repo().join("machines/pvplus_360.json")).unwrap();
+    let d = Description::parse(&text).unwrap();
+    let tables = crate::models::derived_pulsation_tables(
+        &d,
+        &repo().join("machines/resources"),
+        "fmu-export pulsation-table machines/pvplus_360.json",
+    )
+    .unwrap();
+    let shipped =
+        std::fs::read_to_string(repo().join("machines/resources/pvplus_360_pulsation.csv")).unwrap();
+    assert_eq!(tables.len(), 1);
+    assert_eq!(tables[0].1, shipped, "rerun `fmu-export pulsation-table --all`");
+}
+
+/// The Generic FMU (whose default table is the PVplus 360's) given every
+/// parameter of the PVplus 040 derives the 040's table at initialization:
+/// the same pulsation torque as the library's PVplus 040 with its shipped
+/// table, at several shaft angles.
+#[test]
+fn generic_fmu_set_to_another_machine_derives_its_table() {
+    let mut own = model("pvplus_040.json");
+    let mut g = model("generic.json");
+    let names: Vec<String> = own
+        .registry()
+        .variables
+        .iter()
+        .filter(|v| v.causality == crate::registry::Causality::Parameter)
+        .map(|v| v.name.clone())
+        .collect();
+    for n in &names {
+        if let (Some(a), Some(b)) = (own.registry().by_name(n), g.registry().by_name(n)) {
+            let (sa, sb, st) = (a.slot, b.slot, a.var_type.store());
+            match st {
+                crate::registry::Store::Real => g.values_mut().reals[sb] = own.values().reals[sa],
+                crate::registry::Store::Integer => {
+                    g.values_mut().integers[sb] = own.values().integers[sa]
+                }
+                _ => {}
+            }
+        }
+    }
+    for m in [&mut g, &mut own] {
+        set(m, "p_B", 201e5);
+        set(m, "p_A", 1e5);
+        m.exit_initialization(&mut VecLogger::default()).unwrap();
+    }
+    let (mg, mo) = (g.machine().unwrap(), own.machine().unwrap());
+    let inp = super::Inputs {
+        w: 150.0,
+        pa: 1e5,
+        pb: 201e5,
+        ..super::Inputs::default()
     };
-    let expected = mean_moment_closed_form(9, PI * d * d / 4.0, rb, 200e5, &t) / beta.cos().powi(2);
-    let got = get(&g, "torque.pulsation");
-    assert!(expected.abs() > 10.0);
+    let (mut worst, mut largest) = (0.0f64, 0.0f64);
+    for k in 0..36 {
+        let phi = k as f64 * PI / 18.0;
+        let (a, b) = (
+            mg.pulsation_torque(&inp, 0.3, phi),
+            mo.pulsation_torque(&inp, 0.3, phi),
+        );
+        worst = worst.max((a - b).abs());
+        largest = largest.max(b.abs());
+    }
+    // the shipped file keeps six decimals of a newton and nine of a metre
     assert!(
-        (got - expected).abs() < 2e-3 * expected.abs(),
-        "Generic at the 40 cm3 geometry: {got} N.m, its own geometry {expected} N.m"
+        largest > 100.0 && worst <= 1e-6 * largest,
+        "Generic against the PVplus 040: {worst} of {largest} N.m"
     );
 }
 
@@ -90,10 +145,10 @@ fn foreign_table_of_another_machine_is_refused() {
     let shipped =
         std::fs::read_to_string(repo().join("machines/resources/pvplus_360_pulsation.csv"))
             .unwrap();
-    // the same samples without the generator's timing: a "measured" table
+    // the same samples without the derivation's record: a "measured" table
     let foreign: String = shipped
         .lines()
-        .filter(|l| !l.starts_with("# generator."))
+        .filter(|l| !l.starts_with("# derived_from."))
         .map(|l| format!("{l}\n"))
         .collect();
     std::fs::write(dir.join("pvplus_040_pulsation.csv"), foreign).unwrap();
@@ -130,15 +185,15 @@ fn generic_defaults_are_the_pvplus_360_in_motor_operation() {
         pb: 1e5,
         ..super::Inputs::default()
     };
+    let mut largest = 0.0f64;
     for k in 0..36 {
         let phi = k as f64 * PI / 18.0;
         let (a, b) = (
             mg.pulsation_torque(&inp, 0.3, phi),
             mp.pulsation_torque(&inp, 0.3, phi),
         );
-        assert!(
-            b.abs() > 1.0 && a == b,
-            "phi {phi}: Generic {a}, PVplus 360 {b}"
-        );
+        assert!(a == b, "phi {phi}: Generic {a}, PVplus 360 {b}");
+        largest = largest.max(b.abs());
     }
+    assert!(largest > 100.0, "largest {largest} N.m");
 }

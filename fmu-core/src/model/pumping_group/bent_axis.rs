@@ -458,6 +458,16 @@ impl PumpingGroup for BentAxisGroup {
         linear + tilt
     }
 
+    fn parameters(&self) -> Vec<(&'static str, f64)> {
+        vec![
+            ("z", self.z as f64),
+            ("Rf", self.rf),
+            ("Rb", self.rb),
+            ("area", self.area),
+            ("lp", self.lp),
+        ]
+    }
+
     fn equations_html(&self) -> String {
         r#"<h3>Pumping group: bent axis, exact piston kinematics</h3>
 <p>Frame: origin at the swivel axis C (in the plane of the flange ball centres, on the shaft

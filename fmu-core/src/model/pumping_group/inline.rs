@@ -111,6 +111,16 @@ impl PumpingGroup for InlineGroup {
         force * (sec * sec * (y - self.e) + self.a * sec * sb * sec)
     }
 
+    fn parameters(&self) -> Vec<(&'static str, f64)> {
+        vec![
+            ("z", self.z as f64),
+            ("Rb", self.r),
+            ("area", self.area),
+            ("a", self.a),
+            ("e", self.e),
+        ]
+    }
+
     fn equations_html(&self) -> String {
         r#"<h3>Pumping group: inline, harmonic kinematics</h3>
 <p>Piston i at shaft angle <code>&phi;i = &phi; + 2&pi;i/z</code> (from its bottom dead centre):

@@ -79,6 +79,10 @@ pub trait PumpingGroup: Send + Sync + std::fmt::Debug {
     /// [N] (pushing the pistons out of the barrel) whose point of application
     /// lies at `y` [m] in the plane of the swivel moment.
     fn pressure_torque(&self, beta: f64, force: f64, y: f64) -> f64;
+    /// The geometric parameters the piston kinematics depend on, as
+    /// `(name, value)` in SI units (the names after `pumping_group.`): what a
+    /// derived pulsation table records to be checked against a machine.
+    fn parameters(&self) -> Vec<(&'static str, f64)>;
     fn equations_html(&self) -> String;
 }
 

@@ -416,6 +416,9 @@ fn default_axial_inertia_differs_from_exact() {
         fn pressure_torque(&self, b: f64, f: f64, y: f64) -> f64 {
             self.0.pressure_torque(b, f, y)
         }
+        fn parameters(&self) -> Vec<(&'static str, f64)> {
+            self.0.parameters()
+        }
         fn equations_html(&self) -> String {
             String::new()
         }
