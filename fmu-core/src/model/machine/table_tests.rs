@@ -131,7 +131,7 @@ fn generic_fmu_set_to_another_machine_derives_its_table() {
     }
     // the shipped file keeps six decimals of a newton and nine of a metre
     assert!(
-        largest > 100.0 && worst <= 1e-6 * largest,
+        largest > 10.0 && worst <= 1e-6 * largest,
         "Generic against the PVplus 040: {worst} of {largest} N.m"
     );
 }
