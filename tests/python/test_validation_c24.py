@@ -1,11 +1,10 @@
-"""C24 + D1FB preset: data mapping (always) and the co-simulation (skipped until D1FB.fmu exists)."""
+"""C24 + D1FB preset: data mapping and the co-simulation (D1FB.fmu is built by `cargo xtask build-fmus`)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from axial_piston_fmus.validation.data import read_test
 from axial_piston_fmus.validation.preprocess import PreprocessSettings, preprocess
@@ -18,7 +17,7 @@ C24_FILE = """# axial-piston-measured-data: 1
 # nominal_current: 800 mA
 # sensor.yoke_angle.offset: 0.5 deg
 time,solenoid_current,shaft_speed,p_high,p_low,yoke_angle
-s,mA,rpm,bar,bar,deg
+s,mA,rpm,bar(a),bar(a),deg
 """
 
 
@@ -45,8 +44,7 @@ def test_c24_mapping_to_fmu_inputs(tmp_path: Path) -> None:
 
 
 def test_c24_d1fb_cosimulation(tmp_path: Path) -> None:
-    if not (FMU_DIR / "D1FB.fmu").is_file():
-        pytest.skip(f"D1FB.fmu not in FMU_DIR ({FMU_DIR}): the D1FB controller FMU is not built yet")
+    assert (FMU_DIR / "D1FB.fmu").is_file(), f"D1FB.fmu not in FMU_DIR ({FMU_DIR}); run 'cargo xtask build-fmus'"
     t, _ = preprocess(read_test(c24_file(tmp_path)), PreprocessSettings(dt=1e-3, cutoff=None))
     s = build_setup(t, FMU_DIR)
     assert s.start_values["module.control_mode"] == 2

@@ -8,9 +8,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..paths import fmu_dir
-from .data import DataError, read_test
+from .data import DataError, check_rating, read_test
 from .preprocess import PreprocessReport, PreprocessSettings, preprocess
-from .simulate import SimSetup, build_setup
+from .simulate import SimSetup, build_setup, fmu_path
 
 
 def default_fmu_dir() -> Path:
@@ -120,6 +120,11 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
     out = []
     for p in args.tests:
         test = read_test(p, args.preset)
+        fmu = Path(args.fmu) if args.fmu else fmu_path(args.fmu_dir, test.preset.fmu)
+        if fmu.is_file():
+            rated = extra.get("machine.pressure_rated", fmu_start_values(fmu).get("machine.pressure_rated"))
+            if rated:
+                check_rating(test, rated, fmu.name)
         per = {test.preset.step_channel: args.cutoff_input or None, **over}
         settings = PreprocessSettings(
             dt=args.dt,
@@ -139,6 +144,21 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
             fmu=args.fmu,
         )
         out.append((s, rep))
+    return out
+
+
+def fmu_start_values(fmu: str | Path) -> dict[str, float]:
+    """Start values of the FMU's Real, Integer and Enumeration parameters (SI), by name."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(fmu), validate=False)
+    out = {}
+    for v in md.modelVariables:
+        if v.causality == "parameter" and v.start is not None and v.type in ("Real", "Integer", "Enumeration"):
+            try:
+                out[v.name] = float(v.start)
+            except ValueError:
+                pass
     return out
 
 

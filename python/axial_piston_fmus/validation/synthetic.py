@@ -137,7 +137,7 @@ def make_pvplus_test(
         PVPLUS,
         t,
         chans,
-        {"time": "s", "shaft_speed": "rpm", "p_control": "bar", "p_high": "bar", "lvdt": "mm"},
+        {"time": "s", "shaft_speed": "rpm", "p_control": "bar(a)", "p_high": "bar(a)", "lvdt": "mm"},
         meta,
         fmt="%.7g",
     )
