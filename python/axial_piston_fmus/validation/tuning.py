@@ -129,6 +129,93 @@ def penalty_terms(x: np.ndarray, specs: Sequence[ParamSpec]) -> np.ndarray:
     return np.array(v)
 
 
+def karnopp_indices(names: Sequence[str]) -> tuple[int, int] | None:
+    """(index of friction.coulomb, index of friction.stiction) when both are tuned, else None."""
+    if "friction.coulomb" in names and "friction.stiction" in names:
+        return list(names).index("friction.coulomb"), list(names).index("friction.stiction")
+    return None
+
+
+def enforce_karnopp(x: np.ndarray, names: Sequence[str]) -> np.ndarray:
+    """The point with stiction >= Coulomb (the hard constraint of the Karnopp friction): a
+    stiction below the Coulomb friction is raised to it. Rows of a 2-D array each."""
+    ij = karnopp_indices(names)
+    x = np.array(x, float, copy=True)
+    if ij is not None:
+        c, st = ij
+        x[..., st] = np.maximum(x[..., st], x[..., c])
+    return x
+
+
+class UnitBox:
+    """Map between the optimiser's variables u in [0, 1]^n and the parameters x, such that
+    every u gives a point within the bounds with stiction >= Coulomb.
+
+    x_i = lower_i + range_i u_i, except for the stiction when the Coulomb friction is tuned too:
+    stiction = clip(coulomb + u_s (upper_s - lower_c), lower_s, upper_s) - a stiction excess over
+    the Coulomb friction, never negative (needs upper_c <= upper_s, which ``check_bounds`` ensures).
+    """
+
+    def __init__(self, specs: Sequence[ParamSpec]) -> None:
+        self.lo = np.array([s.lower for s in specs])
+        self.hi = np.array([s.upper for s in specs])
+        self.rg = self.hi - self.lo
+        self.ij = karnopp_indices([s.name for s in specs])
+
+    def to_x(self, u: np.ndarray) -> np.ndarray:
+        x = self.lo + self.rg * np.asarray(u, float)
+        if self.ij is not None:
+            c, st = self.ij
+            span = self.hi[st] - self.lo[c]
+            x[st] = min(max(x[c] + u[st] * span, self.lo[st]), self.hi[st])
+        return x
+
+    def to_u(self, x: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, float)
+        u = np.clip((x - self.lo) / self.rg, 0.0, 1.0)
+        if self.ij is not None:
+            c, st = self.ij
+            xc = self.lo[c] + self.rg[c] * u[c]
+            span = self.hi[st] - self.lo[c]
+            u[st] = np.clip((x[st] - xc) / span, 0.0, 1.0) if span > 0 else 0.0
+        return u
+
+
+def check_bounds(specs: Sequence[ParamSpec], fixed: dict[str, float] | None = None) -> tuple[list[ParamSpec], list[str]]:
+    """Bounds narrowed to where stiction >= Coulomb can hold, with a note per change.
+
+    Both tuned: Coulomb upper <= stiction upper, stiction lower >= Coulomb lower. One tuned, the
+    other fixed at ``fixed[name]``: stiction lower >= the fixed Coulomb, or Coulomb upper <= the
+    fixed stiction. ValueError when nothing is left."""
+    fixed = fixed or {}
+    by = {s.name: s for s in specs}
+    notes = []
+
+    def narrow(name: str, lower: float | None = None, upper: float | None = None, why: str = "") -> None:
+        s = by[name]
+        lo = s.lower if lower is None else max(s.lower, lower)
+        hi = s.upper if upper is None else min(s.upper, upper)
+        if (lo, hi) == (s.lower, s.upper):
+            return
+        if not lo < hi:
+            raise ValueError(
+                f"bounds of {name} ({s.lower:g} .. {s.upper:g} {s.unit}) leave no room for stiction >= Coulomb "
+                f"({why}); widen them with --bounds"
+            )
+        notes.append(f"{name} bounds {s.lower:g} .. {s.upper:g} narrowed to {lo:g} .. {hi:g} {s.unit}: {why}")
+        by[name] = ParamSpec(name, lo, hi, s.unit)
+
+    c, st = "friction.coulomb", "friction.stiction"
+    if c in by and st in by:
+        narrow(c, upper=by[st].upper, why="a Coulomb friction above the largest stiction is infeasible")
+        narrow(st, lower=by[c].lower, why="a stiction below the smallest Coulomb friction is infeasible")
+    elif st in by and c in fixed:
+        narrow(st, lower=fixed[c], why=f"stiction >= the fixed Coulomb friction {fixed[c]:g} N.m")
+    elif c in by and st in fixed:
+        narrow(c, upper=fixed[st], why=f"Coulomb friction <= the fixed stiction {fixed[st]:g} N.m")
+    return [by[s.name] for s in specs], notes
+
+
 def residuals_of(setups: Sequence[SimSetup], evaluators: Sequence[Evaluator], params: dict[str, float]) -> np.ndarray:
     """sqrt(trapezoid weights) * angle error of every test, concatenated: sum of squares = integral."""
     out = []
@@ -287,17 +374,40 @@ class Progress:
 
 
 # -------------------------------------------------------------------- GA
-def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress | None = None) -> TuneResult:
+def run_ga(
+    pool: Pool,
+    settings: GASettings = GASettings(),
+    progress: Progress | None = None,
+    start: np.ndarray | None = None,
+) -> TuneResult:
+    """The GA; ``start`` (SI), when given, is one individual of the first generation, so the
+    elitist survival can never end worse than it. Every individual is repaired to stiction >=
+    Coulomb before it is evaluated (a hard constraint, not a penalty)."""
     from pymoo.algorithms.soo.nonconvex.ga import GA
     from pymoo.core.callback import Callback
     from pymoo.core.problem import Problem
+    from pymoo.core.repair import Repair
+    from pymoo.core.sampling import Sampling
     from pymoo.operators.crossover.sbx import SBX
     from pymoo.operators.mutation.gauss import GaussianMutation
+    from pymoo.operators.sampling.rnd import FloatRandomSampling
     from pymoo.optimize import minimize
 
     specs = pool.specs
     xl = np.array([s.lower for s in specs])
     xu = np.array([s.upper for s in specs])
+    names = pool.names
+
+    class _Karnopp(Repair):
+        def _do(self, problem: Any, X: np.ndarray, **kwargs: Any) -> np.ndarray:
+            return np.clip(enforce_karnopp(X, names), xl, xu)
+
+    class _WithStart(Sampling):
+        def _do(self, problem: Any, n_samples: int, **kwargs: Any) -> np.ndarray:
+            X = FloatRandomSampling()._do(problem, n_samples, **kwargs)
+            if start is not None:
+                X[0] = np.clip(np.asarray(start, float), xl, xu)
+            return X
 
     class _P(Problem):
         def __init__(self):
@@ -351,6 +461,8 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
             n_offsprings=settings.n_offsprings,
             crossover=SBX(prob=settings.crossover_prob, eta=settings.crossover_eta),
             mutation=mut,
+            sampling=_WithStart(),
+            repair=_Karnopp(),
             eliminate_duplicates=True,
         )
         cb = _CB()
@@ -372,9 +484,9 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
             cb.notify = notify
         res = minimize(_P(), alg, ("n_gen", settings.generations), seed=seed, callback=cb, verbose=False)
         f = float(res.F[0])
-        per_seed.append((seed, np.array(res.X, float), f))
+        per_seed.append((seed, enforce_karnopp(np.array(res.X, float), names), f))
         if f < best_f:
-            best_x, best_f = np.array(res.X, float), f
+            best_x, best_f = enforce_karnopp(np.array(res.X, float), names), f
     return TuneResult(
         "ga",
         pool.names,
@@ -392,13 +504,21 @@ def run_ga(pool: Pool, settings: GASettings = GASettings(), progress: Progress |
 
 
 # --------------------------------------------------------------- gradient
-def fd_jacobian(pool: Pool, z: np.ndarray, r0: np.ndarray | None, h: float) -> tuple[np.ndarray, np.ndarray, float]:
+def fd_jacobian(
+    pool: Pool, z: np.ndarray, r0: np.ndarray | None, h: float, to_x: Any = None
+) -> tuple[np.ndarray, np.ndarray, float]:
     """Forward (backward at the upper bound) differences in normalised variables, all points in parallel.
 
+    ``to_x`` maps the normalised variables to parameters (default: linear over the bounds).
     Returns (residuals at z, Jacobian dr/dz, J at z)."""
     specs = pool.specs
     lo = np.array([s.lower for s in specs])
     rg = np.array([s.range for s in specs])
+    if to_x is None:
+
+        def to_x(p: np.ndarray) -> np.ndarray:
+            return lo + rg * p
+
     pts = [z]
     steps = []
     for j in range(len(z)):
@@ -407,7 +527,7 @@ def fd_jacobian(pool: Pool, z: np.ndarray, r0: np.ndarray | None, h: float) -> t
         zj[j] += hj
         pts.append(zj)
         steps.append(hj)
-    res = pool.map(np.array([lo + rg * p for p in pts]), want_residuals=True)
+    res = pool.map(np.array([to_x(p) for p in pts]), want_residuals=True)
     if res[0][1] is None:
         raise SimulationError(f"simulation failed at the current point: {res[0][2]}")
     r0 = res[0][1]
@@ -429,10 +549,8 @@ def run_gradient(
 ) -> TuneResult:
     from scipy.optimize import least_squares, minimize
 
-    specs = pool.specs
-    lo = np.array([s.lower for s in specs])
-    rg = np.array([s.range for s in specs])
-    z0 = np.clip((np.asarray(x0, float) - lo) / rg, 0.0, 1.0)
+    box = UnitBox(pool.specs)
+    z0 = box.to_u(enforce_karnopp(np.asarray(x0, float), pool.names))
     t0 = time.time()
     ev0 = pool.evaluations
     history: list[dict] = []
@@ -442,19 +560,19 @@ def run_gradient(
         k = np.round(z, 12).tobytes()
         if k not in cache:
             cache.clear()
-            cache[k] = fd_jacobian(pool, np.array(z, float), None, fd_step)
+            cache[k] = fd_jacobian(pool, np.array(z, float), None, fd_step, to_x=box.to_x)
             r, jac, f = cache[k]
             history.append(
                 {
                     "iteration": len(history),
                     "evaluations": pool.evaluations - ev0,
                     "best": f,
-                    "x": (lo + rg * z).tolist(),
+                    "x": box.to_x(z).tolist(),
                     "wall": time.time() - t0,
                 }
             )
             if progress:
-                xs = "  ".join(f"{nm.split('.')[-1]}={v:.4g}" for nm, v in zip(pool.names, lo + rg * z))
+                xs = "  ".join(f"{nm.split('.')[-1]}={v:.4g}" for nm, v in zip(pool.names, box.to_x(z)))
                 el = time.time() - t0
                 progress.line(
                     f"{method} step {len(history):3d}  evals {pool.evaluations - ev0:5d}  J = {f:.5g} "
@@ -462,7 +580,6 @@ def run_gradient(
                 )
         return cache[k]
 
-    pen_w = math.sqrt(pool.penalty_weight)
     if method == "trf":
         res = least_squares(
             lambda z: at(z)[0],
@@ -491,12 +608,12 @@ def run_gradient(
         z, msg = res.x, str(res.message)
     else:
         raise ValueError(f"gradient method '{method}' unknown; choose trf, L-BFGS-B, SLSQP")
-    _ = pen_w
-    f = float(pool.map(np.array([lo + rg * z]))[0][0])
+    x = box.to_x(z)
+    f = float(pool.map(np.array([x]))[0][0])
     return TuneResult(
         method,
         pool.names,
-        lo + rg * z,
+        x,
         f,
         pool.evaluations - ev0,
         time.time() - t0,
