@@ -24,7 +24,9 @@ Example:
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -32,10 +34,10 @@ import numpy as np
 from .paths import ROOT
 from .plots import pyplot, save
 from .validation import metrics
-from .validation.cli import add_data_options, load, run_main
+from .validation.cli import add_data_options, fmu_start_values, load, run_main
 from .validation.crosscheck import leave_one_out
 from .validation.paramfile import write_description
-from .validation.report import html_page, test_section
+from .validation.report import before_after_table, fmu_section, html_page, test_section
 from .validation.sensitivity import sensitivity_at
 from .validation.simulate import Evaluator, compare
 from .validation.tuning import (
@@ -46,6 +48,7 @@ from .validation.tuning import (
     Pool,
     Progress,
     TuneResult,
+    check_bounds,
     run_ga,
     run_gradient,
     run_multistart,
@@ -85,12 +88,15 @@ def tune(pool: Pool, a: argparse.Namespace, progress: Progress) -> TuneResult:
             f"{st.generations} generations, seeds {st.seeds}: {st.evaluations_per_seed()} evaluations "
             f"per seed on {pool.n_workers} workers"
         )
-        return run_ga(pool, st, progress)
+        return run_ga(pool, st, progress, start=np.array([a.start_point[n] for n in pool.names]))
 
     def point(d: dict[str, float]) -> np.ndarray:
-        return np.array([d[s.name] if s.name in d else 0.5 * (s.lower + s.upper) for s in pool.specs])
+        for k in d:
+            if k not in pool.names:
+                raise SystemExit(f"error: --extra-start: '{k}' is not a tuned parameter ({', '.join(pool.names)})")
+        return np.array([d.get(n, a.start_point[n]) for n in pool.names])
 
-    starts = [point(a.start)]
+    starts = [point({})]
     for e in a.extra_start:
         try:
             starts.append(point({k.strip(): float(v) for k, v in (kv.split("=", 1) for kv in e.split(","))}))
@@ -183,7 +189,8 @@ def main(argv: list[str] | None = None) -> int:
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="gradient method: start value (SI) of a parameter (repeat); default: middle of its bounds",
+        help="start value (SI) of a tuned parameter (repeat); default: the FMU's own value (or --set). "
+        "The gradient methods start there; the GA has it in its first generation",
     )
     g.add_argument(
         "--extra-start",
@@ -234,24 +241,86 @@ def main(argv: list[str] | None = None) -> int:
     )
     d.add_argument("--id", default=None, help="model identifier of the tuned description (default <id>_tuned)")
     d.add_argument("--out", type=Path, default=Path("build/tuning"), help="output folder (default build/tuning)")
+    d.add_argument(
+        "--force",
+        action="store_true",
+        help="write the tuned description file even when the tuned point fits worse than the start "
+        "(by default it is then refused and the command exits with status 1)",
+    )
     a = ap.parse_args(argv)
-    a.start = {k: float(v) for k, v in (s.split("=", 1) for s in a.start)} if a.start else {}
+    start_over: dict[str, float] = {}
+    for it in a.start:
+        if "=" not in it:
+            raise SystemExit(f"error: --start '{it}' is not NAME=VALUE")
+        k, v = it.split("=", 1)
+        try:
+            start_over[k.strip()] = float(v)
+        except ValueError:
+            raise SystemExit(f"error: --start '{it}': '{v}' is not a number (SI units)") from None
     names = [n.strip() for n in a.params.split(",") if n.strip()]
     known = {s.name: s for s in FRICTION + SCALES}
     for n in names:
         if n not in known:
-            raise SystemExit(f"error: --params: '{n}' is not tunable here ({', '.join(known)})")
-    specs = [known[n] for n in names] + (SCALES if a.scales else [])
+            raise SystemExit(
+                f"error: --params: '{n}' is not tunable here{_did_you_mean(n, known)} ({', '.join(known)})"
+            )
+    specs = [known[n] for n in names] + ([s for s in SCALES if s.name not in names] if a.scales else [])
     specs = parse_bounds(a.bounds, specs)
+    for k in start_over:
+        if k not in [s.name for s in specs]:
+            raise SystemExit(
+                f"error: --start: '{k}' is not a tuned parameter{_did_you_mean(k, [s.name for s in specs])} "
+                f"({', '.join(s.name for s in specs)})"
+            )
     loaded = load(a)
     setups = [s for s, _ in loaded]
+    fmu_values = fmu_start_values(setups[0].fmu)
+    used = {**fmu_values, **setups[0].start_values}  # what a simulation without tuning uses
+    specs, notes = check_bounds(specs, used)
+    for n in notes:
+        print(f"note: {n}")
+    a.start_point, start_src, baseline = {}, {}, {}
+    for sp in specs:
+        if sp.name in start_over:
+            v, src = start_over[sp.name], "--start"
+        elif sp.name in setups[0].start_values:
+            v, src = setups[0].start_values[sp.name], "--set"
+        elif sp.name in fmu_values:
+            v, src = fmu_values[sp.name], f"{Path(setups[0].fmu).name} start value"
+        else:
+            v, src = 0.5 * (sp.lower + sp.upper), "middle of the bounds (the FMU has no such parameter)"
+        # the value before tuning (FMU or --set, not --start): the reference of "better" and "worse"
+        baseline[sp.name] = used.get(sp.name, v)
+        if not sp.lower <= v <= sp.upper:
+            c = min(max(v, sp.lower), sp.upper)
+            print(
+                f"note: start {sp.name} = {v:g} {sp.unit} ({src}) lies outside {sp.lower:g} .. {sp.upper:g}; "
+                f"the search starts at {c:g}"
+            )
+            v = c
+        a.start_point[sp.name] = v
+        start_src[sp.name] = src
+    ij = ("friction.coulomb", "friction.stiction")
+    if all(n in a.start_point for n in ij) and a.start_point[ij[1]] < a.start_point[ij[0]]:
+        print(
+            f"note: start stiction {a.start_point[ij[1]]:g} N.m < Coulomb {a.start_point[ij[0]]:g} N.m; "
+            "the search starts with stiction = Coulomb (stiction >= Coulomb is a hard constraint)"
+        )
+        a.start_point[ij[1]] = a.start_point[ij[0]]
+    print(
+        "start: "
+        + ", ".join(f"{n} = {a.start_point[n]:g} {sp.unit} ({start_src[n]})" for n, sp in zip(a.start_point, specs))
+    )
     a.out.mkdir(parents=True, exist_ok=True)
     prog = Progress()
     summary: dict = {
         "method": a.method,
         "tests": [str(p) for p in a.tests],
+        "fmu": setups[0].fmu,
         "params": [s.name for s in specs],
         "bounds": {s.name: [s.lower, s.upper] for s in specs},
+        "start": dict(a.start_point),
+        "start_source": start_src,
         "penalty_weight": a.penalty_weight,
     }
     with Pool(
@@ -262,8 +331,6 @@ def main(argv: list[str] | None = None) -> int:
             f"\n{res.message}\nbest J = {res.objective:.6g} rad^2 s after {res.evaluations} evaluations in "
             f"{res.wall_time:.1f} s ({res.evaluations / res.wall_time:.1f} evals/s)"
         )
-        for n, v, s in zip(res.names, res.x, specs):
-            print(f"  {n:24s} = {v:10.5g} {s.unit}")
         if pool.failures:
             print(f"  {len(pool.failures)} evaluations failed (counted as J = 1e3), first: {pool.failures[0]}")
         sens = sensitivity_at(pool, res.x, fd_step=a.fd_step, rse_limit=a.rse_limit)
@@ -312,39 +379,116 @@ def main(argv: list[str] | None = None) -> int:
         summary["leave_one_out"] = loo
     elif a.leave_one_out:
         print("warning: --leave-one-out needs at least two tests; skipped")
-    # report at the tuned point
+    # before / after: every test simulated at the start and at the tuned point
+    tuned = res.as_dict()
+    start = baseline
     sections = []
+    errors: list[tuple[str, str, float, float]] = []
+    j_start = j_tuned = 0.0
     for k, (s, rep) in enumerate(loaded):
         ev = Evaluator(s)
-        c = compare(s, ev.simulate(res.as_dict()))
-        ev.close()
         u = s.inputs.get("chamber_A.p_measured", s.inputs.get("_command"))
-        m = metrics.compute(s.time, c.angle_measured, c.angle_simulated, u=u, t_from=s.weight_start)
-        sections.append(test_section(s, c, m, rep, a.out, f"tuned_test{k + 1}"))
+        ms = []
+        for prm in (start, tuned):
+            c = compare(s, ev.simulate(prm))
+            ms.append((c, metrics.compute(s.time, c.angle_measured, c.angle_simulated, u=u, t_from=s.weight_start)))
+        ev.close()
+        (_, m0), (c1, m1) = ms
+        j_start += m0.integral_sq
+        j_tuned += m1.integral_sq
+        tag = f"test {k + 1}" if len(loaded) > 1 else "test"
+        errors += [
+            (f"{tag} RMS error", "deg", float(np.degrees(m0.rms)), float(np.degrees(m1.rms))),
+            (f"{tag} max error", "deg", float(np.degrees(m0.max)), float(np.degrees(m1.max))),
+            (f"{tag} integral sq. error", "rad^2 s", m0.integral_sq, m1.integral_sq),
+        ]
+        sections.append(test_section(s, c1, m1, rep, a.out, f"tuned_test{k + 1}"))
+        sections.append(fmu_section(s, tuned, f"{s.test_name}: FMU and every parameter value used (tuned point)"))
+    errors.insert(0, ("objective J (all tests)", "rad^2 s", j_start, j_tuned))
+    ident = dict(zip(sens.names, sens.identifiable))
+    why = dict(zip(sens.names, sens.reasons))
+    pnotes = [
+        ("identifiable" if ident.get(n, True) else f"NOT IDENTIFIABLE: {why[n]}")
+        + ("" if n not in used else f"; before: {'--set' if n in setups[0].start_values else 'FMU start value'}")
+        for n in res.names
+    ]
+    table = before_after_table(
+        res.names, [sp.unit for sp in specs], [start[n] for n in res.names], list(res.x), pnotes, errors
+    )
+    worse = j_tuned > j_start * (1 + 1e-9)
+    verdict = (
+        f"the tuned point fits WORSE than the values before tuning (J {j_tuned:.4g} > {j_start:.4g} rad^2 s)"
+        if worse
+        else f"the tuned point fits at least as well as the values before tuning (J {j_tuned:.4g} <= {j_start:.4g} rad^2 s)"
+    )
+    print(
+        "\nbefore and after tuning ('before' = the values a simulation without tuning uses: the FMU's, or --set):\n"
+        + table
+        + f"\n{verdict}"
+    )
+    summary["before_after"] = {
+        "start": start,
+        "tuned": tuned,
+        "objective_start": j_start,
+        "objective_tuned": j_tuned,
+        "errors": [{"label": e[0], "unit": e[1], "start": e[2], "tuned": e[3]} for e in errors],
+        "worse": worse,
+    }
+    sections.insert(0, ("Before and after", table + "\n" + verdict, []))
     sections.append(("Sensitivity and identifiability", sens.table(), []))
     if loo:
         sections.append(("Leave-one-out cross-check", json.dumps(loo, indent=2), []))
     _history_png(res, a.out / "history.png")
     sections.append(("Convergence", "", [a.out / "history.png"]))
-    html_page(a.out / "report.html", f"Tuning report ({a.method})", sections)
     # parameter file for the packer
-    ident = Path(setups[0].fmu).stem
-    desc = a.description or (ROOT / "machines" / f"{ident.lower()}.json")
+    desc = a.description or (ROOT / "machines" / f"{Path(setups[0].fmu).stem.lower()}.json")
     note = (
         f"tuned by {a.method} against {', '.join(p.name for p in a.tests)}, objective integral of the squared "
-        f"swivel-angle error = {res.objective:.4g} rad^2 s"
+        f"swivel-angle error = {j_tuned:.4g} rad^2 s (before tuning {j_start:.4g})"
     )
-    try:
-        dst, _ = write_description(desc, a.out, res.as_dict(), note, a.id or f"{ident}_tuned")
-        print(f"wrote {dst} (for: fmu-export build-one {dst} --out build/tuned)")
-    except FileNotFoundError as e:
-        print(f"warning: {e}; no description file written")
-    sets = " ".join(f"--set {n}={v:.6g}{s.unit if s.unit != '1' else ''}" for n, v, s in zip(res.names, res.x, specs))
-    print(f"equivalent packer arguments: fmu-export build-one {ident} {sets}")
-    summary["packer_set_arguments"] = sets
+    if worse:
+        note += "; WORSE than the values before tuning, written with --force"
+    prov, notes = {}, {}
+    for n in res.names:
+        if not ident.get(n, True):
+            prov[n] = "assumed"
+            notes[n] = (
+                f"{note}; NOT IDENTIFIABLE from this data ({why[n]}): the data does not pin the value down, "
+                f"so it is marked 'assumed', not 'derived'"
+            )
+    written = None
+    rc = 0
+    if worse and not a.force:
+        print(
+            f"error: {verdict}; no description file written (the values before tuning fit better; --force writes "
+            "it anyway; or start elsewhere with --start, widen --bounds, or use --method ga)",
+            file=sys.stderr,
+        )
+        rc = 1
+    else:
+        try:
+            lib_id = json.loads(Path(desc).read_text())["model_identifier"] if Path(desc).is_file() else None
+            new_id = a.id or f"{lib_id or Path(setups[0].fmu).stem}_tuned"
+            dst, file_sets = write_description(desc, a.out, tuned, note, new_id, provenance=prov, notes=notes)
+            written = dst
+            print(f"wrote {dst} (build it: fmu-export build-one {dst} --out {a.out / 'fmu'} --id {new_id})")
+            machine = lib_id if Path(desc).resolve().parent == (ROOT / "machines").resolve() else str(desc)
+            cmd = f"fmu-export build-one {machine} --out {a.out / 'fmu'} --id {new_id} " + " ".join(file_sets)
+            print(f"equivalent packer arguments: {cmd}")
+            summary["packer_command"] = cmd
+            summary["packer_set_arguments"] = " ".join(file_sets)
+        except (FileNotFoundError, KeyError) as e:
+            print(f"warning: {e}; no description file written")
+    summary["description_written"] = str(written) if written else None
+    html_page(a.out / "report.html", f"Tuning report ({a.method})", sections)
     (a.out / "tuned.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(f"wrote {a.out / 'tuned.json'}, {a.out / 'report.html'}, {a.out / 'sensitivity.txt'}")
-    return 0
+    return rc
+
+
+def _did_you_mean(name: str, choices: list[str] | dict) -> str:
+    close = difflib.get_close_matches(name, list(choices), n=1)
+    return f" (did you mean '{close[0]}'?)" if close else ""
 
 
 def _history_png(res: TuneResult, path: Path) -> None:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from .validation import metrics
 from .validation.cli import add_data_options, load, parse_sets, run_main
-from .validation.report import html_page, metrics_table, test_section
+from .validation.report import fmu_parameters, fmu_section, html_page, metrics_table, test_section
 from .validation.simulate import Evaluator, compare
 
 
@@ -52,10 +52,13 @@ def main(argv: list[str] | None = None) -> int:
         c = compare(s, r)
         u = s.inputs.get("chamber_A.p_measured", s.inputs.get("_command"))
         m = metrics.compute(s.time, c.angle_measured, c.angle_simulated, u=u, t_from=s.weight_start)
+        fmu, guid, rows = fmu_parameters(s, params)
         print(f"== {s.test_name} ({a.tests[k]})")
+        print(f"FMU {fmu}, GUID {guid}, {len(rows)} parameters (every value used: report.html)")
         print(rep.table())
         print(metrics_table(m))
         sections.append(test_section(s, c, m, rep, a.out, f"test{k + 1}"))
+        sections.append(fmu_section(s, params))
     page = html_page(a.out / "report.html", "Validation report", sections)
     print(f"wrote {page} and {3 * len(sections)} PNGs in {a.out}")
     return 0

@@ -176,8 +176,7 @@ def plausibility(raw: np.ndarray, si: np.ndarray, ch: Channel, unit: str) -> tup
         if neg.size:
             k = int(neg[0])
             hint = (
-                "a gauge reading written as absolute? then write "
-                f"'{unit.replace('(a)', '(g)')}'"
+                f"a gauge reading written as absolute? then write '{unit.replace('(a)', '(g)')}'"
                 if unit.endswith("(a)")
                 else "a gauge pressure cannot fall below -1.013 bar(g) either: a sensor offset or a wrong unit?"
             )
@@ -333,7 +332,9 @@ def read_test(path: str | Path, preset: str | Preset | None = None, allow_nan: b
             try:
                 x = float(c)
             except ValueError:
-                pb.cells(col, "number", j + 1, f"column {col} (channel '{names[col - 1]}'): '{c.strip()}' is not a number")
+                pb.cells(
+                    col, "number", j + 1, f"column {col} (channel '{names[col - 1]}'): '{c.strip()}' is not a number"
+                )
                 x = math.nan
             else:
                 if not math.isfinite(x) and not (allow_nan and math.isnan(x) and col > 1):
@@ -426,7 +427,8 @@ def read_test(path: str | Path, preset: str | Preset | None = None, allow_nan: b
                 pb.add(
                     ln,
                     f"metadata key '{k}': expected sensor.{pre.target}.FIELD with FIELD one of "
-                    f"{', '.join(SENSOR_FIELDS)}" + (f" (did you mean 'sensor.{pre.target}.{close[0]}'?)" if close else ""),
+                    f"{', '.join(SENSOR_FIELDS)}"
+                    + (f" (did you mean 'sensor.{pre.target}.{close[0]}'?)" if close else ""),
                 )
                 continue
             q = SENSOR_FIELDS[parts[2]]

@@ -25,7 +25,14 @@ def write_description(
     values: dict[str, float],
     note: str,
     model_identifier: str | None = None,
+    provenance: dict[str, str] | None = None,
+    notes: dict[str, str] | None = None,
 ) -> tuple[Path, list[str]]:
+    """The library description with ``values`` (SI) written in; provenance 'derived' and ``note``
+    unless ``provenance`` / ``notes`` give another for a parameter (an unidentifiable one is
+    'assumed' with a note that says why). Returns (file written, --set arguments in file units)."""
+    provenance = provenance or {}
+    notes = notes or {}
     src = Path(library_file)
     if not src.is_file():
         raise FileNotFoundError(f"description file {src} not found (give --description)")
@@ -43,8 +50,8 @@ def write_description(
         entry = {"value": float(f"{v / f:.6g}")}
         if unit and unit != "1":
             entry["unit"] = unit
-        entry["provenance"] = "derived"
-        entry["note"] = note
+        entry["provenance"] = provenance.get(name, "derived")
+        entry["note"] = notes.get(name, note)
         params[name] = entry
         sets.append(f"--set {name}={v / f:.6g}" + ("" if unit in (None, "1") else unit))
     if model_identifier:

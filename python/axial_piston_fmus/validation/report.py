@@ -93,6 +93,64 @@ def metrics_table(m: Metrics) -> str:
     return "\n".join(lines)
 
 
+def fmu_parameters(setup: SimSetup, params: dict[str, float] | None = None) -> tuple[str, str, list[tuple]]:
+    """(FMU path, GUID, rows) - rows (name, value, unit, source) of every parameter of the FMU with
+    the value the simulation used: ``params`` (tuned or --param) over the setup's start values
+    (preset, --set) over the FMU's own start values."""
+    from fmpy import read_model_description
+
+    md = read_model_description(setup.fmu, validate=False)
+    params = params or {}
+    rows = []
+    for v in md.modelVariables:
+        if v.causality != "parameter":
+            continue
+        if v.name in params:
+            val, src = params[v.name], "tuned / --param"
+        elif v.name in setup.start_values:
+            val, src = setup.start_values[v.name], "preset / --set"
+        else:
+            val, src = v.start, "FMU start value"
+        unit = getattr(v, "unit", None) or (getattr(v.declaredType, "unit", None) if v.declaredType else None) or ""
+        rows.append((v.name, val, unit, src))
+    return setup.fmu, md.guid, rows
+
+
+def fmu_section(setup: SimSetup, params: dict[str, float] | None = None, heading: str = "") -> tuple[str, str, list]:
+    """Report section: the FMU, its GUID and every parameter value used (SI)."""
+    path, guid, rows = fmu_parameters(setup, params)
+    lines = [f"FMU {path}", f"GUID {guid}", "", f"{'parameter':40s} {'value':>16s} {'unit':12s} source"]
+    for name, val, unit, src in rows:
+        try:
+            txt = f"{float(val):16.8g}"
+        except (TypeError, ValueError):
+            txt = f"{val!s:>16s}"
+        lines.append(f"{name:40s} {txt} {unit:12s} {src}")
+    return (heading or f"{setup.test_name}: FMU and every parameter value used", "\n".join(lines), [])
+
+
+def before_after_table(
+    names: list[str],
+    units_of: list[str],
+    start: list[float],
+    tuned: list[float],
+    notes: list[str],
+    errors: list[tuple[str, str, float, float]],
+) -> str:
+    """Parameters (before tuning, tuned, change, note) and errors (label, unit, before, tuned) side by side."""
+    lines = [
+        f"  {'parameter':22s} {'unit':10s} {'before':>11s} {'tuned':>11s} {'change':>9s}  note",
+    ]
+    for n, u, a, b, note in zip(names, units_of, start, tuned, notes):
+        ch = f"{100 * (b - a) / a:+8.1f}%" if a else f"{'':>9s}"
+        lines.append(f"  {n:22s} {u:10s} {a:11.5g} {b:11.5g} {ch}  {note}")
+    lines.append(f"  {'error':34s} {'unit':8s} {'before':>11s} {'tuned':>11s} {'change':>9s}")
+    for label, u, a, b in errors:
+        ch = f"{100 * (b - a) / a:+8.1f}%" if a else f"{'':>9s}"
+        lines.append(f"  {label:34s} {u:8s} {a:11.5g} {b:11.5g} {ch}")
+    return "\n".join(lines)
+
+
 def html_page(path: Path, title: str, sections: list[tuple[str, str, list[Path]]]) -> Path:
     """sections: (heading, preformatted text, PNGs embedded as base64)."""
     parts = [

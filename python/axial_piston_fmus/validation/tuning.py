@@ -181,7 +181,9 @@ class UnitBox:
         return u
 
 
-def check_bounds(specs: Sequence[ParamSpec], fixed: dict[str, float] | None = None) -> tuple[list[ParamSpec], list[str]]:
+def check_bounds(
+    specs: Sequence[ParamSpec], fixed: dict[str, float] | None = None
+) -> tuple[list[ParamSpec], list[str]]:
     """Bounds narrowed to where stiction >= Coulomb can hold, with a note per change.
 
     Both tuned: Coulomb upper <= stiction upper, stiction lower >= Coulomb lower. One tuned, the
