@@ -72,6 +72,12 @@ def add_data_options(ap: argparse.ArgumentParser) -> None:
         "--smooth", type=float, default=0.0, help="Savitzky-Golay smoothing window [s]; 0 = off (default 0)"
     )
     ap.add_argument(
+        "--gap-samples",
+        type=int,
+        default=10,
+        help="the change report lists gaps in the data longer than this many samples (default 10)",
+    )
+    ap.add_argument(
         "--pulsation",
         choices=["off", "mean", "table"],
         default="mean",
@@ -132,6 +138,7 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
             order=args.order,
             smooth_window=args.smooth or None,
             cutoff_per_channel=tuple(per.items()),
+            gap_samples=args.gap_samples,
         )
         tp, rep = preprocess(test, settings)
         s = build_setup(

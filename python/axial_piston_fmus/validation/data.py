@@ -46,6 +46,7 @@ KNOWN_KEYS = {
     "machine",
     "high_pressure_port",
     "nominal_current",
+    "gaps",
 }
 
 

@@ -35,6 +35,7 @@ class PreprocessSettings:
     smooth_window: float | None = None  # s, Savitzky-Golay window; None = off
     channels: tuple[str, ...] | None = None  # channels to filter/smooth (default: all)
     cutoff_per_channel: tuple[tuple[str, float | None], ...] = ()  # (channel, Hz or None = no low-pass) overrides
+    gap_samples: int = 10  # gaps in the file's time longer than this many samples are reported
 
     def cutoff_of(self, channel: str) -> float | None:
         for c, f in self.cutoff_per_channel:
@@ -80,6 +81,7 @@ class PreprocessReport:
     settings: PreprocessSettings
     changes: list[StepChange] = field(default_factory=list)
     rise_times: dict[str, tuple[float, float]] = field(default_factory=dict)  # channel -> (before, after) [s]
+    gaps: list[str] = field(default_factory=list)  # gaps longer than settings.gap_samples (resampling bridges them)
 
     def table(self) -> str:
         lines = [
@@ -97,6 +99,10 @@ class PreprocessReport:
             lines.append(
                 f"  10-90 % rise time of the largest step of {ch}: {a * 1e3:.2f} ms before, {b * 1e3:.2f} ms after"
             )
+        lines.append(
+            f"  gaps longer than {self.settings.gap_samples} samples: " + (str(len(self.gaps)) if self.gaps else "none")
+        )
+        lines += [f"    {g}" for g in self.gaps]
         return "\n".join(lines)
 
 
@@ -181,6 +187,11 @@ def preprocess(test: MeasuredTest, settings: PreprocessSettings) -> tuple[Measur
     """Returns the preprocessed test (new arrays) and the change report."""
     rep = PreprocessReport(settings)
     t = test.time
+    from .daq import time_gaps
+
+    rep.gaps = [f"{g}: bridged by linear interpolation" for _, g in time_gaps(t, settings.gap_samples)]
+    if test.meta.get("gaps"):
+        rep.gaps += [f"{g.strip()} (recorded by the import)" for g in test.meta["gaps"].split(";") if g.strip()]
     chans = {k: v.copy() for k, v in test.channels.items()}
     which = settings.channels or tuple(chans)
     for c in which:
