@@ -20,6 +20,7 @@ Use it from Python (``CoSim``) or from the command line (``--help``).
 from __future__ import annotations
 
 import argparse
+import difflib
 import math
 import re
 import shutil
@@ -53,6 +54,19 @@ class Connection:
     def __str__(self) -> str:
         g = "" if self.gain == 1.0 else ("-" if self.gain == -1.0 else f"{self.gain}*")
         return f"{g}{self.src_fmu}.{self.src_var} -> {self.dst_fmu}.{self.dst_var}"
+
+
+def did_you_mean(name: str, choices: Iterable[str]) -> str:
+    """' (did you mean 'x'?)' for the closest of ``choices`` (difflib), or variables that end the
+    same way; '' when nothing is close."""
+    choices = list(choices)
+    close = difflib.get_close_matches(name, choices, n=3, cutoff=0.75)
+    if not close:
+        tail = name.split(".")[-1]
+        close = [c for c in choices if c.split(".")[-1] == tail][:3]
+    if not close:
+        return ""
+    return " (did you mean " + " or ".join(f"'{c}'" for c in close) + "?)"
 
 
 def _split_ref(ref: str) -> tuple[str, str]:
@@ -167,13 +181,13 @@ class CoSim:
     def var(self, ref: str) -> Any:
         fmu, var = _split_ref(ref)
         if fmu not in self.inst:
-            raise KeyError(f"'{ref}': no FMU instance '{fmu}' (instances: {', '.join(self.inst)})")
+            raise KeyError(
+                f"'{ref}': no FMU instance '{fmu}'{did_you_mean(fmu, self.inst)} (instances: {', '.join(self.inst)})"
+            )
         v = self.inst[fmu].vars.get(var)
         if v is None:
-            near = [n for n in self.inst[fmu].vars if var.split(".")[-1] in n][:5]
             raise KeyError(
-                f"'{ref}': {self.inst[fmu].path.name} has no variable '{var}'"
-                + (f" (similar: {', '.join(near)})" if near else "")
+                f"'{ref}': {self.inst[fmu].path.name} has no variable '{var}'{did_you_mean(var, self.inst[fmu].vars)}"
             )
         return v
 

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from .cosim import piecewise_linear
+from .cosim import did_you_mean, piecewise_linear
 from .paths import FMU_DIR, OUT_DIR, SSP_DIR
 from .paths import STUDIES_DIR as STUDY_DIR
 from .plots import DisplayUnit, axis_label, display_units, pyplot, save, write_columns
@@ -41,6 +41,39 @@ def load_study(name: str, study_dir: Path = STUDY_DIR) -> dict:
             f"{', '.join(sorted(q.stem for q in study_dir.glob('*.json')))})"
         )
     return json.loads(p.read_text())
+
+
+def check_names(study: dict, overrides: dict[str, float] | None = None, fmu_dir: Path = FMU_DIR) -> None:
+    """ValueError listing every INSTANCE.VARIABLE of the study (connections, parameters, inputs'
+    targets, record) and of ``overrides`` that names no instance or no variable of its FMU, each
+    with "did you mean". Instances whose FMU is not in ``fmu_dir`` are checked by instance only."""
+    from fmpy import read_model_description
+
+    comps = study.get("components", {})
+    names: dict[str, set[str] | None] = {}
+    for inst, model in comps.items():
+        fmu = fmu_dir / f"{model}.fmu"
+        names[inst] = {v.name for v in read_model_description(str(fmu)).modelVariables} if fmu.is_file() else None
+    refs: list[tuple[str, str]] = []
+    for c in study.get("connections", []):
+        for side in c.split("->"):
+            refs.append((side.strip().split("*")[-1].lstrip("-").strip(), f"connection '{c}'"))
+    refs += [(k, "parameters") for k in study.get("parameters", {})]
+    refs += [(t, f"input '{n}'") for n, i in study.get("inputs", {}).items() for t in i.get("to", [])]
+    refs += [(r, "record") for r in study.get("record", []) if r not in study.get("inputs", {})]
+    refs += [(k, "--set") for k in (overrides or {})]
+    bad = []
+    for ref, where in refs:
+        inst, _, var = ref.partition(".")
+        if inst not in names:
+            bad.append(
+                f"{where}: '{ref}': no instance '{inst}'{did_you_mean(inst, names)} (instances: {', '.join(names)})"
+            )
+        elif names[inst] is not None and var not in names[inst]:
+            bad.append(f"{where}: '{ref}': {comps[inst]}.fmu has no variable '{var}'{did_you_mean(var, names[inst])}")
+    if bad:
+        name = study.get("name", "study")
+        raise ValueError(f"study '{name}': {len(bad)} unknown name(s):\n  " + "\n  ".join(bad))
 
 
 def parameter_set(ssd: Any, overrides: dict[str, float] | None = None) -> Any:
@@ -69,8 +102,10 @@ def run(
     overrides: dict[str, float] | None = None,
     ssp_dir: Path = SSP_DIR,
     study_dir: Path = STUDY_DIR,
+    fmu_dir: Path = FMU_DIR,
 ) -> dict[str, np.ndarray]:
-    """Simulate a study's SSP; returns {column: array} with 'time'."""
+    """Simulate a study's SSP; returns {column: array} with 'time'. Every name of the study and of
+    ``overrides`` is checked against the FMUs in ``fmu_dir`` first (``check_names``)."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssd
 
@@ -81,6 +116,7 @@ def run(
             f"{ssp} does not exist; run 'cargo xtask build-fmus' (the studies in studies/) "
             f"or 'fmu-export build-ssp <study.json> --out {ssp_dir}' (a study of your own)"
         )
+    check_names(study, overrides, fmu_dir)
     ssd = read_ssd(str(ssp), validate=True)
     exp = study["default_experiment"]
     step = step or exp["step_size"]
