@@ -223,3 +223,31 @@ def test_tune_refuses_a_result_worse_than_before_unless_forced(tmp_path: Path, p
     assert f.returncode == 0, f.stderr
     e = json.loads((tmp_path / "b" / "pvplus_360_tuned.json").read_text())["parameters"]["friction.viscous"]
     assert "WORSE than the values before tuning" in e["note"]
+
+
+def test_misspelt_set_and_param_names_are_refused_with_did_you_mean(tmp_path: Path, pv360: Path) -> None:
+    r = run(
+        [
+            "validate",
+            str(EXAMPLE),
+            "--set",
+            "friction.coulmb=12",
+            "--param",
+            "friction.stiktion=30",
+            "--out",
+            str(tmp_path),
+        ],
+        pv360.parent,
+    )
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert "'friction.coulmb' (did you mean 'friction.coulomb'" in r.stderr
+    assert "'friction.stiktion' (did you mean 'friction.stiction'" in r.stderr
+    assert not (tmp_path / "report.html").exists()
+
+
+def test_unqualified_pressure_in_a_file_stops_validate_with_the_fix(tmp_path: Path, pv360: Path) -> None:
+    bad = tmp_path / "bar.csv"
+    bad.write_text(EXAMPLE.read_text().replace("s,rpm,bar(a),bar(a),mm", "s,rpm,bar,bar,mm"))
+    r = run(["validate", str(bad), "--out", str(tmp_path / "o")], pv360.parent)
+    assert r.returncode == 1 and "does not say whether the pressure is gauge or absolute" in r.stderr
+    assert "s,rpm,bar(g),bar(g),mm" in r.stderr

@@ -128,6 +128,7 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
         test = read_test(p, args.preset)
         fmu = Path(args.fmu) if args.fmu else fmu_path(args.fmu_dir, test.preset.fmu)
         if fmu.is_file():
+            check_variables(fmu, list(extra) + list(parse_sets(getattr(args, "param", []) or [])), "--set/--param")
             rated = extra.get("machine.pressure_rated", fmu_start_values(fmu).get("machine.pressure_rated"))
             if rated:
                 check_rating(test, rated, fmu.name)
@@ -152,6 +153,22 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
         )
         out.append((s, rep))
     return out
+
+
+def check_variables(fmu: str | Path, names: list[str], option: str) -> None:
+    """ValueError naming every one of ``names`` that is no variable of the FMU, with "did you mean"."""
+    import difflib
+
+    from fmpy import read_model_description
+
+    known = [v.name for v in read_model_description(str(fmu), validate=False).modelVariables]
+    bad = []
+    for n in names:
+        if n not in known:
+            close = difflib.get_close_matches(n, known, n=2, cutoff=0.75)
+            bad.append(f"'{n}'" + (" (did you mean " + " or ".join(f"'{c}'" for c in close) + "?)" if close else ""))
+    if bad:
+        raise ValueError(f"{option}: {Path(fmu).name} has no variable {', '.join(bad)}")
 
 
 def fmu_start_values(fmu: str | Path) -> dict[str, float]:
