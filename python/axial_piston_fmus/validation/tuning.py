@@ -9,9 +9,13 @@ beta_sim is the simulated swivel angle through the target sensor's dynamics,
 beta_meas the measured one (sensor static inverse, LVDT travel -> angle with
 the machine's kinematics), integrated from ``weight_start`` (trapezoidal on
 the data grid). ``v_i`` are the bound violations, each as a fraction of its
-parameter's range (x below lower or above upper bound), plus the Karnopp
-condition stiction >= Coulomb as a violation (coulomb - stiction) / range of
-the stiction. The model is evaluated at the point clipped into the bounds.
+parameter's range (x below lower or above upper bound). The model is
+evaluated at the point clipped into the bounds. The Karnopp condition
+stiction >= Coulomb is a hard constraint: the GA repairs every individual
+(``enforce_karnopp``), the gradient methods search over the stiction's excess
+over the Coulomb friction (``UnitBox``), and ``check_bounds`` narrows the
+bounds to where it can hold; the penalty term (coulomb - stiction) / range
+of the stiction stays in J for points given from outside.
 ``w`` = ``penalty_weight`` (default 1.0 rad^2 s): one full range outside
 costs as much as a 1 rad error for 1 s, far above any fit. A failed
 simulation counts J = FAIL_VALUE (1e3 rad^2 s) + penalty.
