@@ -388,7 +388,8 @@ def run_ga(
 ) -> TuneResult:
     """The GA; ``start`` (SI), when given, is one individual of the first generation, so the
     elitist survival can never end worse than it. Every individual is repaired to stiction >=
-    Coulomb before it is evaluated (a hard constraint, not a penalty)."""
+    Coulomb before it is evaluated (a hard constraint, not a penalty): where the Coulomb friction
+    is the larger, the two values swap."""
     from pymoo.algorithms.soo.nonconvex.ga import GA
     from pymoo.core.callback import Callback
     from pymoo.core.problem import Problem
@@ -405,8 +406,17 @@ def run_ga(
     names = pool.names
 
     class _Karnopp(Repair):
+        # reflection about the line stiction = Coulomb (swap the two where Coulomb is larger):
+        # the infeasible triangle maps onto the feasible one, so the population keeps its spread
+        # (a projection onto the line would crowd it there)
         def _do(self, problem: Any, X: np.ndarray, **kwargs: Any) -> np.ndarray:
-            return np.clip(enforce_karnopp(X, names), xl, xu)
+            X = np.array(X, float, copy=True)
+            ij = karnopp_indices(names)
+            if ij is not None:
+                c, st = ij
+                bad = X[:, c] > X[:, st]
+                X[bad, c], X[bad, st] = X[bad, st], X[bad, c]
+            return enforce_karnopp(np.clip(X, xl, xu), names)
 
     class _WithStart(Sampling):
         def _do(self, problem: Any, n_samples: int, **kwargs: Any) -> np.ndarray:
