@@ -251,3 +251,13 @@ def test_unqualified_pressure_in_a_file_stops_validate_with_the_fix(tmp_path: Pa
     r = run(["validate", str(bad), "--out", str(tmp_path / "o")], pv360.parent)
     assert r.returncode == 1 and "does not say whether the pressure is gauge or absolute" in r.stderr
     assert "s,rpm,bar(g),bar(g),mm" in r.stderr
+
+
+def test_control_pressure_above_the_rating_stops_validate(tmp_path: Path, pv360: Path) -> None:
+    # the example's control pressure reaches about 67 bar: above a rating of 50 bar
+    r = run(
+        ["validate", str(EXAMPLE), "--set", "machine.pressure_rated=5e6", "--out", str(tmp_path)],
+        pv360.parent,
+    )
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert "channel 'p_control'" in r.stderr and "above the rated pressure 50 bar of PVplus_360.fmu" in r.stderr
