@@ -8,9 +8,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..paths import fmu_dir
-from .data import DataError, read_test
+from .data import DataError, check_rating, read_test
 from .preprocess import PreprocessReport, PreprocessSettings, preprocess
-from .simulate import SimSetup, build_setup
+from .simulate import SimSetup, build_setup, fmu_path
 
 
 def default_fmu_dir() -> Path:
@@ -72,6 +72,12 @@ def add_data_options(ap: argparse.ArgumentParser) -> None:
         "--smooth", type=float, default=0.0, help="Savitzky-Golay smoothing window [s]; 0 = off (default 0)"
     )
     ap.add_argument(
+        "--gap-samples",
+        type=int,
+        default=10,
+        help="the change report lists gaps in the data longer than this many samples (default 10)",
+    )
+    ap.add_argument(
         "--pulsation",
         choices=["off", "mean", "table"],
         default="mean",
@@ -120,6 +126,12 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
     out = []
     for p in args.tests:
         test = read_test(p, args.preset)
+        fmu = Path(args.fmu) if args.fmu else fmu_path(args.fmu_dir, test.preset.fmu)
+        if fmu.is_file():
+            check_variables(fmu, list(extra) + list(parse_sets(getattr(args, "param", []) or [])), "--set/--param")
+            rated = extra.get("machine.pressure_rated", fmu_start_values(fmu).get("machine.pressure_rated"))
+            if rated:
+                check_rating(test, rated, fmu.name)
         per = {test.preset.step_channel: args.cutoff_input or None, **over}
         settings = PreprocessSettings(
             dt=args.dt,
@@ -127,6 +139,7 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
             order=args.order,
             smooth_window=args.smooth or None,
             cutoff_per_channel=tuple(per.items()),
+            gap_samples=args.gap_samples,
         )
         tp, rep = preprocess(test, settings)
         s = build_setup(
@@ -139,6 +152,37 @@ def load(args: argparse.Namespace) -> list[tuple[SimSetup, PreprocessReport]]:
             fmu=args.fmu,
         )
         out.append((s, rep))
+    return out
+
+
+def check_variables(fmu: str | Path, names: list[str], option: str) -> None:
+    """ValueError naming every one of ``names`` that is no variable of the FMU, with "did you mean"."""
+    import difflib
+
+    from fmpy import read_model_description
+
+    known = [v.name for v in read_model_description(str(fmu), validate=False).modelVariables]
+    bad = []
+    for n in names:
+        if n not in known:
+            close = difflib.get_close_matches(n, known, n=2, cutoff=0.75)
+            bad.append(f"'{n}'" + (" (did you mean " + " or ".join(f"'{c}'" for c in close) + "?)" if close else ""))
+    if bad:
+        raise ValueError(f"{option}: {Path(fmu).name} has no variable {', '.join(bad)}")
+
+
+def fmu_start_values(fmu: str | Path) -> dict[str, float]:
+    """Start values of the FMU's Real, Integer and Enumeration parameters (SI), by name."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(fmu), validate=False)
+    out = {}
+    for v in md.modelVariables:
+        if v.causality == "parameter" and v.start is not None and v.type in ("Real", "Integer", "Enumeration"):
+            try:
+                out[v.name] = float(v.start)
+            except ValueError:
+                pass
     return out
 
 
