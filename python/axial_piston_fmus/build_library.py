@@ -10,7 +10,7 @@ tan(beta_max) = (V / V_frame) tan(beta_max,frame). Every value carries its
 provenance and a note saying how it was obtained.
 
 After writing, regenerate the pulsation tables and snapshots:
-  UPDATE_PULSATION_TABLES=1 cargo test -p fmu-core --lib shipped_pulsation
+  cargo run --release -p fmu-export -- pulsation-table --all
   cargo xtask build-fmus
 """
 

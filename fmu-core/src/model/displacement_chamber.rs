@@ -107,7 +107,13 @@ impl DisplacementChamber<'_> {
         let a = self.group.piston_area();
         let rho = self.fluid.rho0;
         let q = |k: Kidney, pk: f64| {
-            orifice_flow(self.plate.opening(k, theta, a), pk - p, self.cd, rho, self.dp_t)
+            orifice_flow(
+                self.plate.opening(k, theta, a),
+                pk - p,
+                self.cd,
+                rho,
+                self.dp_t,
+            )
         };
         let (q_a, q_b) = (q(Kidney::A, op.p_a), q(Kidney::B, op.p_b));
         let q_leak = self.k_gap * (p - op.p_case);
@@ -162,11 +168,18 @@ struct Cycle<'a, 'b> {
     op: OperatingPoint,
     rtol: f64,
     p_scale: f64,
+    /// Integrate the cumulative energies too (else only the chamber state
+    /// and the shaft angle: a third of the Jacobian's cost).
+    energy: bool,
 }
 
 impl OdeSystem<NS> for Cycle<'_, '_> {
     fn dim(&self) -> usize {
-        NS
+        if self.energy {
+            NS
+        } else {
+            2
+        }
     }
 
     fn rhs(&self, y: &State<NS>, dy: &mut State<NS>) {
@@ -208,13 +221,19 @@ pub struct SteadyCycle {
 }
 
 /// Integrate one chamber at the held operating point `op` until its cycle
-/// repeats (every sample within `rtol` of the pressure scale of the
-/// previous revolution's), sampled at `n` uniform shaft angles from its BDC.
+/// repeats, sampled at `n` uniform shaft angles from its BDC; with `energy`
+/// the cumulative energies of the last revolution are integrated too.
+///
+/// The chamber has one state, so its cycle repeats once the state at the
+/// end of a revolution equals the state at its start (within `10 rtol` of
+/// the pressure scale): the revolution is then the steady cycle. The start
+/// is the low port's pressure at the BDC, which the chamber has just left.
 pub fn steady_cycle(
     ch: &DisplacementChamber,
     op: &OperatingPoint,
     n: usize,
     rtol: f64,
+    energy: bool,
 ) -> Result<SteadyCycle, String> {
     if op.w == 0.0 || n < 2 {
         return Err("a steady cycle needs a shaft speed and at least 2 samples".into());
@@ -225,16 +244,16 @@ pub fn steady_cycle(
         op: *op,
         rtol,
         p_scale,
+        energy,
     };
     let period = TAU / op.w.abs();
     let dt = period / n as f64;
     let mut integ = Integrator::<NS>::new(dt);
     let mut y = [0.0; NS];
     y[0] = op.p_a.min(op.p_b);
-    let mut prev: Vec<f64> = Vec::new();
     let sign = op.w.signum();
     for rev in 1..=30 {
-        let e0 = [y[2], y[3], y[4], y[5]];
+        let (z0, e0) = (y[0], [y[2], y[3], y[4], y[5]]);
         let mut out = SteadyCycle::default();
         for k in 0..n {
             let theta = sign * TAU * k as f64 / n as f64;
@@ -253,24 +272,18 @@ pub fn steady_cycle(
                 }
             }
         }
-        out.energy = CycleEnergy {
-            piston: y[2] - e0[0],
-            ports: y[3] - e0[1],
-            dissipated: y[4] - e0[2],
-            stored: y[5] - e0[3],
-        };
-        let p: Vec<f64> = out.flows.iter().map(|f| f.p).collect();
-        let repeated = prev.len() == n
-            && p.iter()
-                .zip(&prev)
-                .all(|(a, b)| (a - b).abs() <= 10.0 * rtol * p_scale);
-        if repeated {
+        if (y[0] - z0).abs() <= 10.0 * rtol * p_scale {
+            out.energy = CycleEnergy {
+                piston: y[2] - e0[0],
+                ports: y[3] - e0[1],
+                dissipated: y[4] - e0[2],
+                stored: y[5] - e0[3],
+            };
             out.revolutions = rev;
             out.steps = integ.steps;
             out.rhs_evals = integ.rhs_evals;
             return Ok(out);
         }
-        prev = p;
     }
     Err("displacement chamber cycle: not periodic after 30 revolutions".into())
 }

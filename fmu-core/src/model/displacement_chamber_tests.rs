@@ -69,11 +69,19 @@ fn kinematic_limit_reproduces_the_closed_form_ripple() {
         };
         let m = 40;
         let t0 = std::time::Instant::now();
-        let cyc = steady_cycle(&ch, &op, 2 * z * m, 1e-8).unwrap();
-        println!("z = {z}: {} revolutions, {} steps, {} rhs, {:?}", cyc.revolutions, cyc.steps, cyc.rhs_evals, t0.elapsed());
+        let cyc = steady_cycle(&ch, &op, 2 * z * m, 1e-8, false).unwrap();
+        println!(
+            "z = {z}: {} revolutions, {} steps, {} rhs, {:?}",
+            cyc.revolutions,
+            cyc.steps,
+            cyc.rhs_evals,
+            t0.elapsed()
+        );
         let q = port_b_flow(&cyc, z);
         let mean = q.iter().sum::<f64>() / q.len() as f64;
-        let (lo, hi) = q.iter().fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        let (lo, hi) = q
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
         let pct = 100.0 * (hi - lo) / mean;
         let zf = z as f64;
         let closed = if z % 2 == 1 {
@@ -81,7 +89,9 @@ fn kinematic_limit_reproduces_the_closed_form_ripple() {
         } else {
             PI / zf * (PI / (2.0 * zf)).tan()
         } * 100.0;
-        println!("z = {z}: non-uniformity {pct:.4} % (closed form {closed:.4} %, issue {want_pct} %)");
+        println!(
+            "z = {z}: non-uniformity {pct:.4} % (closed form {closed:.4} %, issue {want_pct} %)"
+        );
         assert!((pct - closed).abs() < 0.01, "z = {z}: {pct} vs {closed}");
         assert!((closed - want_pct).abs() < 1e-3);
         // the mean is the geometric flow z A 2 R tan(beta) n, up to the
@@ -98,7 +108,11 @@ fn kinematic_limit_reproduces_the_closed_form_ripple() {
                 im += x * a.sin();
             }
             let amp = 2.0 * (re * re + im * im).sqrt() / nq;
-            assert!(amp <= 1e-6 * mean, "z = {z}: harmonic {k} at {:.2e} of the mean", amp / mean);
+            assert!(
+                amp <= 1e-6 * mean,
+                "z = {z}: harmonic {k} at {:.2e} of the mean",
+                amp / mean
+            );
         }
     }
 }
@@ -149,7 +163,11 @@ fn swivel_moment_is_the_virtual_work_of_the_chamber_pressures() {
                 .map(|&t| (p(t) * g.piston_area() * g.piston(beta, t).s_b).abs())
                 .sum();
             let rel = (moment - fd).abs() / scale;
-            println!("{} at {:.0} deg: moment {moment:.3} N.m, FD {fd:.3}: {rel:.2e}", g.kind(), beta.to_degrees());
+            println!(
+                "{} at {:.0} deg: moment {moment:.3} N.m, FD {fd:.3}: {rel:.2e}",
+                g.kind(),
+                beta.to_degrees()
+            );
             assert!(rel < 1e-7, "{}: {rel:.2e}", g.kind());
             if g.kind() == "inline" {
                 let f: f64 = angles.iter().map(|&t| g.piston_area() * p(t)).sum();
@@ -190,7 +208,11 @@ fn cycle_energy_balance_closes() {
         dp_t: 0.2e5,
         k_gap: 5e-13,
     };
-    for (p_a, p_b, w) in [(1e5, 201e5, 157.0), (201e5, 1e5, 157.0), (1e5, 201e5, -157.0)] {
+    for (p_a, p_b, w) in [
+        (1e5, 201e5, 157.0),
+        (201e5, 1e5, 157.0),
+        (1e5, 201e5, -157.0),
+    ] {
         let op = OperatingPoint {
             beta: 18.0 * DEG,
             w,
@@ -198,7 +220,7 @@ fn cycle_energy_balance_closes() {
             p_b,
             p_case: 1e5,
         };
-        let c = steady_cycle(&ch, &op, 3600, 1e-10).unwrap();
+        let c = steady_cycle(&ch, &op, 3600, 1e-10, true).unwrap();
         let e = c.energy;
         let residual = e.piston + e.ports - e.dissipated - e.stored;
         println!(

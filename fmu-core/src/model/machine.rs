@@ -21,9 +21,9 @@ use crate::model::mechanism::Mechanism;
 use crate::model::modules::Spring;
 use crate::model::pulsation::{derived_difference, MadeFor, PulsationMode, PulsationTable};
 use crate::model::pulsation_derive::TableInputs;
-use crate::model::valve_plate::ValvePlate;
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::swivel::Friction;
+use crate::model::valve_plate::ValvePlate;
 
 /// Pulsation tables for pump and motor operation (the same table when the
 /// machine gives one).
@@ -68,7 +68,7 @@ impl Tables {
                 Some(have) if derived_difference(have, &want).is_none() => Ok(Some(t.clone())),
                 Some(_) => inputs
                     .derive(motor)
-                    .map(|(d, _)| Some(Arc::new(d)))
+                    .map(|d| Some(Arc::new(d)))
                     .map_err(|e| format!("{}: deriving the table for this machine: {e}", t.origin)),
                 None => Tables {
                     pump: Some(t.clone()),
@@ -84,7 +84,11 @@ impl Tables {
             _ => false,
         };
         let pump = fit(&self.pump, false)?;
-        let motor = if same { pump.clone() } else { fit(&self.motor, true)? };
+        let motor = if same {
+            pump.clone()
+        } else {
+            fit(&self.motor, true)?
+        };
         Ok(Tables { pump, motor })
     }
 }
@@ -352,8 +356,18 @@ impl Machine {
         let Some(tab) = tab else { return 0.0 };
         let sc = self.scale[3] / tab.dp_ref;
         let kidney_a = inp.pb < inp.pa;
+        let half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
+        if let Some(g) = &tab.grid {
+            // a derived grid holds the pistons' own moment at positive swivel
+            // angle; below zero, half a turn on and negated (see
+            // `model::pulsation_derive`)
+            let mean = self.pulsation == PulsationMode::Mean;
+            let over = beta < 0.0;
+            let shift = if over { std::f64::consts::PI } else { 0.0 };
+            let (_, m) = g.resultant(beta, inp.pb - inp.pa, inp.w, phi + shift, mean);
+            return self.scale[3] * if over { -m } else { m };
+        }
         let (f, y) = if self.pulsation == PulsationMode::Table {
-            let half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
             tab.at(phi + half_turn)
         } else {
             // the period mean is the same read at phi or phi + pi

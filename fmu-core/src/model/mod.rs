@@ -14,6 +14,7 @@ pub mod mechanism;
 pub mod modules;
 pub mod pulsation;
 pub mod pulsation_derive;
+pub mod pulsation_grid;
 pub mod pumping_group;
 pub mod swivel;
 pub mod valve_plate;

@@ -40,14 +40,17 @@
 //! see `Machine::pulsation_torque`). A machine may give separate tables for
 //! pump and motor operation (C24).
 //!
-//! Provenance: the shipped tables come from no valve-plate model or
-//! measurement; the step profile and its timing are assumed, so every table
-//! is `provenance: assumed`, a representative stand-in until a piston-resolved
-//! model produces them.
+//! Provenance: the shipped tables are derived from each machine's piston
+//! model over a grid of operating points (`model::pulsation_derive`,
+//! `model::pulsation_grid`: its own file format, read by the same parser).
+//! The step-profile generator here (`generate`, `provenance: assumed`)
+//! stays for tables a user gives in the one-cycle format and for the tests.
 
 use std::collections::BTreeMap;
 use std::f64::consts::{PI, TAU};
 use std::sync::Arc;
+
+use crate::model::pulsation_grid::{PulsationGrid, GRID_HEADER, GRID_KEYS};
 
 /// Pulsation switch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -93,6 +96,11 @@ pub struct PulsationTable {
     /// `derived_from.*` lines, SI units; see `model::pulsation_derive`);
     /// `None`: not a derived table.
     pub derived_from: Option<Vec<(String, f64)>>,
+    /// A derived table's grid over the operating range; `None`: a table
+    /// of one cycle, scaled with the pressure difference. With a grid,
+    /// `force`, `y` and the means above are its node at the largest swivel
+    /// angle, pressure difference and speed, over a whole revolution.
+    pub grid: Option<PulsationGrid>,
     /// Where the table came from (file name, or `generated`), for messages.
     pub origin: String,
 }
@@ -134,6 +142,7 @@ impl PulsationTable {
         let mut meta: BTreeMap<String, (usize, String)> = BTreeMap::new();
         let mut rows: Vec<[f64; 3]> = Vec::new();
         let mut header_seen = false;
+        let mut grid_rows = false;
         for (ln, line) in text.lines().enumerate() {
             let line = line.trim();
             if line.is_empty() {
@@ -146,8 +155,10 @@ impl PulsationTable {
                 continue;
             }
             if !header_seen {
-                if line != "shaft_angle_deg,force_N,y_m" {
-                    return Err(format!("{file}:{}: expected the header 'shaft_angle_deg,force_N,y_m', found '{line}'", ln + 1));
+                if line == GRID_HEADER {
+                    grid_rows = true;
+                } else if line != "shaft_angle_deg,force_N,y_m" {
+                    return Err(format!("{file}:{}: expected the header 'shaft_angle_deg,force_N,y_m' (or '{GRID_HEADER}' for a derived grid), found '{line}'", ln + 1));
                 }
                 header_seen = true;
                 continue;
@@ -160,6 +171,9 @@ impl PulsationTable {
         if dp_ref <= 0.0 {
             return Err(format!("{file}: dp_ref_bar must be > 0"));
         }
+        if grid_rows {
+            return Self::parse_grid(&meta, &rows, file);
+        }
         check_grid(&rows, file)?;
         let mut t = PulsationTable::from_samples(
             rows.iter().map(|r| r[1]).collect(),
@@ -171,6 +185,51 @@ impl PulsationTable {
         t.derived_from = read_derived_from(&meta, file)?;
         t.origin = file.to_string();
         Ok(t)
+    }
+
+    /// A derived grid table (its records filled in by the parser).
+    fn parse_grid(
+        meta: &BTreeMap<String, (usize, String)>,
+        rows: &[[f64; 3]],
+        file: &str,
+    ) -> Result<PulsationTable, String> {
+        let made_for = read_made_for(meta, file)?.ok_or_else(|| {
+            format!(
+                "{file}: a grid table needs the made_for record (its piston count sets the pitch)"
+            )
+        })?;
+        let mut axes = [""; 4];
+        for (i, k) in GRID_KEYS.iter().enumerate() {
+            axes[i] = meta
+                .get(*k)
+                .map(|(_, v)| v.as_str())
+                .ok_or_else(|| format!("{file}: metadata line '# {k}: ...' is missing"))?;
+        }
+        let grid = PulsationGrid::parse(axes, rows, made_for.z, file)?;
+        let mut t = PulsationTable::from_grid(grid);
+        t.made_for = Some(made_for);
+        t.derived_from = read_derived_from(meta, file)?;
+        t.origin = file.to_string();
+        Ok(t)
+    }
+
+    /// A table of a grid: the 1-D samples are its node at the largest
+    /// swivel angle, pressure difference and speed over a revolution (360
+    /// points), the force at that pressure difference; `y` is not kept (the
+    /// grid holds the swivel moment itself) and reads 0.
+    pub fn from_grid(grid: PulsationGrid) -> PulsationTable {
+        let (b, dp, w) = (
+            grid.beta[grid.beta.len() - 1],
+            grid.dp[grid.dp.len() - 1],
+            grid.speed[grid.speed.len() - 1],
+        );
+        let force = (0..360)
+            .map(|k| grid.resultant(b, dp, w, TAU * k as f64 / 360.0, false).0 * dp)
+            .collect::<Vec<_>>();
+        let y = vec![0.0; 360];
+        let mut t = PulsationTable::from_samples(force, y, dp);
+        t.grid = Some(grid);
+        t
     }
 
     /// A table of samples on a uniform grid over [0, 360) deg; `force` [N],
@@ -188,6 +247,7 @@ impl PulsationTable {
             made_for: None,
             timing: None,
             derived_from: None,
+            grid: None,
             origin: "samples".into(),
         }
     }
@@ -261,6 +321,10 @@ impl PulsationTable {
             }
         }
         s += &format!("# dp_ref_bar: {}\n", self.dp_ref / 1e5);
+        if let Some(g) = &self.grid {
+            s += &g.to_csv_body();
+            return s;
+        }
         s += "shaft_angle_deg,force_N,y_m\n";
         let n = self.force.len();
         for i in 0..n {

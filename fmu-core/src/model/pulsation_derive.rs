@@ -1,25 +1,20 @@
 //! Pulsation tables derived from the piston model: one displacement
-//! chamber's steady cycle at the machine's reference point
-//! ([`crate::model::displacement_chamber`]), summed over the `z` pistons into
-//! the tables' resultant force and its point of application.
+//! chamber's steady cycle ([`crate::model::displacement_chamber`]) at each
+//! node of a grid ([`crate::model::pulsation_grid`]), summed over the `z`
+//! pistons into the resultant force and the swivel moment by virtual work,
+//! `M = -A sum (p_i - p_low) ds_i/dbeta` (the pistons' gauge pressures: the
+//! tables are read with `|p_B - p_A|`).
 //!
-//! The reference point: swivel angle at its largest magnitude `beta_ref`
-//! (positive), the rated speed (positive rotation), the low port at
-//! `p_low` = 1 bar absolute (also the case) and the other at `p_low + dp_ref`,
-//! `dp_ref` the rated pressure. Pump table: port B at the high pressure.
-//! Motor table: port A at the high pressure (at positive speed and angle the
-//! machine then motors), stored in the tables' convention for port A (read
-//! half a turn on with `y` mirrored: see `Machine::pulsation_lever`), so
-//! that reading it back gives the cycle's own resultant.
-//!
-//! From the pistons' gauge pressures `p_i - p_low` (the tables scale with
-//! `|p_B - p_A|`): `F = A sum (p_i - p_low)` and
-//! `F y = A sum (p_i - p_low) Rb cos(theta_i)`, `Rb` the pitch radius of
-//! the bores on the valve plate. For the inline group
-//! `pressure_torque(beta, F, y)` is then exactly the pistons' virtual-work
-//! moment `-A sum (p_i - p_low) ds_i/dbeta`; for the bent-axis group it is
-//! the form's approximation, and the header states its largest deviation at
-//! the reference point (`form_error`).
+//! The grid spans the swivel angle from 0 to its largest magnitude
+//! `beta_ref`, the pressure difference up to the rated pressure `dp_ref` and
+//! the speed up to the rated speed (positive rotation), with the low port at
+//! `p_low` = 1 bar absolute (also the case) and the other at `p_low + dp`.
+//! Pump table: port B at the high pressure; motor table: port A (at
+//! positive speed and swivel angle the machine then motors). Below zero
+//! swivel angle a table is read half a turn on with its moment negated:
+//! `s(-beta, phi + pi) = s(beta, phi)` for both pumping groups (so the same
+//! pressures) and `ds/dbeta` changes sign, given a valve plate symmetric
+//! under a half-turn (as [`crate::model::valve_plate`] is by construction).
 //!
 //! Every input of the derivation is recorded in the table's header
 //! (`derived_from.*` lines, SI units): a machine whose parameters differ
@@ -32,13 +27,14 @@ use crate::model::displacement_chamber::{
 };
 use crate::model::fluid::Fluid;
 use crate::model::pulsation::{MadeFor, PulsationTable};
+use crate::model::pulsation_grid::PulsationGrid;
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::valve_plate::ValvePlate;
 
-/// Points of a derived table over one revolution.
-pub const TABLE_POINTS: usize = 360;
+/// Points of a derived table per piston pitch (`360/z` deg).
+pub const PITCH_POINTS: usize = 60;
 /// Relative tolerance of the cycle integration of a derived table.
-pub const DERIVE_RTOL: f64 = 1e-8;
+pub const DERIVE_RTOL: f64 = 1e-7;
 /// Low-port (and case) absolute pressure of the reference point [Pa].
 pub const P_LOW: f64 = 1e5;
 
@@ -123,102 +119,108 @@ impl TableInputs<'_> {
         }
     }
 
-    /// Samples per revolution of the chamber cycle: a multiple of `z` and
-    /// of [`TABLE_POINTS`] (every piston's angle and every table angle on
-    /// the grid), at least 3600 (0.1 deg).
+    /// Samples per revolution of a chamber cycle: the grid's points per
+    /// pitch for each of the `z` pitches.
     pub fn cycle_samples(&self) -> usize {
-        let z = self.group.pistons();
-        let l = lcm(z, TABLE_POINTS);
-        l * 3600usize.div_ceil(l)
+        self.group.pistons() * PITCH_POINTS
     }
 
-    /// The chamber's steady cycle at the reference point.
-    pub fn cycle(&self, motor: bool) -> Result<SteadyCycle, String> {
+    /// The chamber's steady cycle at the reference point with the
+    /// operating point changed to swivel angle `beta`, pressure
+    /// difference `dp` and speed `w`.
+    pub fn cycle_at(&self, motor: bool, beta: f64, dp: f64, w: f64) -> Result<SteadyCycle, String> {
+        let mut op = self.operating_point(motor);
+        op.beta = beta;
+        op.w = w;
+        if motor {
+            op.p_a = P_LOW + dp;
+        } else {
+            op.p_b = P_LOW + dp;
+        }
         steady_cycle(
             &self.chamber(),
-            &self.operating_point(motor),
+            &op,
             self.cycle_samples(),
             DERIVE_RTOL,
+            false,
         )
     }
 
-    /// The pump (`motor = false`) or motor table, and the largest
-    /// deviation of the table form `pressure_torque(beta_ref, F, y)` from
-    /// the pistons' virtual-work moment `-A sum (p_i - p_low) ds_i/dbeta`
-    /// over the cycle, relative to the largest moment.
-    pub fn derive(&self, motor: bool) -> Result<(PulsationTable, f64), String> {
-        let cycle = self.cycle(motor)?;
+    /// The resultant force [N] and the pistons' swivel moment by virtual
+    /// work `-A sum (p_i - p_low) ds_i/dbeta` [N.m] over one pitch of a
+    /// cycle at swivel angle `beta`.
+    pub fn resultants(&self, cycle: &SteadyCycle, beta: f64) -> (Vec<f64>, Vec<f64>) {
         let g = self.group;
         let (z, n) = (g.pistons(), cycle.flows.len());
-        let (a, rb) = (g.piston_area(), g.valve_plate_radius());
-        let stride = n / TABLE_POINTS;
-        let mut force = vec![0.0; TABLE_POINTS];
-        let mut y = vec![0.0; TABLE_POINTS];
-        let (mut worst, mut largest) = (0.0f64, 0.0f64);
-        for j in 0..TABLE_POINTS {
-            let (mut f, mut m, mut m_vw) = (0.0, 0.0, 0.0);
+        let a = g.piston_area();
+        let points = n / z;
+        let mut force = vec![0.0; points];
+        let mut moment = vec![0.0; points];
+        for k in 0..points {
             for i in 0..z {
-                let k = (j * stride + i * n / z) % n;
-                let (dp, theta) = (cycle.flows[k].p - P_LOW, cycle.theta[k]);
-                f += a * dp;
-                m += a * dp * rb * theta.cos();
-                m_vw -= a * dp * g.piston(self.beta_ref, theta).s_b;
+                let j = (k + i * points) % n;
+                let dp = cycle.flows[j].p - P_LOW;
+                force[k] += a * dp;
+                moment[k] -= a * dp * g.piston(beta, cycle.theta[j]).s_b;
             }
-            let yy = if f.abs() > 0.0 { m / f } else { 0.0 };
-            let m_tab = g.pressure_torque(self.beta_ref, f, yy);
-            worst = worst.max((m_tab - m_vw).abs());
-            largest = largest.max(m_vw.abs());
-            // the motor table is kept in port A's reading convention: the
-            // resultant at shaft angle phi is stored at phi + pi, mirrored
-            let (slot, sign) = if motor {
-                ((j + TABLE_POINTS / 2) % TABLE_POINTS, -1.0)
-            } else {
-                (j, 1.0)
-            };
-            force[slot] = f;
-            y[slot] = sign * yy;
         }
-        let mut t = PulsationTable::from_samples(force, y, self.dp_ref);
+        (force, moment)
+    }
+
+    /// The grid's axes: swivel angles, pressure differences, speeds.
+    pub fn axes(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let frac = |v: &[f64], x: f64| v.iter().map(|f| f * x).collect::<Vec<_>>();
+        (
+            frac(&[0.0, 0.25, 0.5, 0.75, 1.0], self.beta_ref),
+            frac(&[0.1, 0.25, 0.5, 0.75, 1.0], self.dp_ref),
+            frac(&[0.25, 0.5, 0.75, 1.0], self.w_ref),
+        )
+    }
+
+    /// The pump (`motor = false`: port B pressurised) or motor (port A
+    /// pressurised) table over the grid.
+    pub fn derive(&self, motor: bool) -> Result<PulsationTable, String> {
+        let (betas, dps, speeds) = self.axes();
+        let (mut force, mut moment) = (Vec::new(), Vec::new());
+        for &w in &speeds {
+            for &b in &betas {
+                for &dp in &dps {
+                    let c = self.cycle_at(motor, b, dp, w)?;
+                    let (f, m) = self.resultants(&c, b);
+                    force.push(f);
+                    moment.push(m);
+                }
+            }
+        }
+        let g = self.group;
+        let grid = PulsationGrid::from_nodes(betas, dps, speeds, g.pistons(), force, moment);
+        let mut t = PulsationTable::from_grid(grid);
         t.made_for = Some(MadeFor {
-            z,
-            d_piston: (4.0 * a / PI).sqrt(),
-            rb,
+            z: g.pistons(),
+            d_piston: (4.0 * g.piston_area() / PI).sqrt(),
+            rb: g.valve_plate_radius(),
         });
         t.derived_from = Some(self.fingerprint());
         t.origin = "derived".into();
-        Ok((t, worst / largest.max(1e-300)))
+        Ok(t)
     }
 
-    /// The table file's header lines (provenance, the command, the
-    /// reference point, the form's error): `equation` names pump or motor.
-    pub fn header(&self, motor: bool, command: &str, form_error: f64) -> Vec<(&'static str, String)> {
-        let op = self.operating_point(motor);
+    /// The table file's header lines (provenance, the command, the grid's
+    /// range): `equation` names pump or motor.
+    pub fn header(&self, motor: bool, command: &str) -> Vec<(&'static str, String)> {
         vec![
             ("provenance", "derived".into()),
-            ("source", "piston model: one displacement chamber's steady cycle (valve plate openings, orifice law, gap leakage, fluid model) summed over the pistons; the valve-plate geometry is assumed (no manufacturer data)".into()),
+            ("source", "piston model: one displacement chamber's steady cycle (valve plate openings, orifice law, gap leakage, fluid model) summed over the pistons, at each node of the grid; the valve-plate geometry is assumed (no manufacturer data)".into()),
             ("command", command.to_string()),
-            ("reference_point", format!(
-                "swivel {:.3} deg, {:.1} rpm, p_A {:.2} bar, p_B {:.2} bar, case {:.2} bar (absolute)",
-                op.beta.to_degrees(), op.w * 60.0 / TAU, op.p_a / 1e5, op.p_b / 1e5, op.p_case / 1e5
+            ("operating_range", format!(
+                "swivel 0 .. {:.3} deg, pressure difference up to {:.1} bar above {:.2} bar absolute at the low port and the case, {:.1} rpm and below (positive rotation)",
+                self.beta_ref.to_degrees(), self.dp_ref / 1e5, P_LOW / 1e5, self.w_ref * 60.0 / TAU
             )),
             ("equation", if motor {
-                "motor table (used in motor operation), computed with port A pressurised and stored in port A's reading convention (shaft angle + 180 deg, y mirrored)".into()
+                "motor table (used in motor operation), computed with port A pressurised at positive swivel angle; below zero swivel angle read half a turn on with the moment negated".into()
             } else {
-                "pump table, computed with port B pressurised; port A pressurised reads shaft angle + 180 deg with y mirrored".into()
+                "pump table, computed with port B pressurised at positive swivel angle; below zero swivel angle read half a turn on with the moment negated".into()
             }),
-            ("form_error", format!("{form_error:.3e} (largest deviation of the table form from the pistons' virtual-work moment at the reference point, relative to the largest moment)")),
         ]
     }
-}
-
-fn gcd(a: usize, b: usize) -> usize {
-    if b == 0 {
-        a
-    } else {
-        gcd(b, a % b)
-    }
-}
-
-fn lcm(a: usize, b: usize) -> usize {
-    a / gcd(a, b).max(1) * b
 }

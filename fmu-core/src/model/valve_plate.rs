@@ -184,7 +184,11 @@ mod tests {
         let mut prev = vp.opening(Kidney::B, 0.0, a);
         for i in 1..=36000 {
             let x = vp.opening(Kidney::B, TAU * i as f64 / 36000.0, a);
-            assert!((x - prev).abs() < 0.01 * port, "jump at {} deg", i as f64 / 100.0);
+            assert!(
+                (x - prev).abs() < 0.01 * port,
+                "jump at {} deg",
+                i as f64 / 100.0
+            );
             prev = x;
         }
     }

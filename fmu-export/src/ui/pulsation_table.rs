@@ -21,7 +21,9 @@ pub(super) fn cmd_pulsation_table(o: &Opts) -> R<()> {
             .into_iter()
             .filter(|e| {
                 e.desc.as_ref().is_ok_and(|d| {
-                    d.kind == "machine" && !d.generic && d.resources.iter().any(|r| r.contains("pulsation"))
+                    d.kind == "machine"
+                        && !d.generic
+                        && d.resources.iter().any(|r| r.contains("pulsation"))
                 })
             })
             .map(|e| e.path)
@@ -40,14 +42,17 @@ pub(super) fn cmd_pulsation_table(o: &Opts) -> R<()> {
         let file = shown_path(&path);
         let command = format!("fmu-export pulsation-table {file}");
         let t0 = Instant::now();
-        let tables = derived_pulsation_tables(&l.desc, &l.res_dir, &command).map_err(|e| {
-            super::UiError::Failed(format!("{file}:\n{}", indent(&e.to_string())))
-        })?;
+        let tables = derived_pulsation_tables(&l.desc, &l.res_dir, &command)
+            .map_err(|e| super::UiError::Failed(format!("{file}:\n{}", indent(&e.to_string()))))?;
         for (name, text) in tables {
             let out = l.res_dir.join(&name);
             let same = std::fs::read_to_string(&out).is_ok_and(|t| t == text);
             if check {
-                say!("{}: {}", shown_path(&out), if same { "up to date" } else { "DIFFERS" });
+                say!(
+                    "{}: {}",
+                    shown_path(&out),
+                    if same { "up to date" } else { "DIFFERS" }
+                );
                 if !same {
                     differ.push(shown_path(&out));
                 }
@@ -59,11 +64,10 @@ pub(super) fn cmd_pulsation_table(o: &Opts) -> R<()> {
                 .and_then(|_| std::fs::rename(&tmp, &out))
                 .or_else(|e| failed(format!("cannot write {}: {e}", shown_path(&out))))?;
             say!(
-                "{}: {} ({:.2} s){}",
+                "{}: {} ({:.2} s)",
                 shown_path(&out),
                 if same { "unchanged" } else { "written" },
                 t0.elapsed().as_secs_f64(),
-                form_note(&text)
             );
         }
     }
@@ -75,13 +79,4 @@ pub(super) fn cmd_pulsation_table(o: &Opts) -> R<()> {
         ));
     }
     Ok(())
-}
-
-/// The header's form error, as a note.
-fn form_note(text: &str) -> String {
-    text.lines()
-        .find_map(|l| l.strip_prefix("# form_error: "))
-        .and_then(|v| v.split_whitespace().next())
-        .map(|v| format!(", table form within {v} of the pistons' moment"))
-        .unwrap_or_default()
 }

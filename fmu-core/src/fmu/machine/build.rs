@@ -463,8 +463,8 @@ pub fn derived_tables(
         if is_motor && motor == pump {
             continue;
         }
-        let (table, err) = inputs.derive(is_motor).map_err(BuildError::other)?;
-        out.push((name, table.to_csv(&inputs.header(is_motor, command, err))));
+        let table = inputs.derive(is_motor).map_err(BuildError::other)?;
+        out.push((name, table.to_csv(&inputs.header(is_motor, command))));
     }
     Ok(out)
 }

@@ -7,11 +7,11 @@
 
 use crate::description::{Description, DescriptionError, DescriptionErrors};
 use crate::model::fluid::Fluid;
-use crate::model::valve_plate::ValvePlate;
 use crate::model::losses::PortResult;
 use crate::model::machine::{Forces, Inputs, Machine};
 use crate::model::modules::{self, SLOTS};
 use crate::model::swivel::{reactions, SwivelMode};
+use crate::model::valve_plate::ValvePlate;
 use crate::params::{declare_params, ParamSpec, Provenance};
 use crate::registry::VarSpec;
 use crate::sim::machine_piece::{chamber_volume, pstate, IB, IP, IPHI, IV};

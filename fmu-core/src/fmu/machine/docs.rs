@@ -6,7 +6,6 @@ use crate::description::Description;
 use crate::fmu::machine::MachineModel;
 use crate::model::machine::Machine;
 use crate::model::mechanism;
-use crate::model::pulsation::PulsationTable;
 
 /// Documentation fragment: sign convention, equations, mechanism drawings.
 pub fn documentation_html(
@@ -83,41 +82,127 @@ const GENERIC_DEFAULTS: &str = "<h2>Defaults of the Generic FMU</h2><p>With noth
     library's description files list them. The pulsation tables follow the pumping group (below); the loss coefficients, \
     inertias, springs and end stops do not: they stay the PVplus 360's on any geometry.</p>";
 
-/// The pulsation section: the table's origin, the kidney rule and what each
-/// pumping group does with a mirrored point of application.
+/// The pulsation section: where the tables come from, how they are read,
+/// and the valve plate drawn with the piston pressure of the rated point.
 fn pulsation_html(m: &Machine) -> String {
-    let origin = |t: &Option<std::sync::Arc<PulsationTable>>| {
-        t.as_ref()
-            .and_then(|t| t.made_for)
-            .map(|f| {
+    let derived = m.tables.pump.as_ref().is_some_and(|t| t.grid.is_some());
+    let mut s = String::from("<h3>Pressure pulsation</h3>");
+    if derived {
+        s += "<p><b>Tables derived from the piston model.</b> Each displacement chamber is filled and emptied through the cylinder port's \
+              openings onto the kidneys (orifice law of the metering edges, laminar transition included), leaks through the piston gap \
+              (<code>2 losses.leak_external / z</code> per piston) and follows the fluid model (free air, void below the release pressure); \
+              its volume is <code>V = V_dead + A (s_max - s)</code>, <code>V_dead = losses.compression_volume / z</code>. At a steady point every \
+              chamber runs the same cycle, shifted by <code>2&pi;/z</code>; <code>fmu-export pulsation-table</code> integrates one chamber to its steady \
+              cycle at each node of a grid in swivel angle (0 to the largest), pressure difference (to the rated pressure above 1 bar absolute) \
+              and speed (to the rated speed, positive rotation) and stores over one piston pitch the resultant force and the swivel moment by \
+              virtual work, <code>M = -A &Sigma; (p<sub>i</sub> - p_low) &part;s<sub>i</sub>/&part;&beta;</code>, per pascal. Provenance <code>derived</code>; \
+              the valve-plate geometry (<code>valve_plate.*</code>) is <code>assumed</code>: no manufacturer data.</p>\
+              <p>Torque <code>T = s_pp |p_B - p_A| M(|&beta;|, |p_B - p_A|, |&omega;|, &phi;')</code>, interpolated linearly in shaft angle and \
+              trilinearly between the nodes (held at the grid's ends; per pascal below the first pressure node). The pump table in pump \
+              operation, the motor table in motor operation. <code>&beta; &ge; 0</code>: <code>&phi;' = &phi;</code>; <code>&beta; &lt; 0</code>: \
+              <code>&phi;' = &phi; + &pi;</code> with the moment negated (<code>s(-&beta;, &phi; + &pi;) = s(&beta;, &phi;)</code>, the valve plate symmetric \
+              under a half-turn). At negative speed the tables of positive speed are used (exact only for an unindexed valve plate). \
+              A parameter the table depends on (its header's <code>derived_from</code> lines) set to another value makes the FMU derive its \
+              tables anew at initialization (a few seconds).</p>";
+        s += &valve_plate_svg(m);
+    } else {
+        s += "<p>The tables in use are not derived from the piston model: a cycle of force and point of application scaled with \
+              <code>|p_B - p_A|</code>, read half a turn on with the point mirrored when port A is pressurised.</p>";
+    }
+    s += "<p><code>module.pulsation</code>: off, mean (period mean only, for long duty cycles) or table.</p>";
+    s
+}
+
+/// The cylinder port's opening areas onto both kidneys and the piston
+/// pressure of the pump cycle at the rated point, against the piston's
+/// shaft angle (SVG).
+fn valve_plate_svg(m: &Machine) -> String {
+    use crate::model::valve_plate::Kidney;
+    let inputs = m.table_inputs();
+    let a = m.group.piston_area();
+    let n = 720;
+    let theta: Vec<f64> = (0..n).map(|k| 360.0 * k as f64 / n as f64).collect();
+    let open = |k: Kidney| -> Vec<f64> {
+        theta
+            .iter()
+            .map(|t| m.valve_plate.opening(k, t.to_radians(), a) * 1e6)
+            .collect()
+    };
+    let (oa, ob) = (open(Kidney::A), open(Kidney::B));
+    let pressure = inputs
+        .cycle_at(false, inputs.beta_ref, inputs.dp_ref, inputs.w_ref)
+        .map(|c| {
+            (
+                c.theta.iter().map(|t| t.to_degrees()).collect::<Vec<_>>(),
+                c.flows.iter().map(|f| f.p / 1e5).collect::<Vec<_>>(),
+            )
+        })
+        .unwrap_or_default();
+    let (w, h, l, r, t, b) = (720.0, 300.0, 60.0, 60.0, 20.0, 40.0);
+    let x = |d: f64| l + (w - l - r) * d / 360.0;
+    let a_max = oa.iter().chain(&ob).fold(1e-12f64, |u, v| u.max(*v));
+    let p_max = pressure.1.iter().fold(1.0f64, |u, v| u.max(*v)) * 1.05;
+    let path = |xs: &[f64], ys: &[f64], top: f64| -> String {
+        xs.iter()
+            .zip(ys)
+            .enumerate()
+            .map(|(i, (xx, yy))| {
                 format!(
-                    "z = {}, d_piston = {:.3} mm, Rb = {:.3} mm",
-                    f.z,
-                    f.d_piston * 1e3,
-                    f.rb * 1e3
+                    "{}{:.1},{:.1}",
+                    if i == 0 { "M" } else { " L" },
+                    x(*xx),
+                    h - b - (h - t - b) * yy / top
                 )
             })
-            .unwrap_or_else(|| "none (pulsation off)".into())
+            .collect()
     };
-    format!(
-        "<h3>Pressure pulsation</h3><p><b>A representative stand-in.</b> The pulsation tables come from no valve-plate model \
-         or measurement: a step pressure profile with linear ramps on each piston, its timing assumed (5 deg after the dead centres \
-         in pump operation, 5 deg before in motor operation, ramps 15 deg), summed over the pistons; provenance <code>assumed</code>. \
-         Use the pulsation torque for its order of magnitude and its sign, not for a prediction.</p>\
-         <p>Torque <code>T = s_pp (|p_B - p_A|/dp_ref) F(&phi;') arm(&beta;, &plusmn;y(&phi;'))</code>, <code>arm</code> the pumping group's moment arm \
-         (inline: <code>sec&sup2;&beta; (y - e) + a sec &beta; tan &beta;</code>). Port B pressurised: <code>&phi;' = &phi;</code>, <code>+y</code>. \
-         Port A pressurised: <code>&phi;' = &phi; + &pi;</code> and <code>-y</code>: the valve plate is symmetric under a half-turn, so kidney A \
-         pressurises at <code>&phi;</code> the pistons kidney B pressurises at <code>&phi; + &pi;</code>, whose <code>cos &phi;<sub>i</sub></code> have the opposite sign. \
-         For an inline machine with an ideal swivel axis this gives <code>M_A(&phi;) = -M_B(&phi; + &pi;)</code>; the axis-offset terms \
-         (<code>a</code>, <code>e</code>) act on the whole force and keep their sign, as does the bent-axis tilt term (even in <code>y</code>). \
-         The pump table in pump operation, the motor table in motor operation. The force is linear in the port pressure difference; \
-         the point of application does not move with pressure or angle. <code>module.pulsation</code>: off, mean (period mean only, \
-         for long duty cycles) or table.</p>\
-         <p>The tables follow the machine: each records the pumping-group parameters it was made for, and a generated table made for \
-         other ones is regenerated at initialization from this machine's <code>pumping_group.z</code>, <code>d_piston</code> and <code>Rb</code> \
-         with the table's own timing; a table that is not generated is refused, naming the parameters that differ. \
-         In use (pump table): {}; motor table: {}.</p>",
-        origin(&m.tables.pump),
-        origin(&m.tables.motor)
-    )
+    let mut s = format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-size=\"11\" font-family=\"sans-serif\">");
+    s += &format!(
+        "<rect x=\"{l}\" y=\"{t}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>",
+        w - l - r,
+        h - t - b
+    );
+    for d in (0..=360).step_by(45) {
+        s += &format!(
+            "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{d}</text>",
+            x(d as f64),
+            h - b + 14.0
+        );
+    }
+    s += &format!(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">piston shaft angle from BDC [deg]</text>",
+        (l + w - r) / 2.0,
+        h - 6.0
+    );
+    s += &format!("<text x=\"12\" y=\"{}\" transform=\"rotate(-90 12 {})\" text-anchor=\"middle\" fill=\"#1f77b4\">opening area [mm2] (0 .. {:.1})</text>", h / 2.0, h / 2.0, a_max);
+    s += &format!("<text x=\"{}\" y=\"{}\" transform=\"rotate(90 {} {})\" text-anchor=\"middle\" fill=\"#d62728\">piston pressure [bar] (0 .. {:.0})</text>", w - 14.0, h / 2.0, w - 14.0, h / 2.0, p_max);
+    s += &format!(
+        "<path d=\"{}\" fill=\"none\" stroke=\"#1f77b4\" stroke-dasharray=\"4 2\"/>",
+        path(&theta, &oa, a_max)
+    );
+    s += &format!(
+        "<path d=\"{}\" fill=\"none\" stroke=\"#1f77b4\"/>",
+        path(&theta, &ob, a_max)
+    );
+    s += &format!(
+        "<path d=\"{}\" fill=\"none\" stroke=\"#d62728\"/>",
+        path(&pressure.0, &pressure.1, p_max)
+    );
+    s += "</svg>";
+    s += &format!(
+        "<p>Cylinder port onto kidney B (solid blue) and kidney A (dashed), and the piston pressure (red) of the pump cycle at {:.1} deg, \
+         {:.0} bar above 1 bar absolute, {:.0} rpm. Valve plate: port {:.1} deg wide, land {:.1} deg, index {:.1} deg, relief grooves {:.1} deg \
+         long ({:.2} mm2 at the kidney edge), port fully open {:.1} mm2; dead volume {:.2} cm3 per chamber.</p>",
+        inputs.beta_ref.to_degrees(),
+        inputs.dp_ref / 1e5,
+        inputs.w_ref * 30.0 / std::f64::consts::PI,
+        m.valve_plate.port_width.to_degrees(),
+        m.valve_plate.land.to_degrees(),
+        m.valve_plate.index.to_degrees(),
+        m.valve_plate.groove_length.to_degrees(),
+        m.valve_plate.groove_area_ratio * a * 1e6,
+        m.valve_plate.port_area_ratio * a * 1e6,
+        inputs.v_dead * 1e6
+    );
+    s
 }
