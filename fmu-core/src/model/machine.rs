@@ -358,14 +358,11 @@ impl Machine {
         let kidney_a = inp.pb < inp.pa;
         let half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
         if let Some(g) = &tab.grid {
-            // a derived grid holds the pistons' own moment at positive swivel
-            // angle; below zero, half a turn on and negated (see
-            // `model::pulsation_derive`)
+            // a derived grid holds the pistons' own moment: port A's reading
+            // is half a turn on, negated (see `model::pulsation_derive`)
             let mean = self.pulsation == PulsationMode::Mean;
-            let over = beta < 0.0;
-            let shift = if over { std::f64::consts::PI } else { 0.0 };
-            let (_, m) = g.resultant(beta, inp.pb - inp.pa, inp.w, phi + shift, mean);
-            return self.scale[3] * if over { -m } else { m };
+            let (_, m) = g.resultant(beta, inp.pb - inp.pa, inp.w, phi + half_turn, mean);
+            return self.scale[3] * if kidney_a { -m } else { m };
         }
         let (f, y) = if self.pulsation == PulsationMode::Table {
             tab.at(phi + half_turn)

@@ -10,11 +10,17 @@
 //! the speed up to the rated speed (positive rotation), with the low port at
 //! `p_low` = 1 bar absolute (also the case) and the other at `p_low + dp`.
 //! Pump table: port B at the high pressure; motor table: port A (at
-//! positive speed and swivel angle the machine then motors). Below zero
-//! swivel angle a table is read half a turn on with its moment negated:
-//! `s(-beta, phi + pi) = s(beta, phi)` for both pumping groups (so the same
-//! pressures) and `ds/dbeta` changes sign, given a valve plate symmetric
-//! under a half-turn (as [`crate::model::valve_plate`] is by construction).
+//! positive speed and swivel angle the machine then motors), stored in port
+//! A's reading convention. The reading: with port B pressurised the table at
+//! the shaft angle; with port A pressurised half a turn on, the moment
+//! negated (`Machine::pulsation_lever`). With a valve plate symmetric under
+//! a half-turn (as [`crate::model::valve_plate`] is by construction) and
+//! `s(-beta, phi + pi) = s(beta, phi)` (both pumping groups) that is exact
+//! at positive speed in all four quadrants: `M_A(-b, phi) = -M_B(b, phi +
+//! pi)` (pumping over centre) and `M_B(-b, phi) = -M_A(b, phi - pi)`
+//! (motoring over centre, which the stored motor table gives directly). A
+//! machine without a motor table uses its pump table in motor operation
+//! (an approximation: the pre-compression acts the wrong way round).
 //!
 //! Every input of the derivation is recorded in the table's header
 //! (`derived_from.*` lines, SI units): a machine whose parameters differ
@@ -148,20 +154,29 @@ impl TableInputs<'_> {
 
     /// The resultant force [N] and the pistons' swivel moment by virtual
     /// work `-A sum (p_i - p_low) ds_i/dbeta` [N.m] over one pitch of a
-    /// cycle at swivel angle `beta`.
-    pub fn resultants(&self, cycle: &SteadyCycle, beta: f64) -> (Vec<f64>, Vec<f64>) {
+    /// cycle at swivel angle `beta`; for `motor` in port A's reading
+    /// convention (the values at `phi` stored at `phi + pi`, the moment
+    /// negated).
+    pub fn resultants(&self, cycle: &SteadyCycle, beta: f64, motor: bool) -> (Vec<f64>, Vec<f64>) {
         let g = self.group;
         let (z, n) = (g.pistons(), cycle.flows.len());
         let a = g.piston_area();
         let points = n / z;
+        // half a turn, within one pitch
+        let (shift, sign) = if motor {
+            ((n / 2) % points, -1.0)
+        } else {
+            (0, 1.0)
+        };
         let mut force = vec![0.0; points];
         let mut moment = vec![0.0; points];
         for k in 0..points {
+            let slot = (k + shift) % points;
             for i in 0..z {
                 let j = (k + i * points) % n;
                 let dp = cycle.flows[j].p - P_LOW;
-                force[k] += a * dp;
-                moment[k] -= a * dp * g.piston(beta, cycle.theta[j]).s_b;
+                force[slot] += a * dp;
+                moment[slot] -= sign * a * dp * g.piston(beta, cycle.theta[j]).s_b;
             }
         }
         (force, moment)
@@ -186,7 +201,7 @@ impl TableInputs<'_> {
             for &b in &betas {
                 for &dp in &dps {
                     let c = self.cycle_at(motor, b, dp, w)?;
-                    let (f, m) = self.resultants(&c, b);
+                    let (f, m) = self.resultants(&c, b, motor);
                     force.push(f);
                     moment.push(m);
                 }
@@ -217,9 +232,9 @@ impl TableInputs<'_> {
                 self.beta_ref.to_degrees(), self.dp_ref / 1e5, P_LOW / 1e5, self.w_ref * 60.0 / TAU
             )),
             ("equation", if motor {
-                "motor table (used in motor operation), computed with port A pressurised at positive swivel angle; below zero swivel angle read half a turn on with the moment negated".into()
+                "motor table (used in motor operation), computed with port A pressurised at positive swivel angle and stored in port A's reading convention (shaft angle + 180 deg, moment negated)".into()
             } else {
-                "pump table, computed with port B pressurised at positive swivel angle; below zero swivel angle read half a turn on with the moment negated".into()
+                "pump table, computed with port B pressurised at positive swivel angle; port A pressurised reads shaft angle + 180 deg with the moment negated".into()
             }),
         ]
     }

@@ -99,9 +99,10 @@ fn pulsation_html(m: &Machine) -> String {
               the valve-plate geometry (<code>valve_plate.*</code>) is <code>assumed</code>: no manufacturer data.</p>\
               <p>Torque <code>T = s_pp |p_B - p_A| M(|&beta;|, |p_B - p_A|, |&omega;|, &phi;')</code>, interpolated linearly in shaft angle and \
               trilinearly between the nodes (held at the grid's ends; per pascal below the first pressure node). The pump table in pump \
-              operation, the motor table in motor operation. <code>&beta; &ge; 0</code>: <code>&phi;' = &phi;</code>; <code>&beta; &lt; 0</code>: \
-              <code>&phi;' = &phi; + &pi;</code> with the moment negated (<code>s(-&beta;, &phi; + &pi;) = s(&beta;, &phi;)</code>, the valve plate symmetric \
-              under a half-turn). At negative speed the tables of positive speed are used (exact only for an unindexed valve plate). \
+              operation (computed with port B pressurised), the motor table in motor operation (computed with port A pressurised; a machine \
+              without one uses its pump table). Port B pressurised: <code>&phi;' = &phi;</code>; port A pressurised: <code>&phi;' = &phi; + &pi;</code> \
+              with the moment negated, exact at positive speed in all four quadrants since <code>s(-&beta;, &phi; + &pi;) = s(&beta;, &phi;)</code> and the valve plate \
+              is symmetric under a half-turn. At negative speed the tables of positive speed are used (exact only for an unindexed valve plate). \
               A parameter the table depends on (its header's <code>derived_from</code> lines) set to another value makes the FMU derive its \
               tables anew at initialization (a few seconds).</p>";
         s += &valve_plate_svg(m);
