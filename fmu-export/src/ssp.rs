@@ -1,9 +1,22 @@
 //! System studies as SSP 1.0 files: a study description (`studies/*.json`)
-//! names FMU instances, the connections between them, the system inputs
-//! that drive them and the parameter values; [`write_ssp`] checks all of it
+//! names FMU instances, the connections between them, the signals that
+//! drive them and the parameter values; [`write_ssp`] checks all of it
 //! against the FMUs' variable registries and writes `<name>.ssp` (the
-//! `SystemStructure.ssd` with inline parameter bindings, the FMUs under
-//! `resources/`).
+//! `SystemStructure.ssd`, the FMUs under `resources/`).
+//!
+//! The SSP stands on its own, so any SSP 1.0 master reproduces the study
+//! from it alone:
+//! - each study signal (`inputs`) becomes an instance of the signal-source
+//!   FMU ([`SIGNAL_SOURCE`]) named after it, its table in that instance's
+//!   parameter bindings, its output `y` connected to the inputs it drives
+//!   (no system-level connectors for the master to feed);
+//! - parameter values are bound on each component (its own
+//!   `ParameterBindings`, names without the instance prefix);
+//! - Enumeration parameters are written as `ssv:Enumeration` with the item
+//!   name and their types declared in `ssd:Enumerations`;
+//! - the documented communication step (SSP 1.0 has no attribute for it) and
+//!   the recommended Gauss-Seidel order go in an `ssc:Annotation` of type
+//!   [`EXPERIMENT_ANNOTATION`] inside `ssd:DefaultExperiment`.
 //!
 //! Connections carry no gains or transformations (fmpy's SSP runner would
 //! ignore them): flows enter a volume at `Q_in_k` or leave it at `Q_out_k`,
@@ -14,7 +27,8 @@ use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use axial_piston_fmu::registry::{Causality, Registry, Store};
+use axial_piston_fmu::components::signal_source::{self, MAX_POINTS};
+use axial_piston_fmu::registry::{Causality, Registry, Store, VarType};
 use serde::Deserialize;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, System, ZipWriter};
@@ -22,7 +36,17 @@ use zip::{CompressionMethod, DateTime, System, ZipWriter};
 use crate::fmt::fmt_real;
 use crate::pack::write_atomically;
 
-/// A system input: a connector of the SSP's system, fed by the master.
+/// Model identifier of the signal-source FMU that carries a study signal.
+pub const SIGNAL_SOURCE: &str = "SignalSource";
+
+/// `type` of the `ssc:Annotation` in `ssd:DefaultExperiment` that holds the
+/// documented communication step and the recommended orchestration.
+pub const EXPERIMENT_ANNOTATION: &str = "org.axial-piston-fmus.experiment";
+
+/// XML namespace of the element inside that annotation.
+pub const EXPERIMENT_NS: &str = "urn:axial-piston-fmus:ssp-experiment:1";
+
+/// A study signal: shipped as a signal-source instance named after it.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StudyInput {
@@ -33,8 +57,8 @@ pub struct StudyInput {
     /// Component inputs it drives, `instance.variable`.
     pub to: Vec<String>,
     /// Time-value points of the signal (piecewise linear; a repeated time is
-    /// a step), used by `scripts/run_ssp.py`.
-    #[serde(default)]
+    /// a step, placed on a communication point of the documented step), at
+    /// most [`MAX_POINTS`].
     pub signal: Vec<[f64; 2]>,
 }
 
@@ -46,6 +70,11 @@ pub struct StudyExperiment {
     pub stop_time: f64,
     /// Documented communication step [s].
     pub step_size: f64,
+    /// Recommended Gauss-Seidel order of the instances (each steps with the
+    /// outputs of those before it at the end of the step); written into the
+    /// SSP's experiment annotation. Empty: none recommended.
+    #[serde(default)]
+    pub gauss_seidel_order: Vec<String>,
 }
 
 /// A study description file.
@@ -76,7 +105,7 @@ pub struct Study {
 /// One checked connection.
 #[derive(Debug, Clone)]
 struct Link {
-    src: (Option<String>, String),
+    src: (String, String),
     dst: (String, String),
 }
 
@@ -107,8 +136,9 @@ fn check(
 ) -> Result<(Study, Vec<Link>), String> {
     let text =
         fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let study: Study =
+    let mut study: Study =
         serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let signal_errors = signals_as_components(&mut study);
     let mut c = Checker {
         path,
         study: &study,
@@ -117,14 +147,28 @@ fn check(
         links: Vec::new(),
         fed: BTreeMap::new(),
     };
+    c.errors.extend(signal_errors);
     c.connections();
-    c.inputs();
     c.parameters();
     c.records();
     let e = &study.default_experiment;
     if !(e.step_size > 0.0 && e.stop_time > e.start_time) {
         c.errors
             .push("default_experiment: need step_size > 0 and stop_time > start_time".into());
+    }
+    for i in &e.gauss_seidel_order {
+        if !study.components.contains_key(i) {
+            c.errors.push(format!(
+                "default_experiment.gauss_seidel_order: no component instance '{i}'"
+            ));
+        }
+    }
+    if !e.gauss_seidel_order.is_empty() && e.gauss_seidel_order.len() != study.components.len() {
+        c.errors.push(format!(
+            "default_experiment.gauss_seidel_order: name every instance once ({} of {})",
+            e.gauss_seidel_order.len(),
+            study.components.len()
+        ));
     }
     let Checker { errors, links, .. } = c;
     if errors.is_empty() {
@@ -217,10 +261,9 @@ impl<'a> Checker<'a> {
 
     /// The start `a` (`instance.output`) of connection `c`, if it is a Real
     /// output.
-    fn src(&mut self, c: &str, a: &str) -> Option<(Option<String>, String)> {
+    fn src(&mut self, c: &str, a: &str) -> Option<(String, String)> {
         let at = format!("connection '{c}': ");
         self.port(a, "connection start", Causality::Output, (&at, &at))
-            .map(|(i, v)| (Some(i), v))
     }
 
     fn connections(&mut self) {
@@ -241,30 +284,6 @@ impl<'a> Checker<'a> {
         }
     }
 
-    /// System inputs: a known unit, Real inputs fed, times not decreasing.
-    fn inputs(&mut self) {
-        for (name, inp) in &self.study.inputs {
-            if axial_piston_fmu::units::lookup(&inp.unit).is_none() {
-                self.errors
-                    .push(format!("input '{name}': unknown unit '{}'", inp.unit));
-            }
-            for t in &inp.to {
-                if let Some(d) = self.dst(t) {
-                    self.feed(t, &format!("system input {name}"));
-                    self.links.push(Link {
-                        src: (None, name.clone()),
-                        dst: d,
-                    });
-                }
-            }
-            if inp.signal.windows(2).any(|w| w[1][0] < w[0][0]) {
-                self.errors.push(format!(
-                    "input '{name}': the signal's times must not decrease"
-                ));
-            }
-        }
-    }
-
     /// Parameter values: of parameters or inputs, whole for integers, finite.
     fn parameters(&mut self) {
         for (name, value) in &self.study.parameters {
@@ -281,6 +300,24 @@ impl<'a> Checker<'a> {
                 }
                 if var.var_type.store() == Store::Integer && value.fract() != 0.0 {
                     return Err(format!("'{v}' is an integer; {value} is not"));
+                }
+                if let VarType::Enumeration(e) = var.var_type {
+                    let items = reg
+                        .enum_types
+                        .get(e)
+                        .map(|t| t.items.as_slice())
+                        .unwrap_or(&[]);
+                    if enum_item(items, *value).is_none() {
+                        return Err(format!(
+                            "'{v}' is an Enumeration; {value} is none of its items ({})",
+                            items
+                                .iter()
+                                .enumerate()
+                                .map(|(k, (n, _))| format!("{} = {n}", k + 1))
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ));
+                    }
                 }
                 if !value.is_finite() {
                     return Err("the value must be finite".into());
@@ -319,6 +356,116 @@ impl<'a> Checker<'a> {
     }
 }
 
+/// The item name of Enumeration value `value` (items numbered from 1).
+fn enum_item(items: &[(String, String)], value: f64) -> Option<&str> {
+    if value.fract() != 0.0 || value < 1.0 {
+        return None;
+    }
+    items.get(value as usize - 1).map(|(n, _)| n.as_str())
+}
+
+/// Each study signal becomes a signal-source instance named after it: its
+/// table as parameters, its output `y` connected to the inputs it drives.
+/// `study.inputs` is emptied. Returns the errors of the signals.
+fn signals_as_components(study: &mut Study) -> Vec<String> {
+    let mut errors = Vec::new();
+    let inputs = std::mem::take(&mut study.inputs);
+    let e = &study.default_experiment;
+    for (name, inp) in &inputs {
+        if axial_piston_fmu::units::lookup(&inp.unit).is_none() {
+            errors.push(format!("input '{name}': unknown unit '{}'", inp.unit));
+        }
+        if study.components.contains_key(name) {
+            errors.push(format!(
+                "input '{name}': its signal source would be an instance named '{name}', which is a component already"
+            ));
+            continue;
+        }
+        let n = inp.signal.len();
+        if n == 0 || n > MAX_POINTS {
+            errors.push(format!(
+                "input '{name}': the signal has {n} points; a signal source takes 1 to {MAX_POINTS}"
+            ));
+            continue;
+        }
+        if inp.signal.windows(2).any(|w| w[1][0] < w[0][0]) {
+            errors.push(format!(
+                "input '{name}': the signal's times must not decrease"
+            ));
+        }
+        for w in inp.signal.windows(2).filter(|w| w[0][0] == w[1][0]) {
+            let k = (w[0][0] - e.start_time) / e.step_size;
+            if e.step_size > 0.0 && (k - k.round()).abs() > 1e-6 {
+                errors.push(format!(
+                    "input '{name}': the step at t = {} s is not on a communication point of the documented step {} s",
+                    w[0][0], e.step_size
+                ));
+            }
+        }
+        study
+            .components
+            .insert(name.clone(), SIGNAL_SOURCE.to_string());
+        study
+            .parameters
+            .insert(format!("{name}.signal.n_points"), n as f64);
+        for (k, [t, y]) in inp.signal.iter().enumerate() {
+            let p = |v: String| format!("{name}.{v}");
+            study
+                .parameters
+                .insert(p(signal_source::time_name(k + 1)), *t);
+            study
+                .parameters
+                .insert(p(signal_source::value_name(k + 1)), *y);
+        }
+        for dst in &inp.to {
+            study.connections.push(format!("{name}.y -> {dst}"));
+        }
+    }
+    errors
+}
+
+/// The enumeration types the study's parameter values use: SSD name ->
+/// items. A type is named as in its FMU; where two FMUs declare types of one
+/// name with other items, the second is named `<modelIdentifier>.<type>`.
+/// Returns them with a map (model identifier, enum index) -> SSD name.
+type EnumDecls = (
+    BTreeMap<String, Vec<String>>,
+    BTreeMap<(String, usize), String>,
+);
+
+fn enumerations(study: &Study, registries: &BTreeMap<String, Registry>) -> EnumDecls {
+    let mut decls: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let mut names = BTreeMap::new();
+    for name in study.parameters.keys() {
+        let Some((i, v)) = name.split_once('.') else {
+            continue;
+        };
+        let Some(id) = study.components.get(i) else {
+            continue;
+        };
+        let Some(reg) = registries.get(id) else {
+            continue;
+        };
+        let Some(VarType::Enumeration(e)) = reg.by_name(v).map(|var| var.var_type) else {
+            continue;
+        };
+        let Some(t) = reg.enum_types.get(e) else {
+            continue;
+        };
+        if names.contains_key(&(id.clone(), e)) {
+            continue;
+        }
+        let items: Vec<String> = t.items.iter().map(|(n, _)| n.clone()).collect();
+        let ssd_name = match decls.get(&t.name) {
+            Some(other) if *other != items => format!("{id}.{}", t.name),
+            _ => t.name.clone(),
+        };
+        decls.insert(ssd_name.clone(), items);
+        names.insert((id.clone(), e), ssd_name);
+    }
+    (decls, names)
+}
+
 /// `SystemStructure.ssd` of a checked study.
 fn ssd(study: &Study, links: &[Link], registries: &BTreeMap<String, Registry>) -> String {
     let mut x = String::new();
@@ -340,45 +487,55 @@ fn ssd(study: &Study, links: &[Link], registries: &BTreeMap<String, Registry>) -
             &study.title
         })
     ));
-    if !study.inputs.is_empty() {
-        x.push_str("    <ssd:Connectors>\n");
-        for (n, i) in &study.inputs {
-            x.push_str(&format!(
-                "      <ssd:Connector name=\"{}\" kind=\"input\" description=\"{}\">{}</ssd:Connector>\n",
-                esc(n),
-                esc(&i.description),
-                real(Some(&i.unit))
-            ));
-        }
-        x.push_str("    </ssd:Connectors>\n");
-    }
-    if !study.parameters.is_empty() {
-        parameter_bindings(&mut x, study, registries);
-    }
-    elements(&mut x, study, links, registries);
+    let (decls, enum_names) = enumerations(study, registries);
+    elements(&mut x, study, links, registries, &enum_names);
     x.push_str("    <ssd:Connections>\n");
     for l in links {
-        let start = match &l.src.0 {
-            Some(i) => format!(
-                "startElement=\"{}\" startConnector=\"{}\"",
-                esc(i),
-                esc(&l.src.1)
-            ),
-            None => format!("startConnector=\"{}\"", esc(&l.src.1)),
-        };
         x.push_str(&format!(
-            "      <ssd:Connection {start} endElement=\"{}\" endConnector=\"{}\"/>\n",
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            esc(&l.src.0),
+            esc(&l.src.1),
             esc(&l.dst.0),
             esc(&l.dst.1)
         ));
     }
     x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
+    if !decls.is_empty() {
+        x.push_str("  <ssd:Enumerations>\n");
+        for (name, items) in &decls {
+            x.push_str(&format!("    <ssc:Enumeration name=\"{}\">\n", esc(name)));
+            for (k, item) in items.iter().enumerate() {
+                x.push_str(&format!(
+                    "      <ssc:Item name=\"{}\" value=\"{}\"/>\n",
+                    esc(item),
+                    k + 1
+                ));
+            }
+            x.push_str("    </ssc:Enumeration>\n");
+        }
+        x.push_str("  </ssd:Enumerations>\n");
+    }
     let e = &study.default_experiment;
     x.push_str(&format!(
-        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\"/>\n",
+        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n",
         fmt_real(e.start_time),
         fmt_real(e.stop_time)
     ));
+    let order = if e.gauss_seidel_order.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " gaussSeidelOrder=\"{}\"",
+            esc(&e.gauss_seidel_order.join(" "))
+        )
+    };
+    x.push_str(&format!(
+        "    <ssd:Annotations>\n      <ssc:Annotation type=\"{EXPERIMENT_ANNOTATION}\">\n        \
+         <apf:Experiment xmlns:apf=\"{EXPERIMENT_NS}\" stepSize=\"{}\"{order}/>\n      \
+         </ssc:Annotation>\n    </ssd:Annotations>\n",
+        fmt_real(e.step_size)
+    ));
+    x.push_str("  </ssd:DefaultExperiment>\n");
     x.push_str("</ssd:SystemStructureDescription>\n");
     x
 }
@@ -391,45 +548,72 @@ fn real(u: Option<&str>) -> String {
     }
 }
 
-/// The study's parameter values as one inline parameter set.
-fn parameter_bindings(x: &mut String, study: &Study, registries: &BTreeMap<String, Registry>) {
-    x.push_str("    <ssd:ParameterBindings>\n      <ssd:ParameterBinding>\n        <ssd:ParameterValues>\n");
+/// The parameter values of one component instance as its own inline
+/// parameter set (names without the instance prefix).
+fn parameter_bindings(
+    x: &mut String,
+    inst: &str,
+    id: &str,
+    study: &Study,
+    registries: &BTreeMap<String, Registry>,
+    enum_names: &BTreeMap<(String, usize), String>,
+) {
+    let prefix = format!("{inst}.");
+    let mine: Vec<(&str, f64)> = study
+        .parameters
+        .iter()
+        .filter_map(|(n, v)| n.strip_prefix(&prefix).map(|n| (n, *v)))
+        .collect();
+    if mine.is_empty() {
+        return;
+    }
+    x.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
     x.push_str(&format!(
-        "          <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n            <ssv:Parameters>\n",
-        esc(&study.name)
+        "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>\n",
+        esc(inst)
     ));
-    for (name, value) in &study.parameters {
-        let (i, v) = name.split_once('.').unwrap_or(("", ""));
-        let integer = registries
-            .get(&study.components[i])
-            .and_then(|r| r.by_name(v))
-            .is_some_and(|var| var.var_type.store() == Store::Integer);
-        let val = if integer {
-            format!("<ssv:Integer value=\"{}\"/>", *value as i64)
-        } else {
-            format!("<ssv:Real value=\"{}\"/>", fmt_real(*value))
+    let reg = registries.get(id);
+    for (v, value) in mine {
+        let var = reg.and_then(|r| r.by_name(v));
+        let val = match var.map(|var| var.var_type) {
+            Some(VarType::Enumeration(e)) => {
+                let items = reg
+                    .and_then(|r| r.enum_types.get(e))
+                    .map(|t| t.items.as_slice())
+                    .unwrap_or(&[]);
+                let item = enum_item(items, value).unwrap_or("");
+                let name = enum_names
+                    .get(&(id.to_string(), e))
+                    .map(|n| format!(" name=\"{}\"", esc(n)))
+                    .unwrap_or_default();
+                format!("<ssv:Enumeration value=\"{}\"{name}/>", esc(item))
+            }
+            Some(VarType::Integer) => format!("<ssv:Integer value=\"{}\"/>", value as i64),
+            _ => format!("<ssv:Real value=\"{}\"/>", fmt_real(value)),
         };
         x.push_str(&format!(
-            "              <ssv:Parameter name=\"{}\">{val}</ssv:Parameter>\n",
-            esc(name)
+            "                  <ssv:Parameter name=\"{}\">{val}</ssv:Parameter>\n",
+            esc(v)
         ));
     }
-    x.push_str("            </ssv:Parameters>\n          </ssv:ParameterSet>\n        </ssd:ParameterValues>\n      </ssd:ParameterBinding>\n    </ssd:ParameterBindings>\n");
+    x.push_str("                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n");
 }
 
-/// The components with their connectors: the connected variables and the
-/// recorded outputs.
+/// The components with their connectors (the connected variables and the
+/// recorded outputs) and their parameter bindings.
 fn elements(
     x: &mut String,
     study: &Study,
     links: &[Link],
     registries: &BTreeMap<String, Registry>,
+    enum_names: &BTreeMap<(String, usize), String>,
 ) {
     let mut connectors: BTreeMap<&str, BTreeMap<&str, &str>> = BTreeMap::new();
     for l in links {
-        if let (Some(i), v) = (&l.src.0, &l.src.1) {
-            connectors.entry(i).or_default().insert(v, "output");
-        }
+        connectors
+            .entry(&l.src.0)
+            .or_default()
+            .insert(&l.src.1, "output");
         connectors
             .entry(&l.dst.0)
             .or_default()
@@ -465,6 +649,7 @@ fn elements(
             }
             x.push_str("        </ssd:Connectors>\n");
         }
+        parameter_bindings(x, inst, id, study, registries, enum_names);
         x.push_str("      </ssd:Component>\n");
     }
     x.push_str("    </ssd:Elements>\n");

@@ -11,7 +11,11 @@ Algorithm (per communication step of fixed size h, inputs held over a step):
      repeated until no value changes (outputs with direct feed-through follow
      their inputs, so chains through several FMUs settle; at most one pass
      per FMU plus one - an algebraic loop that does not settle is reported);
-  3. every FMU does fmi2DoStep(t, h) (Jacobi: all with the inputs of time t);
+  3. every FMU does fmi2DoStep(t, h): Jacobi (default) all with the inputs
+     of time t; Gauss-Seidel (``order=[...]``) one after the other in the
+     given order, each with the outputs at t + h of those stepped before it
+     in this step (exchanged as in 2, into the FMUs not yet stepped) and at
+     t of the others;
   4. recorded variables are read at t + h.
 
 Use it from Python (``CoSim``) or from the command line (``--help``).
@@ -110,13 +114,16 @@ class _Instance:
 
 
 class CoSim:
-    """Fixed-step Jacobi co-simulation of several FMU instances.
+    """Fixed-step co-simulation of several FMU instances, Jacobi or
+    Gauss-Seidel.
 
     ``fmus``: instance name -> FMU path. ``connections``: Connection objects
     or strings ``"[-|k*]a.x -> b.y"``. ``parameters``: ``"inst.var"`` ->
     value, set before initialization (parameters, start values of inputs,
     Enumeration items by number). ``step``: communication step [s].
     ``tolerance``: relative tolerance passed to fmi2SetupExperiment.
+    ``order``: None for Jacobi, or every instance name once: the
+    Gauss-Seidel order in which they step.
     """
 
     def __init__(
@@ -128,6 +135,7 @@ class CoSim:
         tolerance: float | None = 1e-6,
         start_time: float = 0.0,
         max_passes: int | None = None,
+        order: Sequence[str] | None = None,
     ):
         if step <= 0 or not math.isfinite(step):
             raise ValueError(f"step = {step} must be finite and > 0")
@@ -148,6 +156,12 @@ class CoSim:
             self.close()
             raise
         self.max_passes = max_passes or len(self.inst) + 1
+        if order is not None and sorted(order) != sorted(self.inst):
+            self.close()
+            raise ValueError(
+                f"Gauss-Seidel order {list(order)} must name every instance once ({', '.join(sorted(self.inst))})"
+            )
+        self.order = list(order) if order is not None else None
         self._initialized = False
 
     # ---------------------------------------------------------------- set-up
@@ -244,12 +258,15 @@ class CoSim:
                 out[i] = float(x)
         return out
 
-    def exchange(self) -> int:
-        """Evaluate every connection until nothing changes; returns passes."""
+    def exchange(self, into: set[str] | None = None) -> int:
+        """Evaluate every connection (into the instances `into`, default all)
+        until nothing changes; returns passes."""
         for p in range(1, self.max_passes + 1):
             src = {f: dict(zip(vrs, self.inst[f].slave.getReal(vrs))) for f, vrs in self._src_vrs.items()}
             changed = False
             for dst, m in self._by_dst.items():
+                if into is not None and dst not in into:
+                    continue
                 vrs, vals = [], []
                 for dvr, sources in m.items():
                     x = sum(g * src[f][svr] for f, svr, g in sources)
@@ -287,11 +304,15 @@ class CoSim:
         for ref, f in (inputs or {}).items():
             self.set(ref, f(t))
         self.exchange()
-        for i in self.inst.values():
+        names = self.order or list(self.inst)
+        for k, name in enumerate(names):
+            i = self.inst[name]
             try:  # fmpy raises on fmi2Discard, fmi2Error and fmi2Fatal
                 i.slave.doStep(currentCommunicationPoint=t, communicationStepSize=self.step)
             except Exception as e:
                 raise RuntimeError(f"{i.name}: fmi2DoStep at t = {t} s failed: {e}") from e
+            if self.order is not None and k + 1 < len(names):
+                self.exchange(set(names[k + 1 :]))  # its outputs at t + h reach those still to step
         # integer count of steps keeps the time grid free of drift
         n = round((t - self.start_time) / self.step) + 1
         self.time = self.start_time + n * self.step
@@ -458,6 +479,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="relative tolerance given to every FMU in fmi2SetupExperiment (default 1e-6)",
     )
     ap.add_argument(
+        "--order",
+        default="",
+        metavar="A,B,...",
+        help="Gauss-Seidel: step the instances one after the other in this order (every instance once), "
+        "each with the outputs at the step's end of those before it (default: Jacobi)",
+    )
+    ap.add_argument(
         "--record",
         default="",
         metavar="A.X,B.Y,...",
@@ -496,7 +524,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                     record.append(r)
         record += [r for r in inputs if r not in record]
     try:
-        sim = CoSim(fmus, parsed, params, step=a.step, tolerance=a.tolerance, start_time=a.start)
+        order = [o.strip() for o in a.order.split(",") if o.strip()] or None
+        sim = CoSim(fmus, parsed, params, step=a.step, tolerance=a.tolerance, start_time=a.start, order=order)
     except (KeyError, ValueError, FileNotFoundError) as e:
         raise SystemExit(f"error: {e}") from None
     with sim:

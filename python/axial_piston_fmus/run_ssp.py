@@ -1,14 +1,21 @@
 """Run a system study (an SSP 1.0 file written by `cargo xtask build-fmus` into
 build/ssp/) through fmpy's SSP runner `fmpy.ssp.simulation.simulate_ssp`, with
-an explicit communication step and the parameter set of the SSP's parameter
-bindings (fmpy's bare runner applies neither on its own).
+an explicit communication step (by default the one in the SSP's experiment
+annotation) and the parameter set of the SSP's parameter bindings: fmpy
+0.3.32's bare runner applies no binding of the SSD itself, and would call
+int() on an `ssv:Enumeration` value, so `parameter_set` reads every
+component's bindings and maps Enumeration item names to the values the
+component's FMU declares.
 
-The SSP is validated against the SSP 1.0 schema when it is read. The study's
-time-dependent system inputs (the load orifice area, the angle set point) and
-the variables to plot come from its description file `studies/<name>.json`.
-fmpy's runner is a Jacobi master that passes every output to its inputs one
-communication step later; `cosim` iterates the exchange within a
-step instead. `tests/python/test_ssp.py` compares the two.
+The SSP is validated against the SSP 1.0 schema when it is read. It carries
+everything the study needs: the set-point and load steps are signal-source
+FMUs inside it. The variables to plot come from the description file
+`studies/<name>.json`. fmpy's runner is a Jacobi master that passes every
+output to its inputs one communication step later, and labels each row with
+the start of its step although it holds the values at the end of it
+(`run` relabels them with the end); `cosim` iterates the exchange within a
+step instead, or steps in a Gauss-Seidel order. `tests/python/test_ssp.py`
+compares them.
 
 Writes <out>/<name>_ssp.csv (every connector) and <out>/<name>_ssp.png (the recorded
 variables). --help explains every option.
@@ -17,10 +24,13 @@ variables). --help explains every option.
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import math
 import sys
 import time
+import xml.etree.ElementTree as ET
+import zipfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -43,15 +53,62 @@ def load_study(name: str, study_dir: Path = STUDY_DIR) -> dict:
     return json.loads(p.read_text())
 
 
-def parameter_set(ssd: Any, overrides: dict[str, float] | None = None) -> Any:
-    """The ParameterSet of the system's (first) parameter binding, with
-    `overrides` (`instance.variable` -> value) replacing or adding values."""
+EXPERIMENT_ANNOTATION = "org.axial-piston-fmus.experiment"
+_NS = {
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+}
+
+
+def _enumeration_items(fmu_bytes: bytes) -> dict[str, dict[str, int]]:
+    """{variable: {item name: value}} of the Enumeration variables of an FMU
+    (from its modelDescription.xml)."""
+    with zipfile.ZipFile(io.BytesIO(fmu_bytes)) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    types: dict[str, dict[str, int]] = {}
+    for st in root.iter("SimpleType"):
+        e = st.find("Enumeration")
+        if e is not None:
+            types[st.get("name", "")] = {i.get("name", ""): int(i.get("value", "0")) for i in e.iter("Item")}
+    out: dict[str, dict[str, int]] = {}
+    for sv in root.iter("ScalarVariable"):
+        e = sv.find("Enumeration")
+        if e is not None:
+            out[sv.get("name", "")] = types.get(e.get("declaredType", ""), {})
+    return out
+
+
+def parameter_set(ssp: Path, ssd: Any, overrides: dict[str, float] | None = None) -> Any:
+    """One ParameterSet (names `instance.variable`) from the parameter
+    bindings of the system and of every component of the SSP, Enumeration
+    item names mapped to the values of the component's FMU, with `overrides`
+    replacing or adding values. A binding naming an item the FMU does not
+    declare raises ValueError."""
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
     ps = ParameterSet(name="run")
-    for b in ssd.system.parameterBindings:
-        for pv in b.parameterValues:
-            ps.parameters.extend(pv.parameters)
+
+    def add(prefix: str, bindings: list, enums: dict[str, dict[str, int]]) -> None:
+        for b in bindings:
+            pre = prefix + (b.prefix or "")
+            for pv in b.parameterValues:
+                for p in pv.parameters:
+                    value = p.value
+                    if p.type == "Enumeration":
+                        items = enums.get(p.name, {})
+                        if p.value not in items:
+                            raise ValueError(
+                                f"{ssp.name}: parameter '{pre}{p.name}' is the Enumeration item '{p.value}', "
+                                f"which the FMU does not declare (items: {', '.join(items) or 'none'})"
+                            )
+                        value = items[p.value]
+                    ps.parameters.append(Parameter(name=pre + p.name, type=p.type, value=value))
+
+    add("", ssd.system.parameterBindings, {})
+    with zipfile.ZipFile(ssp) as z:
+        for c in ssd.system.elements:
+            if getattr(c, "parameterBindings", None):
+                add(f"{c.name}.", c.parameterBindings, _enumeration_items(z.read(c.source)))
     for name, value in (overrides or {}).items():
         for p in ps.parameters:
             if p.name == name:
@@ -62,6 +119,19 @@ def parameter_set(ssd: Any, overrides: dict[str, float] | None = None) -> Any:
     return ps
 
 
+def experiment_step(ssp: Path) -> float | None:
+    """The documented communication step of an SSP (its experiment
+    annotation in ssd:DefaultExperiment), if it has one."""
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    for a in root.findall("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation", _NS):
+        if a.get("type") == EXPERIMENT_ANNOTATION:
+            for e in a:
+                if e.get("stepSize"):
+                    return float(e.get("stepSize", "nan"))
+    return None
+
+
 def run(
     name: str,
     step: float | None = None,
@@ -70,7 +140,9 @@ def run(
     ssp_dir: Path = SSP_DIR,
     study_dir: Path = STUDY_DIR,
 ) -> dict[str, np.ndarray]:
-    """Simulate a study's SSP; returns {column: array} with 'time'."""
+    """Simulate a study's SSP; returns {column: array} with 'time'. Each row
+    holds the values at the end of a step and is labelled with that time
+    (fmpy labels it with the step's start)."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import read_ssd
 
@@ -83,24 +155,27 @@ def run(
         )
     ssd = read_ssd(str(ssp), validate=True)
     exp = study["default_experiment"]
-    step = step or exp["step_size"]
+    step = step or experiment_step(ssp) or exp["step_size"]
     stop = stop or exp["stop_time"]
     if not (step > 0 and math.isfinite(step)):
         raise ValueError(f"step {step} must be finite and > 0")
+    # system-level input connectors (a study of an older build): fed here
     inputs: dict[str, Callable[[float], float]] = {
         n: piecewise_linear([tuple(p) for p in i["signal"]])
         for n, i in study.get("inputs", {}).items()
-        if i.get("signal")
+        if i.get("signal") and any(c.name == n for c in ssd.system.connectors)
     }
     r = simulate_ssp(
         str(ssp),
         start_time=exp.get("start_time", 0.0),
         stop_time=stop,
         step_size=step,
-        parameter_set=parameter_set(ssd, overrides),
+        parameter_set=parameter_set(ssp, ssd, overrides),
         input=inputs,
     )
-    return {k: np.asarray(r[k]) for k in r.dtype.names}
+    out = {k: np.asarray(r[k]) for k in r.dtype.names}
+    out["time"] = out["time"] + step  # values at the end of each step
+    return out
 
 
 def run_cosim(
@@ -111,10 +186,14 @@ def run_cosim(
     fmu_dir: Path = FMU_DIR,
     study_dir: Path = STUDY_DIR,
     tolerance: float = 1e-6,
+    gauss_seidel: bool = False,
 ) -> dict[str, np.ndarray]:
     """The same study through cosim (exchange iterated within a
     step, so outputs with direct feed-through reach their inputs in the same
-    step); returns the recorded variables and the system inputs."""
+    step); Jacobi, or with `gauss_seidel` in the study's recommended order
+    (`default_experiment.gauss_seidel_order`; the study signals are set by
+    the master at each step's start, so their signal-source instances are
+    left out). Returns the recorded variables."""
     from .cosim import CoSim
 
     study = load_study(name, study_dir)
@@ -130,7 +209,12 @@ def run_cosim(
         if i.get("signal")
     }
     inputs = {dst: sig[n] for n, i in study.get("inputs", {}).items() if n in sig for dst in i["to"]}
-    with CoSim(fmus, study["connections"], params, step=step, tolerance=tolerance) as sim:
+    order = None
+    if gauss_seidel:
+        order = [i for i in exp.get("gauss_seidel_order", []) if i in fmus]
+        if sorted(order) != sorted(fmus):
+            raise ValueError(f"study {name}: default_experiment.gauss_seidel_order does not name every instance")
+    with CoSim(fmus, study["connections"], params, step=step, tolerance=tolerance, order=order) as sim:
         r = sim.run(stop, study.get("record", []), inputs=inputs)
     return {k: np.asarray(v) for k, v in r.items()}
 

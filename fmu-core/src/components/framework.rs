@@ -103,6 +103,13 @@ pub trait Component: Clone + Send + Sync + 'static {
     /// Outputs at a state and inputs.
     fn outputs_at(&self, u: &[f64], x: &[f64], y: &mut [f64]);
 
+    /// Outputs at time `t` [s], a state and inputs: for components whose
+    /// outputs are a function of time (a signal source). Default: the
+    /// time-independent [`Component::outputs_at`].
+    fn outputs_at_time(&self, _t: f64, u: &[f64], x: &[f64], y: &mut [f64]) {
+        self.outputs_at(u, x, y);
+    }
+
     /// Typical magnitude of each state: the absolute tolerance is
     /// `rtol * scale`.
     fn state_scale(&self, i: usize) -> f64;

@@ -1,5 +1,5 @@
 //! Controllers and circuit components as FMUs (MMC; volumes, orifices,
-//! relief valves, accumulators, loads, prime movers). Each kind is a struct
+//! relief valves, accumulators, loads, prime movers; a signal source). Each kind is a struct
 //! implementing [`framework::Component`]; [`framework::ComponentModel`] makes
 //! it a `SimModel` behind the same FMI layer as the machines.
 //!
@@ -23,6 +23,7 @@ pub mod orifice;
 pub mod prime_mover;
 pub mod relief_valve;
 pub mod rotary_load;
+pub mod signal_source;
 pub mod volume;
 
 #[cfg(test)]
@@ -79,6 +80,7 @@ kinds!(
     accumulator::Accumulator,
     rotary_load::RotaryLoad,
     prime_mover::PrimeMover,
+    signal_source::SignalSource,
 );
 
 fn unknown(desc: &Description) -> String {

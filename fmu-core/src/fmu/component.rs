@@ -170,7 +170,7 @@ impl<C: Component> ComponentModel<C> {
         let Some(c) = &self.comp else { return };
         let u = self.inputs();
         let mut y = vec![0.0; self.slots.outputs.len()];
-        c.outputs_at(&u, &self.x[..C::n_states()], &mut y);
+        c.outputs_at_time(self.time, &u, &self.x[..C::n_states()], &mut y);
         for (slot, v) in self.slots.outputs.iter().zip(y) {
             self.values.reals[*slot] = v;
         }
