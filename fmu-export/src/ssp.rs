@@ -16,7 +16,8 @@
 //!   name and their types declared in `ssd:Enumerations`;
 //! - the documented communication step (SSP 1.0 has no attribute for it) and
 //!   the recommended Gauss-Seidel order go in an `ssc:Annotation` of type
-//!   [`EXPERIMENT_ANNOTATION`] inside `ssd:DefaultExperiment`.
+//!   [`EXPERIMENT_ANNOTATION`] inside `ssd:DefaultExperiment`, and the step
+//!   once more in libcosim's `com.opensimulationplatform` annotation.
 //!
 //! Connections carry no gains or transformations (fmpy's SSP runner would
 //! ignore them): flows enter a volume at `Q_in_k` or leave it at `Q_out_k`,
@@ -45,6 +46,10 @@ pub const EXPERIMENT_ANNOTATION: &str = "org.axial-piston-fmus.experiment";
 
 /// XML namespace of the element inside that annotation.
 pub const EXPERIMENT_NS: &str = "urn:axial-piston-fmus:ssp-experiment:1";
+
+/// XML namespace of the Open Simulation Platform's SSP annotations
+/// (`com.opensimulationplatform`: the fixed step for libcosim).
+pub const OSP_NS: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 
 /// A study signal: shipped as a signal-source instance named after it.
 #[derive(Debug, Clone, Deserialize)]
@@ -529,11 +534,17 @@ fn ssd(study: &Study, links: &[Link], registries: &BTreeMap<String, Registry>) -
             esc(&e.gauss_seidel_order.join(" "))
         )
     };
+    // ours, and the same step in the form libcosim (Open Simulation
+    // Platform) reads: its parser matches the `osp:` prefix literally and
+    // takes every child of osp:Algorithm for an algorithm, so the namespace
+    // is declared on the annotation
     x.push_str(&format!(
         "    <ssd:Annotations>\n      <ssc:Annotation type=\"{EXPERIMENT_ANNOTATION}\">\n        \
-         <apf:Experiment xmlns:apf=\"{EXPERIMENT_NS}\" stepSize=\"{}\"{order}/>\n      \
+         <apf:Experiment xmlns:apf=\"{EXPERIMENT_NS}\" stepSize=\"{h}\"{order}/>\n      \
+         </ssc:Annotation>\n      <ssc:Annotation type=\"com.opensimulationplatform\" xmlns:osp=\"{OSP_NS}\">\n        \
+         <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{h}\"/></osp:Algorithm>\n      \
          </ssc:Annotation>\n    </ssd:Annotations>\n",
-        fmt_real(e.step_size)
+        h = fmt_real(e.step_size)
     ));
     x.push_str("  </ssd:DefaultExperiment>\n");
     x.push_str("</ssd:SystemStructureDescription>\n");
@@ -549,7 +560,9 @@ fn real(u: Option<&str>) -> String {
 }
 
 /// The parameter values of one component instance as its own inline
-/// parameter set (names without the instance prefix).
+/// parameter set (names without the instance prefix). Every component's set
+/// is named after the study: a master that applies a named set (Ecos) applies
+/// it to all components at once, one that takes the first (libcosim) finds it.
 fn parameter_bindings(
     x: &mut String,
     inst: &str,
@@ -570,7 +583,7 @@ fn parameter_bindings(
     x.push_str("        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n");
     x.push_str(&format!(
         "              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>\n",
-        esc(inst)
+        esc(&study.name)
     ));
     let reg = registries.get(id);
     for (v, value) in mine {

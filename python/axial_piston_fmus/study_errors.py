@@ -3,8 +3,12 @@ at several communication steps against a fine-step reference.
 
 For each study (studies/<name>.json) and each communication step the study
 runs (a) through fmpy's SSP runner (run_ssp: Jacobi, every output
-reaches its inputs one step later) and (b) through cosim (the
-exchange iterated within a step). Reference: the monolithic run (every state
+reaches its inputs one step later), (b) through cosim, Jacobi (the
+exchange iterated within a step) and (c) through cosim, Gauss-Seidel in
+the study's recommended order (`default_experiment.gauss_seidel_order`).
+fmpy's runner labels each row with the start of its step but holds the
+values at its end: run_ssp relabels the rows with the end, so each run is
+compared with the reference at the time its values belong to. Reference: the monolithic run (every state
 of the circuit in one solver, fmu-core's `reference` module through the
 example `monolithic`, rtol 1e-8) for every study: mmc_load_steps,
 c24_over_centre and regeneration (both machines, the accumulator, the
@@ -54,6 +58,10 @@ def rms_error(t_ref: np.ndarray, y_ref: np.ndarray, t: np.ndarray, y: np.ndarray
     return float(np.sqrt(np.mean((y - np.interp(t, t_ref, y_ref)) ** 2)))
 
 
+# fmpy's SSP runner (Jacobi), cosim Jacobi, cosim Gauss-Seidel
+RUNNERS = ("ssp", "cosim", "cosim-gs")
+LABELS = {"ssp": "SSP runner (Jacobi)", "cosim": "cosim, Jacobi", "cosim-gs": "cosim, Gauss-Seidel"}
+
 MONOLITHIC = {"mmc_load_steps", "c24_over_centre", "regeneration"}
 
 
@@ -95,11 +103,14 @@ def errors(name: str, steps: list[float], ref_step: float) -> list[dict]:
     print(f"  {name}: reference {what}", flush=True)
     rows = []
     for h in steps:
-        for runner in ("ssp", "cosim"):
+        for runner in RUNNERS:
             t0 = time.perf_counter()
             row = {"study": name, "runner": runner, "step": h}
             try:
-                r = run_ssp.run(name, h) if runner == "ssp" else run_ssp.run_cosim(name, h)
+                if runner == "ssp":
+                    r = run_ssp.run(name, h)
+                else:
+                    r = run_ssp.run_cosim(name, h, gauss_seidel=runner == "cosim-gs")
                 e_a = rms_error(ref["time"], ref[ang], r["time"], r[ang]) / ang_range
                 e_p = rms_error(ref["time"], ref[pv], r["time"], r[pv]) / p_scale if pv else math.nan
                 row.update(
@@ -110,7 +121,7 @@ def errors(name: str, steps: list[float], ref_step: float) -> list[dict]:
             row["wall_s"] = time.perf_counter() - t0
             rows.append(row)
             print(
-                f"  {name:16s} {runner:5s} h = {h:8.1e} s: angle RMS {row['angle_rms_pct']:7.3f} % of range, "
+                f"  {name:16s} {runner:8s} h = {h:8.1e} s: angle RMS {row['angle_rms_pct']:7.3f} % of range, "
                 f"pressure RMS {row['pressure_rms_pct']:7.3f} % of setting, "
                 f"{'stable' if row['stable'] else 'UNSTABLE'} ({row['wall_s']:.1f} s)",
                 flush=True,
@@ -132,7 +143,7 @@ def plot(rows: list[dict], path: Path) -> None:
     names = sorted({r["study"] for r in rows})
     fig, axes = plt.subplots(1, len(names), figsize=(4.6 * len(names), 4.2), squeeze=False)
     for ax, name in zip(axes[0], names):
-        for runner, color in (("ssp", "C0"), ("cosim", "C1")):
+        for runner, color in zip(RUNNERS, ("C0", "C1", "C2")):
             rr = sorted((r for r in rows if r["study"] == name and r["runner"] == runner), key=lambda r: r["step"])
             if not rr:
                 continue
@@ -142,7 +153,7 @@ def plot(rows: list[dict], path: Path) -> None:
                 e = np.array([r[key] for r in rr], dtype=float)
                 if np.all(np.isnan(e)):
                     continue
-                label = f"{'SSP runner' if runner == 'ssp' else 'cosim'}, {what}"
+                label = f"{LABELS[runner]}, {what}"
                 ax.loglog(h, e, ls, color=color, marker="o", ms=3.5, lw=1.2, label=label)
                 bad = ~ok & np.isfinite(e)
                 if bad.any():
