@@ -31,7 +31,8 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 import zipfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -119,6 +120,31 @@ def parameter_set(ssp: Path, ssd: Any, overrides: dict[str, float] | None = None
     return ps
 
 
+@contextmanager
+def parameters_by_instance() -> Iterator[None]:
+    """While active, fmpy's SSP runner applies a parameter `a.x` to the
+    instance named `a` only: fmpy 0.3.32's `set_parameters` matches
+    `name.startswith(instance)` without the dot, so `load_area.signal.t_1`
+    would go to the instance `load` as `area.signal.t_1`."""
+    import fmpy.ssp.simulation as sim
+
+    original = sim.set_parameters
+
+    def set_parameters(component: Any, parameter_set: Any) -> None:
+        path, parent = component.name, component.parent
+        while parent.parent is not None:
+            path, parent = f"{parent.name}.{path}", parent.parent
+        for p in parameter_set.parameters:
+            if p.name.startswith(path + "."):
+                sim.set_value(component, p.name[len(path) + 1 :], p.value)
+
+    sim.set_parameters = set_parameters
+    try:
+        yield
+    finally:
+        sim.set_parameters = original
+
+
 def experiment_step(ssp: Path) -> float | None:
     """The documented communication step of an SSP (its experiment
     annotation in ssd:DefaultExperiment), if it has one."""
@@ -165,14 +191,15 @@ def run(
         for n, i in study.get("inputs", {}).items()
         if i.get("signal") and any(c.name == n for c in ssd.system.connectors)
     }
-    r = simulate_ssp(
-        str(ssp),
-        start_time=exp.get("start_time", 0.0),
-        stop_time=stop,
-        step_size=step,
-        parameter_set=parameter_set(ssp, ssd, overrides),
-        input=inputs,
-    )
+    with parameters_by_instance():
+        r = simulate_ssp(
+            str(ssp),
+            start_time=exp.get("start_time", 0.0),
+            stop_time=stop,
+            step_size=step,
+            parameter_set=parameter_set(ssp, ssd, overrides),
+            input=inputs,
+        )
     out = {k: np.asarray(r[k]) for k in r.dtype.names}
     out["time"] = out["time"] + step  # values at the end of each step
     return out

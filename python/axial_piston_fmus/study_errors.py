@@ -33,6 +33,7 @@ import csv
 import math
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -97,13 +98,13 @@ def reference(name: str, ref_step: float) -> tuple[dict[str, np.ndarray], str]:
     return run_ssp.run_cosim(name, ref_step), f"cosim at {ref_step:g} s"
 
 
-def errors(name: str, steps: list[float], ref_step: float) -> list[dict]:
+def errors(name: str, steps: list[float], ref_step: float, runners: Sequence[str] = RUNNERS) -> list[dict]:
     ang, ang_range, pv, p_scale = METRICS[name]
     ref, what = reference(name, ref_step)
     print(f"  {name}: reference {what}", flush=True)
     rows = []
     for h in steps:
-        for runner in RUNNERS:
+        for runner in runners:
             t0 = time.perf_counter()
             row = {"study": name, "runner": runner, "step": h}
             try:
@@ -197,6 +198,12 @@ def main(argv: list[str] | None = None) -> int:
         "--study", action="append", choices=sorted(METRICS), help="study to evaluate; repeat (default: all)"
     )
     ap.add_argument(
+        "--runner",
+        action="append",
+        choices=RUNNERS,
+        help="ssp (fmpy's SSP runner, Jacobi), cosim (Jacobi) or cosim-gs (Gauss-Seidel); repeat (default: all)",
+    )
+    ap.add_argument(
         "--steps",
         default="5e-5,1e-4,2e-4,5e-4,1e-3,2e-3",
         help="comma-separated communication steps in s (default: %(default)s)",
@@ -237,7 +244,7 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("steps must be > 0")
     rows = []
     for name in a.study or sorted(METRICS):
-        rows += errors(name, steps, a.ref_step)
+        rows += errors(name, steps, a.ref_step, a.runner or RUNNERS)
         stable = [r["step"] for r in rows if r["study"] == name and r["runner"] == "ssp" and r["stable"]]
         print(f"{name}: largest stable step through the SSP runner {max(stable) if stable else 'none'} s")
     a.out.parent.mkdir(parents=True, exist_ok=True)

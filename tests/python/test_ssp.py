@@ -1,14 +1,18 @@
 """System studies as SSP 1.0 files (built by `cargo xtask build-fmus` from
 studies/*.json) run through fmpy's SSP runner (run_ssp):
-schema-valid, self-contained, and the physics of each study as numbers;
-the co-simulation error at the documented step against a fine-step
-reference (study_errors)."""
+schema-valid, self-contained (the signals inside as signal-source FMUs, the
+parameters bound on each component, read back here by a reader of this
+file's own), every bound value reaching its FMU instance, and the physics of
+each study as numbers; the co-simulation error at the documented step
+against a fine-step reference (study_errors), Jacobi and Gauss-Seidel."""
 
 from __future__ import annotations
 
 import csv
 import functools
+import io
 import json
+import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
@@ -28,27 +32,154 @@ def ssp_run(name: str) -> dict:
     return run_ssp.run(name, ssp_dir=SSP_DIR)
 
 
+NS = {
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+
+
+def expected_study(study: dict) -> tuple[dict[str, str], dict[str, float], list[str]]:
+    """What the SSP must hold, worked out from the study file alone: each
+    signal as an instance of SignalSource named after it (its table as
+    signal.n_points, signal.t_k, signal.y_k; its output y feeding the
+    inputs); instances, parameters and connections."""
+    comps = dict(study["components"])
+    params = {k: float(v) for k, v in study.get("parameters", {}).items()}
+    conns = list(study["connections"])
+    for n, i in study.get("inputs", {}).items():
+        comps[n] = "SignalSource"
+        params[f"{n}.signal.n_points"] = len(i["signal"])
+        for k, (t, y) in enumerate(i["signal"], start=1):
+            params[f"{n}.signal.t_{k}"] = t
+            params[f"{n}.signal.y_{k}"] = y
+        conns += [f"{n}.y -> {d}" for d in i["to"]]
+    return comps, params, conns
+
+
+def fmu_enumerations(fmu: bytes) -> dict[str, dict[str, int]]:
+    """{variable: {item: value}} from an FMU's modelDescription.xml."""
+    with zipfile.ZipFile(io.BytesIO(fmu)) as z:
+        md = ET.fromstring(z.read("modelDescription.xml"))
+    types = {
+        t.get("name"): {i.get("name"): int(i.get("value")) for i in t.iter("Item")}
+        for t in md.iter("SimpleType")
+        if t.find("Enumeration") is not None
+    }
+    return {
+        v.get("name"): types[v.find("Enumeration").get("declaredType")]
+        for v in md.iter("ScalarVariable")
+        if v.find("Enumeration") is not None
+    }
+
+
 @pytest.mark.parametrize("name", STUDIES)
 def test_ssp_is_schema_valid_and_self_contained(name: str) -> None:
+    """Read with xml.etree (not the writer, not fmpy's reader): the SSD has no
+    system-level connectors or bindings; every bound value sits in its own
+    component's ParameterBindings with the study's value (Enumerations as
+    the item name whose FMU value is the study's number, declared in
+    ssd:Enumerations); the connections and the experiment step are the
+    study's. fmpy validates it against the SSP 1.0 schema."""
     from fmpy.ssp.ssd import read_ssd
 
     ssp = SSP_DIR / f"{name}.ssp"
-    ssd = read_ssd(str(ssp), validate=True)  # raises on a schema violation
+    read_ssd(str(ssp), validate=True)  # raises on a schema violation
     study = run_ssp.load_study(name)
+    comps, params, conns = expected_study(study)
     with zipfile.ZipFile(ssp) as z:
-        names = set(z.namelist())
-        for _inst, model in study["components"].items():
-            entry = f"resources/{model}.fmu"
-            assert entry in names
+        for model in set(comps.values()):
             # the FMU inside is the one the build wrote
-            assert z.read(entry) == (FMU_DIR / f"{model}.fmu").read_bytes()
-    comps = {c.name: c.source for c in ssd.system.elements}
-    assert comps == {i: f"resources/{m}.fmu" for i, m in study["components"].items()}
-    ps = run_ssp.parameter_set(ssd)
-    got = {p.name: float(p.value) for p in ps.parameters}
-    assert got == pytest.approx({k: float(v) for k, v in study["parameters"].items()}, rel=1e-12)
-    n_links = len(study["connections"]) + sum(len(i["to"]) for i in study.get("inputs", {}).values())
-    assert len(ssd.system.connections) == n_links
+            assert z.read(f"resources/{model}.fmu") == (FMU_DIR / f"{model}.fmu").read_bytes()
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+        enums = {m: fmu_enumerations(z.read(f"resources/{m}.fmu")) for m in set(comps.values())}
+    system = root.find("ssd:System", NS)
+    assert system.find("ssd:Connectors", NS) is None, "no system-level connectors"
+    assert system.find("ssd:ParameterBindings", NS) is None, "no system-level bindings"
+    declared = {
+        e.get("name"): {i.get("name"): int(i.get("value")) for i in e.findall("ssc:Item", NS)}
+        for e in root.findall("ssd:Enumerations/ssc:Enumeration", NS)
+    }
+    got_sources = {}
+    bound: dict[str, float] = {}
+    for c in system.findall("ssd:Elements/ssd:Component", NS):
+        inst = c.get("name")
+        got_sources[inst] = c.get("source")
+        sets = c.findall("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
+        assert len(sets) <= 1
+        for p in sets[0].findall("ssv:Parameters/ssv:Parameter", NS) if sets else []:
+            (v,) = list(p)
+            key = f"{inst}.{p.get('name')}"
+            assert key not in bound, f"{key} bound twice"
+            kind = v.tag.split("}")[1]
+            if kind == "Enumeration":
+                item = v.get("value")
+                assert declared[v.get("name")][item] == enums[comps[inst]][p.get("name")][item]
+                bound[key] = enums[comps[inst]][p.get("name")][item]
+            else:
+                assert kind in ("Real", "Integer"), key
+                bound[key] = float(v.get("value"))
+    assert got_sources == {i: f"resources/{m}.fmu" for i, m in comps.items()}
+    assert bound == pytest.approx(params, rel=1e-15)
+    got_conns = sorted(
+        f"{c.get('startElement')}.{c.get('startConnector')} -> {c.get('endElement')}.{c.get('endConnector')}"
+        for c in system.findall("ssd:Connections/ssd:Connection", NS)
+    )
+    assert got_conns == sorted(" -> ".join(x.strip() for x in c.split("->")) for c in conns)
+    assert all(c.get("startElement") for c in system.findall("ssd:Connections/ssd:Connection", NS))
+    exp = root.find("ssd:DefaultExperiment", NS)
+    assert float(exp.get("stopTime")) == study["default_experiment"]["stop_time"]
+    assert run_ssp.experiment_step(ssp) == study["default_experiment"]["step_size"]
+
+
+@pytest.mark.parametrize("name", STUDIES)
+def test_every_instance_reads_back_every_bound_value(name: str) -> None:
+    """The parameter set run_ssp gives fmpy's runner, applied by fmpy's own
+    instantiate_fmu to each instance: after initialization every instance
+    reads back every value the study binds on it (Enumerations by number).
+    fmpy's own prefix match would hand `load_area.*` to the instance `load`
+    as well: run_ssp.parameters_by_instance makes it exact."""
+    from fmpy import extract
+    from fmpy.ssp.simulation import get_value, instantiate_fmu
+    from fmpy.ssp.ssd import find_components, read_ssd
+
+    ssp = SSP_DIR / f"{name}.ssp"
+    ssd = read_ssd(str(ssp))
+    _, params, _ = expected_study(run_ssp.load_study(name))
+    ps = run_ssp.parameter_set(ssp, ssd)
+    assert {p.name for p in ps.parameters} == set(params)
+    unzip = extract(str(ssp))
+    checked = 0
+    for c in find_components(ssd.system):
+        with run_ssp.parameters_by_instance():
+            instantiate_fmu(c, unzip, 0.0, 1.0, ps)
+        try:
+            for key, value in params.items():
+                inst, var = key.split(".", 1)
+                if inst == c.name:
+                    assert get_value(c, var) == pytest.approx(value, rel=1e-15), key
+                    checked += 1
+        finally:
+            c.fmu.terminate()
+            c.fmu.freeInstance()
+    assert checked == len(params)
+
+
+def test_signal_source_steps_at_the_communication_point() -> None:
+    """The SignalSource FMU alone under fmpy: at the communication point
+    t = t_step (reached by summing steps) the output is the new value, one
+    step before it the old; a ramp is linear; held after the last point."""
+    from fmpy import simulate_fmu
+
+    table = {"signal.n_points": 5, "signal.t_2": 0.05, "signal.t_3": 0.05, "signal.t_4": 0.08, "signal.t_5": 0.08}
+    table.update({"signal.y_1": 1.0, "signal.y_2": 1.0, "signal.y_3": 2.0, "signal.y_4": 5.0, "signal.y_5": 5.0})
+    r = simulate_fmu(str(FMU_DIR / "SignalSource.fmu"), stop_time=0.1, step_size=1e-3, start_values=table)
+    t, y = r["time"], r["y"]
+    k = int(np.argmin(np.abs(t - 0.05)))
+    assert y[k - 1] == 1.0 and y[k] == 2.0
+    ramp = (t > 0.051) & (t < 0.079)
+    assert np.allclose(y[ramp], 2.0 + 3.0 * (t[ramp] - 0.05) / 0.03, atol=1e-12)
+    assert np.all(y[t > 0.0805] == 5.0)
 
 
 def test_mmc_load_steps_through_the_ssp_runner() -> None:
@@ -82,7 +213,7 @@ def test_coupling_error_at_the_documented_steps() -> None:
     states in one solver); the co-simulation converges to it at first order
     (Jacobi coupling: halving the step about halves the error). Studies 2 and
     3 at their documented steps against theirs."""
-    rows = study_errors.errors("mmc_load_steps", [5e-5, 1e-4, 2e-4], 2e-5)
+    rows = study_errors.errors("mmc_load_steps", [5e-5, 1e-4, 2e-4], 2e-5, runners=("ssp", "cosim"))
     ssp = {r["step"]: r for r in rows if r["runner"] == "ssp"}
     cos = {r["step"]: r for r in rows if r["runner"] == "cosim"}
     assert ssp[1e-4]["angle_rms_pct"] < 1.0 and ssp[1e-4]["pressure_rms_pct"] < 2.0
@@ -90,14 +221,27 @@ def test_coupling_error_at_the_documented_steps() -> None:
         for a, b in ((5e-5, 1e-4), (1e-4, 2e-4)):
             ratio = r[a]["angle_rms_pct"] / r[b]["angle_rms_pct"]
             assert 0.35 < ratio < 0.65, f"error ratio {ratio:.2f} between {a} and {b} s: not first order"
-    rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5)  # against its monolithic reference
+    rows = study_errors.errors("c24_over_centre", [1e-4], 2e-5, runners=("ssp", "cosim"))  # vs its monolithic reference
     assert all(r["angle_rms_pct"] < 2.0 for r in rows)
     assert next(r for r in rows if r["runner"] == "ssp")["angle_rms_pct"] < 1.0
     # study 3 (two machines) at its documented step against its monolithic reference
-    rows = study_errors.errors("regeneration", [2e-4], 2e-5)
+    rows = study_errors.errors("regeneration", [2e-4], 2e-5, runners=("ssp", "cosim"))
     ssp = next(r for r in rows if r["runner"] == "ssp")
     assert ssp["angle_rms_pct"] < 1.0 and ssp["pressure_rms_pct"] < 2.0
     assert all(r["stable"] for r in rows)
+
+
+def test_gauss_seidel_holds_study_1_where_jacobi_does_not() -> None:
+    """Study 1 at 2e-3 s (20 times its documented step) against the
+    monolithic reference: Jacobi (fmpy's runner, cosim) is unstable there or
+    far off (over 10 % of the swivel range), Gauss-Seidel in the study's
+    recommended order (controller, pump, line, load) stays within 2.5 % of
+    the swivel range and 1 % of the pressure setting."""
+    rows = {r["runner"]: r for r in study_errors.errors("mmc_load_steps", [2e-3], 2e-5)}
+    for jacobi in ("ssp", "cosim"):
+        assert not rows[jacobi]["stable"], rows[jacobi]
+    gs = rows["cosim-gs"]
+    assert gs["stable"] and gs["angle_rms_pct"] < 2.5 and gs["pressure_rms_pct"] < 1.0, gs
 
 
 def test_a_study_of_your_own_as_docs_studies_md_describes(tmp_path: Path) -> None:
