@@ -132,6 +132,27 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize("fmu", all_fmus(), ids=lambda p: p.stem)
+def _bad_parameter_values_are_refused(fmu: Path, md: object, d: str, capfd: pytest.CaptureFixture) -> None:
+    """NaN and values beyond the declared max of a Real parameter, set before
+    initialization, give fmi2Error naming the parameter."""
+    from fmpy.fmi2 import FMU2Slave
+
+    params = [v for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"]
+    assert params, f"{fmu.stem} has neither a Real input nor a Real parameter"
+    v = next((x for x in params if x.max is not None), params[0])
+    for bad in [float("nan")] + ([float(v.max) * 2 + 1] if v.max is not None else []):
+        s = FMU2Slave(
+            guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad"
+        )
+        s.instantiate(loggingOn=True)
+        capfd.readouterr()
+        with pytest.raises(FMICallException):
+            s.setReal([v.valueReference], [bad])
+        log = capfd.readouterr()
+        assert v.name in log.out + log.err, f"{fmu.stem}: the error log must name '{v.name}'"
+        s.freeInstance()
+
+
 def test_bad_input_values_are_refused_with_the_variable_named(
     fmu: Path, tmp_path: Path, capfd: pytest.CaptureFixture
 ) -> None:
@@ -143,7 +164,9 @@ def test_bad_input_values_are_refused_with_the_variable_named(
     md = read_model_description(str(fmu))
     d = extract(str(fmu), str(tmp_path / "x"))
     inputs = [v for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
-    assert inputs, f"{fmu.stem} has no Real input"
+    if not inputs:  # a source without inputs (SignalSource): its Real parameters instead
+        _bad_parameter_values_are_refused(fmu, md, d, capfd)
+        return
     s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad")
     s.instantiate(loggingOn=True)
     s.setupExperiment(startTime=0.0)
