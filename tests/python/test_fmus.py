@@ -131,7 +131,6 @@ def test_illegal_call_sequences_are_refused(fmu: Path, tmp_path: Path) -> None:
         s.freeInstance()
 
 
-@pytest.mark.parametrize("fmu", all_fmus(), ids=lambda p: p.stem)
 def _bad_parameter_values_are_refused(fmu: Path, md: object, d: str, capfd: pytest.CaptureFixture) -> None:
     """NaN and values beyond the declared max of a Real parameter, set before
     initialization, give fmi2Error naming the parameter."""
@@ -153,6 +152,7 @@ def _bad_parameter_values_are_refused(fmu: Path, md: object, d: str, capfd: pyte
         s.freeInstance()
 
 
+@pytest.mark.parametrize("fmu", all_fmus(), ids=lambda p: p.stem)
 def test_bad_input_values_are_refused_with_the_variable_named(
     fmu: Path, tmp_path: Path, capfd: pytest.CaptureFixture
 ) -> None:
