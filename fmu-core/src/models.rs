@@ -80,3 +80,17 @@ pub fn derived_pulsation_tables(
         )),
     }
 }
+
+/// One revolution of a machine's steady pump (or motor) cycle at its rated
+/// point as CSV: piston pressure, opening areas, port flows, shaft torque and
+/// swivel moment from the pistons, the table's moment.
+pub fn rated_cycle_csv(
+    desc: &Description,
+    resource_dir: &Path,
+    motor: bool,
+) -> Result<String, BuildError> {
+    match kind_of(desc).map_err(BuildError::other)? {
+        Kind::Machine => crate::fmu::machine::build::rated_cycle_csv(desc, resource_dir, motor),
+        _ => Err(BuildError::other("not a machine")),
+    }
+}

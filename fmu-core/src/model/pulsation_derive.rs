@@ -239,3 +239,64 @@ impl TableInputs<'_> {
         ]
     }
 }
+
+impl TableInputs<'_> {
+    /// One revolution of the steady cycle at swivel angle `beta` [rad],
+    /// pressure difference `dp` [Pa] and speed `w` [rad/s] (pump: port B
+    /// pressurised; motor: port A) as CSV with units in the header: piston
+    /// 0's pressure and its port's opening areas, and the sums over the
+    /// pistons at each shaft angle - port flows into the machine, the
+    /// torque the chamber pressures put on the shaft `sum p_i A ds_i/dphi`,
+    /// the swivel moment by virtual work - beside the table's moment there
+    /// (figures and checks).
+    pub fn cycle_csv(
+        &self,
+        table: &PulsationTable,
+        motor: bool,
+        beta: f64,
+        dp: f64,
+        w: f64,
+    ) -> Result<String, String> {
+        use crate::model::valve_plate::Kidney;
+        let c = self.cycle_at(motor, beta, dp, w)?;
+        let g = self.group;
+        let (z, n, a) = (g.pistons(), c.flows.len(), g.piston_area());
+        let mut s = String::from(
+            "shaft_angle_deg,piston_pressure_bar,area_A_mm2,area_B_mm2,Q_A_Lmin,Q_B_Lmin,shaft_torque_Nm,swivel_moment_Nm,table_moment_Nm\n",
+        );
+        for k in 0..n {
+            let (mut qa, mut qb, mut t, mut m) = (0.0, 0.0, 0.0, 0.0);
+            for i in 0..z {
+                let j = (k + i * n / z) % n;
+                let (f, kin) = (&c.flows[j], g.piston(beta, c.theta[j]));
+                qa += f.q_a;
+                qb += f.q_b;
+                t += f.p * a * kin.s_p;
+                m -= a * (f.p - P_LOW) * kin.s_b;
+            }
+            let theta = c.theta[k];
+            let grid_m = table.grid.as_ref().map_or(0.0, |gr| {
+                let half = if motor { std::f64::consts::PI } else { 0.0 };
+                let v = gr.resultant(beta, dp, w, theta + half, false).1 * dp;
+                if motor {
+                    -v
+                } else {
+                    v
+                }
+            });
+            s += &format!(
+                "{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},{:.3},{:.3}\n",
+                theta.to_degrees(),
+                c.flows[k].p / 1e5,
+                self.plate.opening(Kidney::A, theta, a) * 1e6,
+                self.plate.opening(Kidney::B, theta, a) * 1e6,
+                qa * 6e4,
+                qb * 6e4,
+                t,
+                m,
+                grid_m
+            );
+        }
+        Ok(s)
+    }
+}

@@ -135,6 +135,7 @@ fmu-export pulsation-table: derive a machine's pulsation tables from its piston 
 USAGE:
     fmu-export pulsation-table <MACHINE>... [--check] [--machines <DIR>]
     fmu-export pulsation-table --all [--check] [--machines <DIR>]
+    fmu-export pulsation-table <MACHINE> --cycle <FILE.csv> [--motor]
 
 Runs the machine's piston model (one displacement chamber with the valve plate's
 openings, the orifice law, the gap leakage and the fluid model, summed over the
@@ -157,6 +158,11 @@ OPTIONS:
     --all              Every machine of the library that lists a pulsation table.
     --check            Write nothing; report each table as up to date or DIFFERS
                        (exit status 1 when any differs).
+    --cycle <FILE.csv> Write no table: one revolution of the machine's steady pump
+                       cycle at its rated point instead (piston pressure, opening
+                       areas, port flows, shaft torque and swivel moment from the
+                       pistons, the table's moment; units in the header).
+    --motor            With --cycle: the motor cycle (port A pressurised).
     --machines <DIR>   The library folder (default: <workspace>/machines).
     -h, --help         Print this help.
 ";

@@ -102,8 +102,8 @@ const COMMANDS: [Command; 5] = [
     },
     Command {
         name: "pulsation-table",
-        with_value: &["--machines"],
-        flags: &["--all", "--check"],
+        with_value: &["--machines", "--cycle"],
+        flags: &["--all", "--check", "--motor"],
         help: PULSATION_TABLE_HELP,
         run: pulsation_table::cmd_pulsation_table,
     },

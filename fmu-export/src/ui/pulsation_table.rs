@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use axial_piston_fmu::models::derived_pulsation_tables;
+use axial_piston_fmu::models::{derived_pulsation_tables, rated_cycle_csv};
 
 use super::args::Opts;
 use super::library::{indent, load, machines_dir, resolve, scan, shown_path};
@@ -36,6 +36,21 @@ pub(super) fn cmd_pulsation_table(o: &Opts) -> R<()> {
             .map(|m| resolve(m, &dir))
             .collect::<R<Vec<_>>>()?
     };
+    if let Some(out) = o.single("--cycle")? {
+        let [path] = paths.as_slice() else {
+            return usage("--cycle takes one machine");
+        };
+        let l = load(path)?;
+        let motor = o.flags.contains("--motor");
+        let csv = rated_cycle_csv(&l.desc, &l.res_dir, motor)
+            .map_err(|e| super::UiError::Failed(e.to_string()))?;
+        std::fs::write(out, csv).or_else(|e| failed(format!("cannot write {out}: {e}")))?;
+        say!(
+            "{out}: one revolution of the {} cycle at the rated point",
+            if motor { "motor" } else { "pump" }
+        );
+        return Ok(());
+    }
     let mut differ = Vec::new();
     for path in paths {
         let l = load(&path)?;

@@ -468,3 +468,28 @@ pub fn derived_tables(
     }
     Ok(out)
 }
+
+/// One revolution of a machine's pump (or motor) cycle at its rated point
+/// as CSV ([`crate::model::pulsation_derive::TableInputs::cycle_csv`]).
+pub fn rated_cycle_csv(
+    desc: &Description,
+    resource_dir: &Path,
+    motor: bool,
+) -> Result<String, BuildError> {
+    let built = build(desc, Some(resource_dir))?;
+    let values = built.registry.start_values();
+    let m = Machine::from_values(&built.registry, &values, &built.tables)
+        .map_err(|e| BuildError::other(format!("inconsistent machine: {e}")))?;
+    let inputs = m.table_inputs();
+    let table = if motor {
+        &m.tables.motor
+    } else {
+        &m.tables.pump
+    };
+    let table = table
+        .as_ref()
+        .ok_or_else(|| BuildError::other("the machine has no pulsation table"))?;
+    inputs
+        .cycle_csv(table, motor, inputs.beta_ref, inputs.dp_ref, inputs.w_ref)
+        .map_err(BuildError::other)
+}
