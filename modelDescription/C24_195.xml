@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="C24-195" guid="{e0a0b3e0-7ddc-20f6-09ca-2514a281cd1f}" description="Bent-axis pump-motor C24-195: setting pistons A and B on ball joints in 3D, bent-axis pumping group; goes over centre (motor at positive, pump at negative swivel angle)." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="C24-195" guid="{27460a4e-711a-3683-5b77-3b928ecd2fe0}" description="Bent-axis pump-motor C24-195: setting pistons A and B on ball joints in 3D, bent-axis pumping group; goes over centre (motor at positive, pump at negative swivel angle)." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="C24_195" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -441,358 +441,382 @@
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="pulsation.table" valueReference="77" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="c24_195_pulsation.csv"/>
+    <ScalarVariable name="valve_plate.port_width" valueReference="77" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="78" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="c24_195_pulsation_motor.csv"/>
+    <ScalarVariable name="valve_plate.land" valueReference="78" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="79" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="valve_plate.index" valueReference="79" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.3490658503988659" max="0.3490658503988659"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="80" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="valve_plate.groove_length" valueReference="80" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="shaft_speed" valueReference="81" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="81" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="p_A" valueReference="82" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="82" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="p_B" valueReference="83" description="Pressure at port B (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="pulsation.table" valueReference="83" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="c24_195_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="p_case" valueReference="84" description="Case drain pressure (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="84" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="c24_195_pulsation_motor.csv"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="85" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="machine.displacement_max" valueReference="85" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="chamber_B.p_measured" valueReference="86" description="Setting chamber B pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="86" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="valve.area_PA" valueReference="87" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="shaft_speed" valueReference="87" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="valve.area_AT" valueReference="88" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="p_A" valueReference="88" description="Pressure at port A (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="valve.area_PB" valueReference="89" description="Open area of the P-&gt;B metering edge into setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="p_B" valueReference="89" description="Pressure at port B (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="valve.area_BT" valueReference="90" description="Open area of the B-&gt;T metering edge from setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="p_case" valueReference="90" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="valve.p_supply" valueReference="91" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="chamber_A.p_measured" valueReference="91" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="valve.p_tank" valueReference="92" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="chamber_B.p_measured" valueReference="92" description="Setting chamber B pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="swivel_angle" valueReference="93" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="valve.area_PA" valueReference="93" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="swivel_velocity" valueReference="94" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="valve.area_AT" valueReference="94" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="displacement_fraction" valueReference="95" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="valve.area_PB" valueReference="95" description="Open area of the P-&gt;B metering edge into setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="displacement" valueReference="96" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="valve.area_BT" valueReference="96" description="Open area of the B-&gt;T metering edge from setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="Q_A" valueReference="97" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="valve.p_supply" valueReference="97" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 99 -->
-    <ScalarVariable name="Q_B" valueReference="98" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="valve.p_tank" valueReference="98" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="Q_case" valueReference="99" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="swivel_angle" valueReference="99" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="shaft_torque" valueReference="100" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="swivel_velocity" valueReference="100" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="101" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="displacement_fraction" valueReference="101" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 103 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="102" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="displacement" valueReference="102" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 104 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="103" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Q_A" valueReference="103" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 105 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="104" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="Q_B" valueReference="104" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 106 -->
-    <ScalarVariable name="setting_piston_B.position" valueReference="105" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="Q_case" valueReference="105" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 107 -->
-    <ScalarVariable name="setting_piston_B.velocity" valueReference="106" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
-    </ScalarVariable>
-    <!-- Index 108 -->
-    <ScalarVariable name="setting_piston_B.force" valueReference="107" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 109 -->
-    <ScalarVariable name="setting_piston_B.torque" valueReference="108" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shaft_torque" valueReference="106" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- Index 108 -->
+    <ScalarVariable name="setting_piston_A.position" valueReference="107" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 109 -->
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="108" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
     <!-- Index 110 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="109" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="setting_piston_A.force" valueReference="109" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="110" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="setting_piston_A.torque" valueReference="110" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="111" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="setting_piston_B.position" valueReference="111" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="112" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="setting_piston_B.velocity" valueReference="112" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="113" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="setting_piston_B.force" valueReference="113" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="chamber_B.pressure" valueReference="114" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="setting_piston_B.torque" valueReference="114" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="chamber_B.Q_leak" valueReference="115" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_A.pressure" valueReference="115" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="chamber_B.volume" valueReference="116" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="116" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="chamber_B.void_volume" valueReference="117" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_A.volume" valueReference="117" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="chamber_B.oil_mass" valueReference="118" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="chamber_A.void_volume" valueReference="118" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="119" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="119" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 121 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="120" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_B.pressure" valueReference="120" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 122 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="121" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_B.Q_leak" valueReference="121" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 123 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="122" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_B.volume" valueReference="122" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 124 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="123" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_B.void_volume" valueReference="123" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 125 -->
-    <ScalarVariable name="torque.pulsation" valueReference="124" description="Pressure-pulsation torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_B.oil_mass" valueReference="124" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 126 -->
-    <ScalarVariable name="torque.active" valueReference="125" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_supply" valueReference="125" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 127 -->
-    <ScalarVariable name="torque.friction" valueReference="126" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_tank" valueReference="126" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 128 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="127" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.setting_piston" valueReference="127" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 129 -->
-    <ScalarVariable name="torque.resultant" valueReference="128" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.servo_spring" valueReference="128" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 130 -->
-    <ScalarVariable name="torque.Mx" valueReference="129" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pumping_group" valueReference="129" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 131 -->
-    <ScalarVariable name="torque.Mz" valueReference="130" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pulsation" valueReference="130" description="Pressure-pulsation torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 132 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="131" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="torque.active" valueReference="131" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 133 -->
-    <ScalarVariable name="shaft_angle" valueReference="132" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="torque.friction" valueReference="132" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 134 -->
-    <ScalarVariable name="power.loss" valueReference="133" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.stop_reaction" valueReference="133" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 135 -->
-    <ScalarVariable name="power.loss_friction" valueReference="134" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.resultant" valueReference="134" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 136 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="135" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.Mx" valueReference="135" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 137 -->
-    <ScalarVariable name="power.shaft" valueReference="136" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.Mz" valueReference="136" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 138 -->
-    <ScalarVariable name="power.swivel" valueReference="137" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="swivel_inertia_effective" valueReference="137" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- Index 139 -->
-    <ScalarVariable name="swivel_state" valueReference="138" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="shaft_angle" valueReference="138" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 140 -->
-    <ScalarVariable name="operating_mode" valueReference="139" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="139" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 141 -->
+    <ScalarVariable name="power.loss_friction" valueReference="140" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 142 -->
+    <ScalarVariable name="power.loss_leakage" valueReference="141" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 143 -->
+    <ScalarVariable name="power.shaft" valueReference="142" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 144 -->
+    <ScalarVariable name="power.swivel" valueReference="143" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 145 -->
+    <ScalarVariable name="swivel_state" valueReference="144" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 146 -->
+    <ScalarVariable name="operating_mode" valueReference="145" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies="82 83 84 85"/>
-      <Unknown index="99" dependencies="82 83 84 85"/>
-      <Unknown index="100" dependencies="83 84 85 86 87"/>
-      <Unknown index="101" dependencies="82 83 84 85 86 87"/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
       <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies="84 85 86"/>
-      <Unknown index="105" dependencies="84 85 86"/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies="84 85 87"/>
-      <Unknown index="109" dependencies="84 85 87"/>
-      <Unknown index="110" dependencies="86"/>
-      <Unknown index="111" dependencies="85 86"/>
+      <Unknown index="104" dependencies="88 89 90 91"/>
+      <Unknown index="105" dependencies="88 89 90 91"/>
+      <Unknown index="106" dependencies="89 90 91 92 93"/>
+      <Unknown index="107" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies="90 91 92"/>
+      <Unknown index="111" dependencies="90 91 92"/>
       <Unknown index="112" dependencies=""/>
       <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies="86"/>
-      <Unknown index="115" dependencies="87"/>
-      <Unknown index="116" dependencies="85 87"/>
-      <Unknown index="117" dependencies=""/>
+      <Unknown index="114" dependencies="90 91 93"/>
+      <Unknown index="115" dependencies="90 91 93"/>
+      <Unknown index="116" dependencies="92"/>
+      <Unknown index="117" dependencies="91 92"/>
       <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies="87"/>
-      <Unknown index="120" dependencies="88 89 90 91 92 93"/>
-      <Unknown index="121" dependencies="88 89 90 91 92 93"/>
-      <Unknown index="122" dependencies="82 83 84 85 86 87"/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies="92"/>
+      <Unknown index="121" dependencies="93"/>
+      <Unknown index="122" dependencies="91 93"/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies="82"/>
-      <Unknown index="125" dependencies="83 84"/>
-      <Unknown index="126" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="127" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="128" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="129" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="130" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="131" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies="82 83 84 85"/>
-      <Unknown index="135" dependencies="82 83 84"/>
-      <Unknown index="136" dependencies="82 83 84 85"/>
-      <Unknown index="137" dependencies="82 83 84 85 86 87"/>
-      <Unknown index="138" dependencies="82 83 84 85 86 87"/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies="93"/>
+      <Unknown index="126" dependencies="94 95 96 97 98 99"/>
+      <Unknown index="127" dependencies="94 95 96 97 98 99"/>
+      <Unknown index="128" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies="88"/>
+      <Unknown index="131" dependencies="89 90"/>
+      <Unknown index="132" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="133" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="134" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="135" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="136" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="137" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="138" dependencies=""/>
       <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
+      <Unknown index="140" dependencies="88 89 90 91"/>
+      <Unknown index="141" dependencies="88 89 90"/>
+      <Unknown index="142" dependencies="88 89 90 91"/>
+      <Unknown index="143" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="144" dependencies="88 89 90 91 92 93"/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 83 84 85 86 87"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 84 85 86"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 84 85 86"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 84 85 87"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 84 85 87"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 86"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 85 86"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 86"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 87"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 85 87"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 87"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 88 89 90 91 92 93"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 88 89 90 91 92 93"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 83 84"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 82 83 84 85 86 87"/>
-      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 89 90 91 92 93"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 92"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 93"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 90 91 93"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 92"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 91 92"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 92"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 93"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 91 93"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 93"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 94 95 96 97 98 99"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 94 95 96 97 98 99"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 89 90"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 88 89 90 91 92 93"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

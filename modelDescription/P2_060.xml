@@ -413,292 +413,316 @@
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="pulsation.table" valueReference="69" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="p2_060_pulsation.csv"/>
+    <ScalarVariable name="valve_plate.port_width" valueReference="69" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="70" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="p2_060_pulsation.csv"/>
+    <ScalarVariable name="valve_plate.land" valueReference="70" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="71" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="valve_plate.index" valueReference="71" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.03490658503988659" min="-0.3490658503988659" max="0.3490658503988659"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="72" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="valve_plate.groove_length" valueReference="72" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="shaft_speed" valueReference="73" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="73" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="p_A" valueReference="74" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="74" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="p_B" valueReference="75" description="Pressure at port B (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="pulsation.table" valueReference="75" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="p2_060_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="p_case" valueReference="76" description="Case drain pressure (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="76" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="p2_060_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="77" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="machine.displacement_max" valueReference="77" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="valve.area_PA" valueReference="78" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="78" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="valve.area_AT" valueReference="79" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="shaft_speed" valueReference="79" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="valve.p_supply" valueReference="80" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="p_A" valueReference="80" description="Pressure at port A (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="valve.p_tank" valueReference="81" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="p_B" valueReference="81" description="Pressure at port B (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="swivel_angle" valueReference="82" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="p_case" valueReference="82" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="swivel_velocity" valueReference="83" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="chamber_A.p_measured" valueReference="83" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="displacement_fraction" valueReference="84" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="valve.area_PA" valueReference="84" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="displacement" valueReference="85" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="valve.area_AT" valueReference="85" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="Q_A" valueReference="86" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="valve.p_supply" valueReference="86" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="Q_B" valueReference="87" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="valve.p_tank" valueReference="87" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="Q_case" valueReference="88" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="swivel_angle" valueReference="88" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="shaft_torque" valueReference="89" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="swivel_velocity" valueReference="89" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="90" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="displacement_fraction" valueReference="90" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="91" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="displacement" valueReference="91" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="92" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="Q_A" valueReference="92" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="93" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="Q_B" valueReference="93" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="94" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="Q_case" valueReference="94" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="95" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="shaft_torque" valueReference="95" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="96" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="setting_piston_A.position" valueReference="96" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="97" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="97" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- Index 99 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="98" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="setting_piston_A.force" valueReference="98" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="99" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="setting_piston_A.torque" valueReference="99" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="100" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_A.pressure" valueReference="100" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="101" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="101" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 103 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="102" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.volume" valueReference="102" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 104 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="103" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.void_volume" valueReference="103" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 105 -->
-    <ScalarVariable name="torque.pulsation" valueReference="104" description="Pressure-pulsation torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="104" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 106 -->
-    <ScalarVariable name="torque.active" valueReference="105" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_supply" valueReference="105" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 107 -->
-    <ScalarVariable name="torque.friction" valueReference="106" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_tank" valueReference="106" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 108 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="107" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.setting_piston" valueReference="107" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 109 -->
-    <ScalarVariable name="torque.resultant" valueReference="108" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.servo_spring" valueReference="108" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 110 -->
-    <ScalarVariable name="torque.Mx" valueReference="109" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pumping_group" valueReference="109" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="torque.Mz" valueReference="110" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pulsation" valueReference="110" description="Pressure-pulsation torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="111" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="torque.active" valueReference="111" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="shaft_angle" valueReference="112" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="torque.friction" valueReference="112" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="power.loss" valueReference="113" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.stop_reaction" valueReference="113" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="power.loss_friction" valueReference="114" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.resultant" valueReference="114" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="115" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.Mx" valueReference="115" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="power.shaft" valueReference="116" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.Mz" valueReference="116" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="power.swivel" valueReference="117" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="swivel_inertia_effective" valueReference="117" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="swivel_state" valueReference="118" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="shaft_angle" valueReference="118" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="operating_mode" valueReference="119" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="119" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 121 -->
+    <ScalarVariable name="power.loss_friction" valueReference="120" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 122 -->
+    <ScalarVariable name="power.loss_leakage" valueReference="121" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 123 -->
+    <ScalarVariable name="power.shaft" valueReference="122" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 124 -->
+    <ScalarVariable name="power.swivel" valueReference="123" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 125 -->
+    <ScalarVariable name="swivel_state" valueReference="124" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 126 -->
+    <ScalarVariable name="operating_mode" valueReference="125" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies="74 75 76 77"/>
-      <Unknown index="88" dependencies="74 75 76 77"/>
-      <Unknown index="89" dependencies="75 76 77 78"/>
-      <Unknown index="90" dependencies="74 75 76 77 78"/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies="76 77 78"/>
-      <Unknown index="94" dependencies="76 77 78"/>
-      <Unknown index="95" dependencies="78"/>
-      <Unknown index="96" dependencies="77 78"/>
+      <Unknown index="93" dependencies="80 81 82 83"/>
+      <Unknown index="94" dependencies="80 81 82 83"/>
+      <Unknown index="95" dependencies="81 82 83 84"/>
+      <Unknown index="96" dependencies="80 81 82 83 84"/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies="78"/>
-      <Unknown index="100" dependencies="79 80 81 82"/>
-      <Unknown index="101" dependencies="79 80 81 82"/>
-      <Unknown index="102" dependencies="74 75 76 77 78"/>
+      <Unknown index="99" dependencies="82 83 84"/>
+      <Unknown index="100" dependencies="82 83 84"/>
+      <Unknown index="101" dependencies="84"/>
+      <Unknown index="102" dependencies="83 84"/>
       <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies="74"/>
-      <Unknown index="105" dependencies="75 76"/>
-      <Unknown index="106" dependencies="74 75 76 77 78"/>
-      <Unknown index="107" dependencies="74 75 76 77 78"/>
-      <Unknown index="108" dependencies="74 75 76 77 78"/>
-      <Unknown index="109" dependencies="74 75 76 77 78"/>
-      <Unknown index="110" dependencies="74 75 76 77 78"/>
-      <Unknown index="111" dependencies="74 75 76 77 78"/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies="74 75 76 77"/>
-      <Unknown index="115" dependencies="74 75 76"/>
-      <Unknown index="116" dependencies="74 75 76 77"/>
-      <Unknown index="117" dependencies="74 75 76 77 78"/>
-      <Unknown index="118" dependencies="74 75 76 77 78"/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies="84"/>
+      <Unknown index="106" dependencies="85 86 87 88"/>
+      <Unknown index="107" dependencies="85 86 87 88"/>
+      <Unknown index="108" dependencies="80 81 82 83 84"/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies="80"/>
+      <Unknown index="111" dependencies="81 82"/>
+      <Unknown index="112" dependencies="80 81 82 83 84"/>
+      <Unknown index="113" dependencies="80 81 82 83 84"/>
+      <Unknown index="114" dependencies="80 81 82 83 84"/>
+      <Unknown index="115" dependencies="80 81 82 83 84"/>
+      <Unknown index="116" dependencies="80 81 82 83 84"/>
+      <Unknown index="117" dependencies="80 81 82 83 84"/>
+      <Unknown index="118" dependencies=""/>
       <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
+      <Unknown index="120" dependencies="80 81 82 83"/>
+      <Unknown index="121" dependencies="80 81 82"/>
+      <Unknown index="122" dependencies="80 81 82 83"/>
+      <Unknown index="123" dependencies="80 81 82 83 84"/>
+      <Unknown index="124" dependencies="80 81 82 83 84"/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 75 76 77 78"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 76 77 78"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 76 77 78"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 78"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 77 78"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 78"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 79 80 81 82"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 79 80 81 82"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 75 76"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 74 75 76 77 78"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 81 82 83 84"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 82 83 84"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 82 83 84"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 84"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 83 84"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 84"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 85 86 87 88"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 85 86 87 88"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 81 82"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

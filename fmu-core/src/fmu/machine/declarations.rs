@@ -236,10 +236,11 @@ pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
     v.extend(OilParams::specs(""));
     v.extend(modules::spring_specs(choice.of("servo_spring")));
     v.extend(modules::group_specs(choice.of("pumping_group")));
-    v.extend(ValvePlate::specs("", G_PULS));
     v.extend(RatingParams::specs(""));
     v.extend(LossParams::specs(""));
     v.extend(ScaleParams::specs(""));
+    // last: the parameters that came after them keep their value references
+    v.extend(ValvePlate::specs("", G_PULS));
     v
 }
 
