@@ -343,18 +343,42 @@ impl Machine {
     /// `lever |dp| beta'` on the swivel, which the pistons take from the
     /// ports as the swivel flow `lever beta'` at `|dp|` (the swivel's motion
     /// changes the pistons' volumes); the lever stays defined at `dp = 0`.
+    ///
+    /// Pump or motor table: the pump table when `disp w (p_B - p_A) > 0`,
+    /// the motor table when it is negative; within `|w| <` 2 % of the rated
+    /// speed the two are blended linearly in `w` (at standstill the
+    /// machine neither pumps nor motors, and a switch there would make the
+    /// torque jump with the sign of a speed near zero).
     pub fn pulsation_lever(&self, inp: &Inputs, beta: f64, phi: f64) -> f64 {
         if self.pulsation == PulsationMode::Off {
             return 0.0;
         }
-        let pumping = self.group.displacement(beta) * inp.w * (inp.pb - inp.pa) >= 0.0;
-        let tab = if pumping {
-            &self.tables.pump
-        } else {
-            &self.tables.motor
+        let (Some(pump), Some(motor)) = (&self.tables.pump, &self.tables.motor) else {
+            return 0.0;
         };
-        let Some(tab) = tab else { return 0.0 };
-        let sc = self.scale[3] / tab.dp_ref;
+        let sense = (self.group.displacement(beta) * (inp.pb - inp.pa)).signum();
+        let s = if sense == 0.0 {
+            1.0
+        } else {
+            (sense * inp.w / (0.02 * self.w_rated.max(1e-9))).clamp(-1.0, 1.0)
+        };
+        if Arc::ptr_eq(pump, motor) || s >= 1.0 {
+            return self.table_lever(pump, inp, beta, phi);
+        }
+        if s <= -1.0 {
+            return self.table_lever(motor, inp, beta, phi);
+        }
+        let (lp, lm) = (
+            self.table_lever(pump, inp, beta, phi),
+            self.table_lever(motor, inp, beta, phi),
+        );
+        0.5 * (1.0 + s) * lp + 0.5 * (1.0 - s) * lm
+    }
+
+    /// The lever [m3/rad] of one table: read at the shaft angle (port B
+    /// pressurised) or half a turn on (port A pressurised), see
+    /// [`Machine::pulsation_lever`].
+    fn table_lever(&self, tab: &PulsationTable, inp: &Inputs, beta: f64, phi: f64) -> f64 {
         let kidney_a = inp.pb < inp.pa;
         let half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
         if let Some(g) = &tab.grid {
@@ -364,6 +388,7 @@ impl Machine {
             let (_, m) = g.resultant(beta, inp.pb - inp.pa, inp.w, phi + half_turn, mean);
             return self.scale[3] * if kidney_a { -m } else { m };
         }
+        let sc = self.scale[3] / tab.dp_ref;
         let (f, y) = if self.pulsation == PulsationMode::Table {
             tab.at(phi + half_turn)
         } else {

@@ -78,13 +78,18 @@ pub struct PulsationGrid {
 #[inline]
 fn locate(axis: &[f64], x: f64) -> (usize, f64) {
     let n = axis.len();
-    if n == 1 || x <= axis[0] {
+    // NaN lands on the first node (the caller's NaN then shows in the result
+    // of the step, never as a panic)
+    if n == 1 || x <= axis[0] || x.is_nan() {
         return (0, 0.0);
     }
     if x >= axis[n - 1] {
         return (n - 2, 1.0);
     }
-    let i = axis.partition_point(|&a| a <= x) - 1;
+    let i = axis
+        .partition_point(|&a| a <= x)
+        .saturating_sub(1)
+        .min(n - 2);
     (i, (x - axis[i]) / (axis[i + 1] - axis[i]))
 }
 
