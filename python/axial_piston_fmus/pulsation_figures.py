@@ -66,7 +66,7 @@ def figures(machine: str, out: Path) -> list[Path]:
     ax2.plot(th, c["area_A_mm2"], color="tab:blue", ls="--", label="opening onto kidney A")
     ax2.set_ylabel("opening area [mm2]")
     ax.set_title(f"{machine}: piston pressure and valve-plate openings, rated point")
-    fig.legend(loc="center right", fontsize=8)
+    fig.legend(loc="lower center", ncol=3, fontsize=8, bbox_to_anchor=(0.5, 0.12))
     fig.tight_layout()
     paths.append(save(fig, out / f"pulsation_{name}_piston.png"))
     two = th + [t + 360.0 for t in th]

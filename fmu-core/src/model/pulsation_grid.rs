@@ -191,7 +191,7 @@ impl PulsationGrid {
     pub fn to_csv_body(&self) -> String {
         let list = |v: &[f64], k: f64| {
             v.iter()
-                .map(|x| format!("{}", fmt_g(x / k)))
+                .map(|x| fmt_g(x / k))
                 .collect::<Vec<_>>()
                 .join(",")
         };
