@@ -189,12 +189,7 @@ impl PulsationGrid {
 
     /// The header lines of the axes and the rows, in the file format.
     pub fn to_csv_body(&self) -> String {
-        let list = |v: &[f64], k: f64| {
-            v.iter()
-                .map(|x| fmt_g(x / k))
-                .collect::<Vec<_>>()
-                .join(",")
-        };
+        let list = |v: &[f64], k: f64| v.iter().map(|x| fmt_g(x / k)).collect::<Vec<_>>().join(",");
         let mut s = String::new();
         s += &format!("# {}: {}\n", GRID_KEYS[0], list(&self.beta, DEG));
         s += &format!("# {}: {}\n", GRID_KEYS[1], list(&self.dp, 1e5));
