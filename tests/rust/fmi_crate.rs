@@ -573,6 +573,11 @@ fn configs(fmu: &Fmu) -> [Config; 2] {
             };
             cfgs[0].inputs.push((vr, a));
             cfgs[1].inputs.push((vr, b));
+        } else if let Some(vr) = param("signal.y_1", 0.0).map(|p| p.0) {
+            // A source without inputs (SignalSource): two constant levels
+            // through its first table value.
+            cfgs[0].params.push((vr, 2.5));
+            cfgs[1].params.push((vr, -7.0));
         }
     }
     cfgs
