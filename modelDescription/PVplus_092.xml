@@ -125,6 +125,7 @@
         <Item name="off" value="1" description="no pressure-pulsation torque"/>
         <Item name="mean" value="2" description="period mean of the pulsation table only (long duty cycles)"/>
         <Item name="table" value="3" description="full pulsation table at the current shaft angle"/>
+        <Item name="pistons" value="4" description="every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -601,31 +602,43 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="power.loss" valueReference="116" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="piston.pressure" valueReference="116" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="power.loss_friction" valueReference="117" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_A_step" valueReference="117" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; the instantaneous Q_A in the other modes and at the start): connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="118" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_B_step" valueReference="118" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="power.shaft" valueReference="119" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="119" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 121 -->
-    <ScalarVariable name="power.swivel" valueReference="120" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_friction" valueReference="120" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 122 -->
-    <ScalarVariable name="swivel_state" valueReference="121" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="power.loss_leakage" valueReference="121" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 123 -->
-    <ScalarVariable name="operating_mode" valueReference="122" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="power.shaft" valueReference="122" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 124 -->
+    <ScalarVariable name="power.swivel" valueReference="123" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 125 -->
+    <ScalarVariable name="swivel_state" valueReference="124" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 126 -->
+    <ScalarVariable name="operating_mode" valueReference="125" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
@@ -662,13 +675,16 @@
       <Unknown index="114" dependencies="77 78 79 80 81"/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies="77 78 79 80"/>
-      <Unknown index="118" dependencies="77 78 79"/>
-      <Unknown index="119" dependencies="77 78 79 80"/>
-      <Unknown index="120" dependencies="77 78 79 80 81"/>
-      <Unknown index="121" dependencies="77 78 79 80 81"/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies="77 78 79 80"/>
+      <Unknown index="121" dependencies="77 78 79"/>
+      <Unknown index="122" dependencies="77 78 79 80"/>
+      <Unknown index="123" dependencies="77 78 79 80 81"/>
+      <Unknown index="124" dependencies="77 78 79 80 81"/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
@@ -704,13 +720,16 @@
       <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80 81"/>
       <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
       <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80 81"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80 81"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80 81"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 77 78 79 80 81"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

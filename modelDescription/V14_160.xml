@@ -121,6 +121,7 @@
         <Item name="off" value="1" description="no pressure-pulsation torque"/>
         <Item name="mean" value="2" description="period mean of the pulsation table only (long duty cycles)"/>
         <Item name="table" value="3" description="full pulsation table at the current shaft angle"/>
+        <Item name="pistons" value="4" description="every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -573,31 +574,43 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="power.loss" valueReference="110" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="piston.pressure" valueReference="110" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="power.loss_friction" valueReference="111" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_A_step" valueReference="111" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; the instantaneous Q_A in the other modes and at the start): connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="112" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_B_step" valueReference="112" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="power.shaft" valueReference="113" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="113" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="power.swivel" valueReference="114" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_friction" valueReference="114" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="swivel_state" valueReference="115" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="power.loss_leakage" valueReference="115" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="operating_mode" valueReference="116" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="power.shaft" valueReference="116" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 118 -->
+    <ScalarVariable name="power.swivel" valueReference="117" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 119 -->
+    <ScalarVariable name="swivel_state" valueReference="118" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 120 -->
+    <ScalarVariable name="operating_mode" valueReference="119" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
@@ -634,13 +647,16 @@
       <Unknown index="108" dependencies="71 72 73 74 75"/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies="71 72 73 74"/>
-      <Unknown index="112" dependencies="71 72 73"/>
-      <Unknown index="113" dependencies="71 72 73 74"/>
-      <Unknown index="114" dependencies="71 72 73 74 75"/>
-      <Unknown index="115" dependencies="71 72 73 74 75"/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies="71 72 73 74"/>
+      <Unknown index="115" dependencies="71 72 73"/>
+      <Unknown index="116" dependencies="71 72 73 74"/>
+      <Unknown index="117" dependencies="71 72 73 74 75"/>
+      <Unknown index="118" dependencies="71 72 73 74 75"/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
@@ -676,13 +692,16 @@
       <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75"/>
       <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
       <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -125,6 +125,7 @@
         <Item name="off" value="1" description="no pressure-pulsation torque"/>
         <Item name="mean" value="2" description="period mean of the pulsation table only (long duty cycles)"/>
         <Item name="table" value="3" description="full pulsation table at the current shaft angle"/>
+        <Item name="pistons" value="4" description="every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -629,31 +630,43 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 124 -->
-    <ScalarVariable name="power.loss" valueReference="123" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="piston.pressure" valueReference="123" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 125 -->
-    <ScalarVariable name="power.loss_friction" valueReference="124" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_A_step" valueReference="124" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; the instantaneous Q_A in the other modes and at the start): connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 126 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="125" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_B_step" valueReference="125" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 127 -->
-    <ScalarVariable name="power.shaft" valueReference="126" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="126" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 128 -->
-    <ScalarVariable name="power.swivel" valueReference="127" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_friction" valueReference="127" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 129 -->
-    <ScalarVariable name="swivel_state" valueReference="128" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="power.loss_leakage" valueReference="128" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 130 -->
-    <ScalarVariable name="operating_mode" valueReference="129" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="power.shaft" valueReference="129" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 131 -->
+    <ScalarVariable name="power.swivel" valueReference="130" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 132 -->
+    <ScalarVariable name="swivel_state" valueReference="131" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 133 -->
+    <ScalarVariable name="operating_mode" valueReference="132" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
@@ -694,13 +707,16 @@
       <Unknown index="121" dependencies="80 81 82 83 84"/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies="80 81 82 83"/>
-      <Unknown index="125" dependencies="80 81 82"/>
-      <Unknown index="126" dependencies="80 81 82 83"/>
-      <Unknown index="127" dependencies="80 81 82 83 84"/>
-      <Unknown index="128" dependencies="80 81 82 83 84"/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies="80 81 82 83"/>
+      <Unknown index="128" dependencies="80 81 82"/>
+      <Unknown index="129" dependencies="80 81 82 83"/>
+      <Unknown index="130" dependencies="80 81 82 83 84"/>
+      <Unknown index="131" dependencies="80 81 82 83 84"/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
@@ -740,13 +756,16 @@
       <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
       <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
       <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,10 @@
 //! Benchmark: microseconds per doStep and real-time factor of the PV 360
 //! step response (setting chamber pressure 30 -> 64 bar at 0.05 s, p_B = 200
-//! bar, 0.4 s), at communication steps 1e-4 s and 1e-3 s, pulsation table on
-//! and off. Medians over repeated runs.
+//! bar, 0.4 s, 1500 rpm), at communication steps 1e-4 s and 1e-3 s,
+//! pulsation table on and off, and the piston-resolved machine (`pistons`)
+//! at 1e-4 s. Medians over repeated runs; the integrator's internal steps
+//! per shaft revolution and right-hand-side evaluations per internal step
+//! of the last run.
 //!
 //! Run: `cargo run --release -p fmu-core --example bench_step [repeats]`
 
@@ -24,13 +27,25 @@ fn main() {
     let res = root.join("machines/resources");
     println!("PV 360 step response, 0.4 s simulated, median of {repeats} runs");
     println!(
-        "{:>10} {:>10} {:>14} {:>16} {:>12}",
-        "step [s]", "pulsation", "us per doStep", "real-time factor", "doSteps"
+        "{:>10} {:>10} {:>14} {:>16} {:>12} {:>12} {:>10}",
+        "step [s]",
+        "pulsation",
+        "us per doStep",
+        "real-time factor",
+        "doSteps",
+        "steps/rev",
+        "rhs/step"
     );
-    for &(pulsation, label) in &[(3, "table"), (1, "off")] {
-        for &h in &[1e-4f64, 1e-3] {
+    let cases: [(i32, &str, &[f64]); 3] = [
+        (3, "table", &[1e-4, 1e-3]),
+        (1, "off", &[1e-4, 1e-3]),
+        (4, "pistons", &[1e-4]),
+    ];
+    for (pulsation, label, steps) in cases {
+        for &h in steps {
             let mut times = Vec::new();
             let mut isteps = 0;
+            let mut counts = (0, 0, 0);
             for _ in 0..repeats {
                 let mut m = MachineModel::new(&desc, Some(&res)).expect("model");
                 let reg = m.registry().clone();
@@ -52,16 +67,22 @@ fn main() {
                 }
                 times.push(t0.elapsed().as_secs_f64());
                 isteps = n;
+                counts = m.integrator_counts();
             }
             times.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
             let med = times[times.len() / 2];
+            // 0.4 s at 1500 rpm (the description's shaft speed start)
+            let revs = 0.4 * 25.0;
+            let (steps, _, rhs) = counts;
             println!(
-                "{:>10} {:>10} {:>14.2} {:>16.1} {:>12}",
+                "{:>10} {:>10} {:>14.2} {:>16.1} {:>12} {:>12.0} {:>10.2}",
                 h,
                 label,
                 med / isteps as f64 * 1e6,
                 0.4 / med,
-                isteps
+                isteps,
+                steps as f64 / revs,
+                rhs as f64 / steps.max(1) as f64
             );
         }
     }

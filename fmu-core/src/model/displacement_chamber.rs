@@ -24,7 +24,7 @@ use std::f64::consts::TAU;
 
 use crate::model::chamber::orifice_flow;
 use crate::model::fluid::Fluid;
-use crate::model::pumping_group::PumpingGroup;
+use crate::model::pumping_group::{PistonKinematics, PumpingGroup};
 use crate::model::valve_plate::{Kidney, ValvePlate};
 use crate::sim::{Advance, Integrator, OdeSystem, State, NEVENT};
 
@@ -32,8 +32,8 @@ use crate::sim::{Advance, Integrator, OdeSystem, State, NEVENT};
 #[derive(Debug, Clone)]
 pub struct DisplacementChamber<'a> {
     pub group: &'a dyn PumpingGroup,
-    pub plate: ValvePlate,
-    pub fluid: Fluid,
+    pub plate: &'a ValvePlate,
+    pub fluid: &'a Fluid,
     /// Volume at the innermost piston position [m3].
     pub v_dead: f64,
     /// Innermost piston position over the swivel range [m].
@@ -92,7 +92,12 @@ impl DisplacementChamber<'_> {
     /// `dbeta`, shaft angle `theta` of this piston and speed `w`.
     #[inline]
     pub fn volume(&self, beta: f64, dbeta: f64, theta: f64, w: f64) -> (f64, f64) {
-        let k = self.group.piston(beta, theta);
+        self.volume_kin(&self.group.piston(beta, theta), dbeta, w)
+    }
+
+    /// Volume [m3] and its rate [m3/s] of the piston with kinematics `k`.
+    #[inline]
+    fn volume_kin(&self, k: &PistonKinematics, dbeta: f64, w: f64) -> (f64, f64) {
         let a = self.group.piston_area();
         (
             self.v_dead + a * (self.s_max - k.s),
@@ -100,15 +105,44 @@ impl DisplacementChamber<'_> {
         )
     }
 
-    /// Flows and state rate in state `z` at shaft angle `theta`.
+    /// Flows and state rate in state `z` at shaft angle `theta` (the
+    /// swivel held at `op.beta`).
     pub fn flows(&self, z: f64, theta: f64, op: &OperatingPoint) -> ChamberFlows {
-        let (v, dv) = self.volume(op.beta, 0.0, theta, op.w);
-        let p = self.fluid.pressure(z);
+        self.flows_moving(z, theta, 0.0, op)
+    }
+
+    /// Flows and state rate in state `z` at shaft angle `theta` with the
+    /// swivel at `op.beta` moving at `dbeta` [rad/s].
+    #[inline]
+    pub fn flows_moving(
+        &self,
+        z: f64,
+        theta: f64,
+        dbeta: f64,
+        op: &OperatingPoint,
+    ) -> ChamberFlows {
+        let k = self.group.piston(op.beta, theta);
+        self.flows_kin(z, theta, &k, dbeta, op)
+    }
+
+    /// As [`flows_moving`](Self::flows_moving) with the piston's
+    /// kinematics `k` at `(op.beta, theta)` given.
+    #[inline]
+    pub fn flows_kin(
+        &self,
+        z: f64,
+        theta: f64,
+        k: &PistonKinematics,
+        dbeta: f64,
+        op: &OperatingPoint,
+    ) -> ChamberFlows {
         let a = self.group.piston_area();
+        let (v, dv) = self.volume_kin(k, dbeta, op.w);
+        let p = self.fluid.pressure(z);
         let rho = self.fluid.rho0;
-        let q = |k: Kidney, pk: f64| {
+        let q = |kid: Kidney, pk: f64| {
             orifice_flow(
-                self.plate.opening(k, theta, a),
+                self.plate.opening(kid, theta, a),
                 pk - p,
                 self.cd,
                 rho,

@@ -27,10 +27,13 @@ fn inline(z: usize) -> InlineGroup {
 /// leakage, ports switching at the dead centres.
 fn kinematic_chamber(g: &dyn PumpingGroup, beta_max: f64) -> DisplacementChamber<'_> {
     let swept = g.displacement(beta_max).abs() / g.pistons() as f64;
+    // a test's chamber lives for the test: leaked so that it can borrow
+    let plate: &'static ValvePlate = Box::leak(Box::new(ValvePlate::ideal_switching()));
+    let fluid: &'static Fluid = Box::leak(Box::new(Fluid::oil_only(1e12, 870.0)));
     DisplacementChamber {
         group: g,
-        plate: ValvePlate::ideal_switching(),
-        fluid: Fluid::oil_only(1e12, 870.0),
+        plate,
+        fluid,
         v_dead: 0.05 * swept,
         s_max: innermost_position(g, 0.0, beta_max),
         cd: 0.7,
@@ -191,10 +194,9 @@ fn swivel_moment_is_the_virtual_work_of_the_chamber_pressures() {
 #[test]
 fn cycle_energy_balance_closes() {
     let g = inline(9);
-    let ch = DisplacementChamber {
-        group: &g,
-        plate: ValvePlate::assumed(),
-        fluid: Fluid {
+    let (plate, fluid) = (
+        ValvePlate::assumed(),
+        Fluid {
             k_oil: 1.6e9,
             r0: 0.001,
             p0: 1e5,
@@ -202,6 +204,11 @@ fn cycle_energy_balance_closes() {
             p_release: 1e4,
             rho0: 870.0,
         },
+    );
+    let ch = DisplacementChamber {
+        group: &g,
+        plate: &plate,
+        fluid: &fluid,
         v_dead: 11e-6,
         s_max: innermost_position(&g, 0.0, 20.0 * DEG),
         cd: 0.7,

@@ -59,6 +59,14 @@ impl PortResult {
 }
 
 impl LossModel {
+    /// Shaft friction torque [N.m] at speed `w` [rad/s] and port pressure
+    /// difference `dp` [Pa].
+    pub fn friction_torque(&self, w: f64, dp: f64) -> f64 {
+        let fade = w / (w * w + self.w_smooth * self.w_smooth).sqrt();
+        let tau = std::f64::consts::TAU;
+        self.c_visc * w + (self.t_coulomb + self.c_press * self.v_max * dp.abs() / tau) * fade
+    }
+
     /// Flows and torque for displacement `disp` [m3/rev] (signed with beta),
     /// shaft speed `w`, absolute pressures.
     pub fn evaluate(&self, disp: f64, w: f64, pa: f64, pb: f64, pd: f64) -> PortResult {
@@ -68,9 +76,7 @@ impl LossModel {
         let q_x = self.k_int * dp + self.v_comp * dp / self.bulk_modulus * w.abs() / tau;
         let q_ea = self.k_ext * (pa - pd);
         let q_eb = self.k_ext * (pb - pd);
-        let fade = w / (w * w + self.w_smooth * self.w_smooth).sqrt();
-        let t_f =
-            self.c_visc * w + (self.t_coulomb + self.c_press * self.v_max * dp.abs() / tau) * fade;
+        let t_f = self.friction_torque(w, dp);
         PortResult {
             q_a: q_geo - q_x + q_ea,
             q_b: -q_geo + q_x + q_eb,

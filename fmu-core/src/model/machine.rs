@@ -19,6 +19,7 @@ use crate::model::fluid::Fluid;
 use crate::model::losses::{LossModel, PortResult};
 use crate::model::mechanism::Mechanism;
 use crate::model::modules::Spring;
+use crate::model::piston_bank::{PistonBank, PistonSums};
 use crate::model::pulsation::{derived_difference, MadeFor, PulsationMode, PulsationTable};
 use crate::model::pulsation_derive::TableInputs;
 use crate::model::pumping_group::PumpingGroup;
@@ -144,6 +145,8 @@ pub struct Machine {
     pub tables: Tables,
     /// The valve plate (the derived pulsation tables' geometry).
     pub valve_plate: ValvePlate,
+    /// The piston-resolved pumping group (`pistons` mode only).
+    pub bank: Option<PistonBank>,
     pub losses: LossModel,
     pub valve_mode: bool,
     /// The oil of the setting chambers (free air, void below release).
@@ -176,6 +179,10 @@ impl Machine {
             k_gap: 2.0 * self.losses.k_ext / z,
             beta_min: self.beta_min,
             beta_max: self.beta_max,
+            s_max: self
+                .bank
+                .as_ref()
+                .map_or_else(std::cell::OnceCell::new, |b| b.s_max.into()),
             beta_ref: self.beta_max.abs().max(self.beta_min.abs()),
             dp_ref: self.p_rated,
             w_ref: self.w_rated,
@@ -237,6 +244,9 @@ pub struct Forces {
     pub q_tank: f64,
     pub mx: f64,
     pub mz: f64,
+    /// Sums over the pistons (`pistons` mode; set by the caller, see
+    /// [`Machine::forces_with_pistons`]).
+    pub bank: PistonSums,
 }
 
 impl Forces {
@@ -319,6 +329,26 @@ impl Machine {
         f
     }
 
+    /// [`Machine::forces`] in `pistons` mode: the chamber states `zs` (one
+    /// per piston) give the pistons' sums and the swivel moment (scaled by
+    /// `scale.pulsation` like the tables' moment); each chamber's state
+    /// rate into `rates` when given. Other modes: `forces`.
+    pub fn forces_with_pistons(
+        &self,
+        inp: &Inputs,
+        (beta, dbeta, phi): (f64, f64, f64),
+        p_state: [f64; 2],
+        zs: &[f64],
+        rates: Option<&mut [f64]>,
+    ) -> Forces {
+        let mut f = self.forces(inp, beta, dbeta, phi, p_state);
+        if self.bank.is_some() {
+            f.bank = self.piston_sums(inp, (beta, dbeta, phi), zs, rates);
+            f.t_pulsation = self.scale[3] * f.bank.moment;
+        }
+        f
+    }
+
     /// Pressure-pulsation torque on the swivel [N.m]:
     /// [`Machine::pulsation_lever`] times `|p_B - p_A|`.
     pub fn pulsation_torque(&self, inp: &Inputs, beta: f64, phi: f64) -> f64 {
@@ -350,7 +380,7 @@ impl Machine {
     /// machine neither pumps nor motors, and a switch there would make the
     /// torque jump with the sign of a speed near zero).
     pub fn pulsation_lever(&self, inp: &Inputs, beta: f64, phi: f64) -> f64 {
-        if self.pulsation == PulsationMode::Off {
+        if !matches!(self.pulsation, PulsationMode::Mean | PulsationMode::Table) {
             return 0.0;
         }
         let (Some(pump), Some(motor)) = (&self.tables.pump, &self.tables.motor) else {
@@ -443,7 +473,11 @@ impl Machine {
         (beta, dbeta, ddbeta, phi): (f64, f64, f64, f64),
         f: &Forces,
     ) -> PortResult {
-        let mut r = self.steady_ports(inp, beta);
+        let mut r = if self.bank.is_some() {
+            self.piston_ports(inp, beta, &f.bank)
+        } else {
+            self.steady_ports(inp, beta)
+        };
         if inp.pb >= inp.pa {
             r.q_b += f.q_swivel;
             r.q_a -= f.q_swivel;
@@ -486,6 +520,8 @@ mod chamber_tests;
 mod energy_tests;
 #[cfg(test)]
 mod kidney_tests;
+#[cfg(test)]
+mod piston_tests;
 #[cfg(test)]
 mod table_tests;
 #[cfg(test)]

@@ -12,6 +12,7 @@ pub mod losses;
 pub mod machine;
 pub mod mechanism;
 pub mod modules;
+pub mod piston_bank;
 pub mod pulsation;
 pub mod pulsation_derive;
 pub mod pulsation_grid;

@@ -155,6 +155,10 @@ pub const SLOTS: &[Slot] = &[
                 "period mean of the pulsation table only (long duty cycles)",
             ),
             ("table", "full pulsation table at the current shaft angle"),
+            (
+                "pistons",
+                "every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple",
+            ),
         ],
         description: "Pressure-pulsation torque",
         default: None,

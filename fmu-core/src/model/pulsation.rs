@@ -61,6 +61,9 @@ pub enum PulsationMode {
     Mean = 2,
     /// The full table at the current shaft angle.
     Table = 3,
+    /// Every displacement chamber resolved: one pressure state per piston
+    /// (`model::piston_bank`); no table.
+    Pistons = 4,
 }
 
 impl PulsationMode {
@@ -69,6 +72,7 @@ impl PulsationMode {
             1 => Some(PulsationMode::Off),
             2 => Some(PulsationMode::Mean),
             3 => Some(PulsationMode::Table),
+            4 => Some(PulsationMode::Pistons),
             _ => None,
         }
     }

@@ -60,6 +60,10 @@ pub struct TableInputs<'a> {
     /// Swivel range [rad] (for the innermost piston position).
     pub beta_min: f64,
     pub beta_max: f64,
+    /// Innermost piston position over the swivel range [m]
+    /// ([`innermost_position`], computed once, when a chamber is first
+    /// needed: the fingerprint alone does not need it).
+    pub s_max: std::cell::OnceCell<f64>,
     /// Reference swivel angle [rad], pressure difference [Pa], speed [rad/s].
     pub beta_ref: f64,
     pub dp_ref: f64,
@@ -71,10 +75,12 @@ impl TableInputs<'_> {
     pub fn chamber(&self) -> DisplacementChamber<'_> {
         DisplacementChamber {
             group: self.group,
-            plate: self.plate.clone(),
-            fluid: self.fluid.clone(),
+            plate: &self.plate,
+            fluid: &self.fluid,
             v_dead: self.v_dead,
-            s_max: innermost_position(self.group, self.beta_min, self.beta_max),
+            s_max: *self
+                .s_max
+                .get_or_init(|| innermost_position(self.group, self.beta_min, self.beta_max)),
             cd: self.cd,
             dp_t: self.dp_t,
             k_gap: self.k_gap,

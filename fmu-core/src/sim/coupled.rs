@@ -8,7 +8,9 @@ use crate::error::{Logger, ModelError};
 use crate::model::losses::PortResult;
 use crate::model::machine::{Inputs, Machine};
 use crate::model::swivel::SwivelMode;
-use crate::sim::machine_piece::{pstate, snap_to_stops, swivel_event_count, Piece, IB, IPHI, IV};
+use crate::sim::machine_piece::{
+    pstate, snap_to_stops, swivel_event_count, Piece, IB, IPHI, IV, NP,
+};
 use crate::sim::{Advance, Integrator, OdeSystem, State, EVENT_BUDGET, NEVENT, NMAX, STEP_BUDGET};
 
 /// State dimension of a monolithic reference: the machines' states followed
@@ -261,9 +263,9 @@ pub trait CoupledMachineModel {
     /// The inputs held over the step (the circuit overrides those it sets).
     fn held_inputs(&self) -> Inputs;
     /// The machine's states (layout of `sim::machine_piece`) and swivel mode.
-    fn motion(&self) -> (&State, SwivelMode);
+    fn motion(&self) -> (&State<NP>, SwivelMode);
     /// Mutable access to the states and the swivel mode.
-    fn motion_mut(&mut self) -> (&mut State, &mut SwivelMode);
+    fn motion_mut(&mut self) -> (&mut State<NP>, &mut SwivelMode);
     /// At the end of a coupled step: keep the inputs the circuit set (so the
     /// outputs and a later stand-alone step see them), the time reached
     /// [s], and update the outputs.
@@ -289,6 +291,11 @@ fn assembled<M: CoupledMachineModel>(machines: &[&mut M]) -> Result<Vec<Arc<Mach
     let mut models = Vec::with_capacity(machines.len());
     for mm in machines.iter() {
         match mm.assembled() {
+            Some(m) if m.bank.is_some() => {
+                return Err(ModelError(
+                    "module.pulsation = pistons is not available in a coupled (monolithic) solver; use table or mean there".into(),
+                ))
+            }
             Some(m) => models.push(m),
             None => return Err(ModelError("machine is not initialized".into())),
         }
@@ -414,11 +421,11 @@ impl<'a> Coupling<'a> {
         machines: &mut [&mut M],
         k: usize,
         y: &State<NREF>,
-        f: impl FnOnce(&mut Piece, &mut State),
+        f: impl FnOnce(&mut Piece<NP>, &mut State<NP>),
     ) {
         let inp = self.inputs_now(machines, y)[k].1;
         let (ym, mode) = machines[k].motion_mut();
-        let mut piece = Piece {
+        let mut piece = Piece::<NP> {
             m: &self.models[k],
             inp: &inp,
             mode: *mode,

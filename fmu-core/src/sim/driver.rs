@@ -9,7 +9,7 @@
 //! importer's huge step or an end-stop chatter never hangs it.
 
 use crate::error::{Category, Logger, Severity};
-use crate::sim::{Advance, Integrator, OdeSystem, State};
+use crate::sim::{Advance, Integrator, OdeSystem, State, NMAX};
 
 /// Default relative tolerance when the importer gives none.
 pub const DEFAULT_RTOL: f64 = 1e-6;
@@ -30,7 +30,7 @@ pub fn relative_tolerance(tolerance: Option<f64>) -> f64 {
 /// A model's ODE over one smooth piece (inputs held) and what happens at
 /// the ends of its pieces. The hooks may change the state and the mode the
 /// next piece integrates with.
-pub trait Piecewise: OdeSystem {
+pub trait Piecewise<const N: usize = NMAX>: OdeSystem<N> {
     /// What the budget warning calls the events ("events", "swivel events").
     const EVENTS: &'static str;
     /// Added after the time in the event-budget warning (a likely cause).
@@ -40,13 +40,13 @@ pub trait Piecewise: OdeSystem {
 
     /// At the start of the communication step: make the mode consistent
     /// with the inputs (a held motion may be released by a changed input).
-    fn settle(&mut self, _y: &mut State, _t: f64, _log: &mut dyn Logger) {}
+    fn settle(&mut self, _y: &mut State<N>, _t: f64, _log: &mut dyn Logger) {}
 
     /// After a piece that reached the end of the step without an event.
-    fn piece_done(&mut self, _y: &mut State, _t: f64, _log: &mut dyn Logger) {}
+    fn piece_done(&mut self, _y: &mut State<N>, _t: f64, _log: &mut dyn Logger) {}
 
     /// Handle event function `k`, located at `t`: change the state or mode.
-    fn event(&mut self, y: &mut State, k: usize, t: f64, log: &mut dyn Logger);
+    fn event(&mut self, y: &mut State<N>, k: usize, t: f64, log: &mut dyn Logger);
 }
 
 /// How a communication step ended.
@@ -61,10 +61,10 @@ pub enum StepEnd {
 
 /// Advance `y` from `t` by `h` with `sys` (its inputs held), integrator
 /// `integ` keeping its step-size memory across calls.
-pub fn communication_step<S: Piecewise>(
+pub fn communication_step<const N: usize, S: Piecewise<N>>(
     sys: &mut S,
-    y: &mut State,
-    integ: &mut Integrator,
+    y: &mut State<N>,
+    integ: &mut Integrator<N>,
     t: f64,
     h: f64,
     rtol: f64,

@@ -1,49 +1,141 @@
 //! The ODE of one smooth piece of a machine's motion: the swivel and the
-//! shaft angle, and in valve mode the setting-chamber pressures, with the
-//! inputs and the swivel mode held. The mode changes (end stops, stick and
-//! slip) happen between pieces, at the events this piece's event functions
-//! locate.
+//! shaft angle, in valve mode the setting-chamber pressures, and in
+//! `pistons` mode the displacement chambers, with the inputs and the
+//! swivel mode held. The mode changes (end stops, stick and slip) happen
+//! between pieces, at the events this piece's event functions locate.
 
 use crate::error::{Category, Logger, Severity};
 use crate::model::fluid::EVENT_NAMES;
 use crate::model::machine::{Forces, Inputs, Machine};
+use crate::model::piston_bank::{operating_point, MAX_PISTONS};
 use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
 use crate::sim::driver::Piecewise;
-use crate::sim::{OdeSystem, State, NEVENT, NMAX};
+use crate::sim::{fd_column, Matrix, OdeSystem, State, NEVENT, NMAX};
 
 /// State layout: [beta, dbeta, phi, z_chamber_A, z_chamber_B], `z` the
 /// chamber state of `model::fluid` (the pressure, or below the release
-/// pressure the void).
+/// pressure the void); in `pistons` mode then the volumes delivered into
+/// ports A and B since the start of the communication step, and the state
+/// of each displacement chamber (piston 0 first).
 pub(crate) const IB: usize = 0;
 pub(crate) const IV: usize = 1;
 pub(crate) const IPHI: usize = 2;
 pub(crate) const IP: usize = 3;
+pub(crate) const IQA: usize = 5;
+pub(crate) const IQB: usize = 6;
+pub(crate) const IPIST: usize = 7;
+/// State dimension of a piston-resolved machine.
+pub(crate) const NP: usize = IPIST + MAX_PISTONS;
 
 #[inline]
-pub(crate) fn pstate(y: &State) -> [f64; 2] {
+pub(crate) fn pstate<const N: usize>(y: &State<N>) -> [f64; 2] {
     [y[IP], y[IP + 1]]
 }
 
 /// A machine over one smooth piece: its inputs held, its swivel mode
-/// (changed by the hooks between pieces).
-pub(crate) struct Piece<'a> {
+/// (changed by the hooks between pieces). `N`: [`NMAX`], or [`NP`] for a
+/// piston-resolved machine.
+pub(crate) struct Piece<'a, const N: usize = NMAX> {
     pub(crate) m: &'a Machine,
     pub(crate) inp: &'a Inputs,
     pub(crate) mode: SwivelMode,
     pub(crate) rtol: f64,
 }
 
-impl OdeSystem for Piece<'_> {
-    fn dim(&self) -> usize {
-        3 + self.m.chambers.len()
+/// Number of displacement-chamber states of `m` (0 unless `pistons`).
+#[inline]
+pub(crate) fn piston_count(m: &Machine) -> usize {
+    if m.bank.is_some() {
+        m.group.pistons()
+    } else {
+        0
+    }
+}
+
+/// The forces at state `y` with swivel rate `dbeta` (the pistons' moment
+/// included in `pistons` mode).
+#[inline]
+pub(crate) fn forces_at<const N: usize>(
+    m: &Machine,
+    inp: &Inputs,
+    y: &State<N>,
+    dbeta: f64,
+) -> Forces {
+    let np = piston_count(m);
+    if np == 0 {
+        return m.forces(inp, y[IB], dbeta, y[IPHI], pstate(y));
+    }
+    let zs = &y[IPIST..IPIST + np];
+    m.forces_with_pistons(inp, (y[IB], dbeta, y[IPHI]), pstate(y), zs, None)
+}
+
+impl<const N: usize> Piece<'_, N> {
+    #[inline]
+    fn forces_at(&self, y: &State<N>, dbeta: f64) -> Forces {
+        forces_at(self.m, self.inp, y, dbeta)
     }
 
-    fn rhs(&self, y: &State, dy: &mut State) {
-        let (beta, dbeta) = match self.mode {
+    /// Swivel angle and rate at `y` (the rate zero unless free).
+    #[inline]
+    fn motion(&self, y: &State<N>) -> (f64, f64) {
+        match self.mode {
             SwivelMode::Free { .. } => (y[IB], y[IV]),
             _ => (y[IB], 0.0),
+        }
+    }
+
+    /// The piston columns of the Jacobian: chamber `i`'s rate depends on
+    /// its own state only; the swivel acceleration and the delivered
+    /// volumes on each (the arrow's border), all from one piston
+    /// evaluation each.
+    fn piston_columns(&self, y: &State<N>, f: &Forces, j: &mut Matrix<N>) {
+        let m = self.m;
+        let Some(bank) = &m.bank else { return };
+        let ch = m.chamber_model(bank);
+        let (beta, dbeta) = self.motion(y);
+        let op = operating_point(self.inp, beta);
+        let free = matches!(self.mode, SwivelMode::Free { .. });
+        let atol = self.atol();
+        for i in 0..piston_count(m) {
+            let c = IPIST + i;
+            let theta = m.piston_angle(i, y[IPHI]);
+            let k = m.group.piston(beta, theta);
+            let d = 1.5e-8 * y[c].abs().max(atol[c] * 1e3).max(1e-12);
+            let t0 = Machine::piston_terms(&ch, &k, y[c], theta, dbeta, &op);
+            let t1 = Machine::piston_terms(&ch, &k, y[c] + d, theta, dbeta, &op);
+            j[c][c] = (t1.flows.dz - t0.flows.dz) / d;
+            j[IQA][c] = (t1.flows.q_a - t0.flows.q_a) / d;
+            j[IQB][c] = (t1.flows.q_b - t0.flows.q_b) / d;
+            if free {
+                j[IV][c] = m.scale[3] * (t1.moment - t0.moment) / d / f.j_eff;
+            }
+        }
+    }
+}
+
+impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
+    fn dim(&self) -> usize {
+        match piston_count(self.m) {
+            0 => 3 + self.m.chambers.len(),
+            np => IPIST + np,
+        }
+    }
+
+    fn rhs(&self, y: &State<N>, dy: &mut State<N>) {
+        let (beta, dbeta) = self.motion(y);
+        let np = piston_count(self.m);
+        let f = if np == 0 {
+            self.m.forces(self.inp, beta, dbeta, y[IPHI], pstate(y))
+        } else {
+            let (zs, rates) = (&y[IPIST..IPIST + np], &mut dy[IPIST..IPIST + np]);
+            let motion = (beta, dbeta, y[IPHI]);
+            let f = self
+                .m
+                .forces_with_pistons(self.inp, motion, pstate(y), zs, Some(rates));
+            dy[IQA] = f.bank.q_a;
+            dy[IQB] = f.bank.q_b;
+            f
         };
-        let f = self.m.forces(self.inp, beta, dbeta, y[IPHI], pstate(y));
         dy[IPHI] = self.inp.w;
         match self.mode {
             SwivelMode::Free { .. } => {
@@ -67,29 +159,57 @@ impl OdeSystem for Piece<'_> {
                 0.0
             };
         }
-        for d in dy.iter_mut().skip(3 + self.m.chambers.len()) {
-            *d = 0.0;
+        if np == 0 {
+            for d in dy.iter_mut().skip(3 + self.m.chambers.len()) {
+                *d = 0.0;
+            }
+        } else {
+            dy[IP + self.m.chambers.len()..IQA].fill(0.0);
+            dy[IPIST + np..].fill(0.0);
         }
     }
 
-    fn events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize {
-        let n = self.swivel_events(y, g);
-        if !self.m.valve_mode {
-            return n;
-        }
+    fn events(&self, y: &State<N>, g: &mut [f64; NEVENT]) -> usize {
+        let mut n = self.swivel_events(y, g);
         let fl = &self.m.fluid;
-        (0..self.m.chambers.len()).fold(n, |k, c| k + fl.events(y[IP + c], &mut g[k..]))
+        if self.m.valve_mode {
+            n = (0..self.m.chambers.len()).fold(n, |k, c| k + fl.events(y[IP + c], &mut g[k..]));
+        }
+        (0..piston_count(self.m)).fold(n, |k, i| k + fl.events(y[IPIST + i], &mut g[k..]))
     }
 
-    fn atol(&self) -> State {
+    fn atol(&self) -> State<N> {
         let r = self.rtol;
-        let mut a = [1.0; NMAX];
+        let mut a = [1.0; N];
         a[IB] = r * 1e-2;
         a[IV] = r * 1e-1;
         a[IPHI] = 1e30; // linear in time; never limits the step
         a[IP] = r * 1e5;
         a[IP + 1] = r * 1e5;
+        if piston_count(self.m) > 0 {
+            // the delivered volumes are quadratures of flows the chamber
+            // states already control
+            a[IQA] = 1e30;
+            a[IQB] = 1e30;
+            a[IPIST..].fill(r * 1e5);
+        }
         a
+    }
+
+    fn jacobian(&self, y: &State<N>, f0: &State<N>, n: usize, j: &mut Matrix<N>) -> Option<u64> {
+        if piston_count(self.m) == 0 {
+            return None;
+        }
+        let atol = self.atol();
+        // the swivel, the shaft angle and the setting chambers: whole
+        // columns; nothing depends on the delivered volumes
+        for c in IB..IQA {
+            fd_column(self, y, f0, (c, n), &atol, j);
+        }
+        let f = self.forces_at(y, self.motion(y).1);
+        self.piston_columns(y, &f, j);
+        // five right-hand sides and two evaluations of every piston
+        Some(7)
     }
 }
 
@@ -108,10 +228,10 @@ pub(crate) fn swivel_event_count(mode: SwivelMode) -> usize {
     }
 }
 
-impl Piece<'_> {
+impl<const N: usize> Piece<'_, N> {
     /// The swivel's event functions in the current mode (see
     /// [`swivel_event_count`]).
-    fn swivel_events(&self, y: &State, g: &mut [f64; NEVENT]) -> usize {
+    fn swivel_events(&self, y: &State<N>, g: &mut [f64; NEVENT]) -> usize {
         match self.mode {
             SwivelMode::Free { dir } => {
                 g[0] = y[IB] - self.m.beta_max;
@@ -120,26 +240,17 @@ impl Piece<'_> {
                 3
             }
             SwivelMode::Stuck => {
-                let t = self
-                    .m
-                    .forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y))
-                    .active();
+                let t = self.forces_at(y, 0.0).active();
                 g[0] = t - self.m.friction.stiction;
                 g[1] = -t - self.m.friction.stiction;
                 2
             }
             SwivelMode::AtMax => {
-                g[0] = -self
-                    .m
-                    .forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y))
-                    .active();
+                g[0] = -self.forces_at(y, 0.0).active();
                 1
             }
             SwivelMode::AtMin => {
-                g[0] = self
-                    .m
-                    .forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y))
-                    .active();
+                g[0] = self.forces_at(y, 0.0).active();
                 1
             }
         }
@@ -147,13 +258,13 @@ impl Piece<'_> {
 
     /// Make the mode consistent with the current inputs (a held swivel may be
     /// released by a changed input at a communication point).
-    pub(crate) fn settle_mode(&mut self, y: &State, t: f64, log: &mut dyn Logger) {
+    pub(crate) fn settle_mode(&mut self, y: &State<N>, t: f64, log: &mut dyn Logger) {
         let m = self.m;
         let mode = self.mode;
         if matches!(mode, SwivelMode::Free { .. }) {
             return;
         }
-        let ta = m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y)).active();
+        let ta = self.forces_at(y, 0.0).active();
         let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
         if new != mode {
             log.log(
@@ -170,20 +281,32 @@ impl Piece<'_> {
     }
 
     /// Change mode after event `k`.
-    pub(crate) fn handle_event(&mut self, y: &mut State, k: usize, t: f64, log: &mut dyn Logger) {
+    pub(crate) fn handle_event(
+        &mut self,
+        y: &mut State<N>,
+        k: usize,
+        t: f64,
+        log: &mut dyn Logger,
+    ) {
         let n_swivel = swivel_event_count(self.mode);
         if k >= n_swivel {
             // A chamber's void opens or closes: no state changes, the piece
             // only ends at the kink of the chamber equation.
             let (c, which) = ((k - n_swivel) / 2, (k - n_swivel) % 2);
+            let setting = if self.m.valve_mode {
+                self.m.chambers.len()
+            } else {
+                0
+            };
+            let what = if c < setting {
+                format!("chamber {}", ["A", "B"][c.min(1)])
+            } else {
+                format!("displacement chamber {}", c - setting)
+            };
             log.log(
                 Severity::Info,
                 Category::Events,
-                &format!(
-                    "t = {t:.6} s: chamber {} {}",
-                    ["A", "B"][c.min(1)],
-                    EVENT_NAMES[which]
-                ),
+                &format!("t = {t:.6} s: {what} {}", EVENT_NAMES[which]),
             );
             return;
         }
@@ -197,7 +320,7 @@ impl Piece<'_> {
             }
         }
         y[IV] = 0.0;
-        let ta = m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y)).active();
+        let ta = self.forces_at(y, 0.0).active();
         let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
         if !matches!(old, SwivelMode::Free { .. }) && new == old {
             // Released exactly at the threshold: move in the torque's direction.
@@ -232,14 +355,14 @@ impl Piece<'_> {
     }
 
     /// Karnopp stick band: a decelerating swivel slower than the band sticks.
-    pub(crate) fn stick_band(&mut self, y: &mut State, t: f64, log: &mut dyn Logger) {
+    pub(crate) fn stick_band(&mut self, y: &mut State<N>, t: f64, log: &mut dyn Logger) {
         let m = self.m;
         if let SwivelMode::Free { dir } = self.mode {
             if y[IV].abs() < m.friction.stick_band {
-                let f = m.forces(self.inp, y[IB], y[IV], y[IPHI], pstate(y));
+                let f = self.forces_at(y, y[IV]);
                 let (tf, _) = reactions(self.mode, f.active(), y[IV], &m.friction);
                 let decel = (f.active() + tf) * dir < 0.0;
-                let ta0 = m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y)).active();
+                let ta0 = self.forces_at(y, 0.0).active();
                 if decel && ta0.abs() <= m.friction.stiction {
                     y[IV] = 0.0;
                     self.mode = SwivelMode::Stuck;
@@ -257,27 +380,27 @@ impl Piece<'_> {
     }
 }
 
-impl Piecewise for Piece<'_> {
+impl<const N: usize> Piecewise<N> for Piece<'_, N> {
     const EVENTS: &'static str = "swivel events";
     const EVENT_BUDGET_NOTE: &'static str = " (end-stop chatter)";
     const STEP_BUDGET_HINT: &'static str =
         ". Use shorter communication steps, or module.pulsation = mean for long steps";
 
-    fn settle(&mut self, y: &mut State, t: f64, log: &mut dyn Logger) {
+    fn settle(&mut self, y: &mut State<N>, t: f64, log: &mut dyn Logger) {
         self.settle_mode(y, t, log);
     }
 
-    fn piece_done(&mut self, y: &mut State, t: f64, log: &mut dyn Logger) {
+    fn piece_done(&mut self, y: &mut State<N>, t: f64, log: &mut dyn Logger) {
         self.stick_band(y, t, log);
     }
 
-    fn event(&mut self, y: &mut State, k: usize, t: f64, log: &mut dyn Logger) {
+    fn event(&mut self, y: &mut State<N>, k: usize, t: f64, log: &mut dyn Logger) {
         self.handle_event(y, k, t, log);
     }
 }
 
 /// Snap a stop contact that drifted by rounding back onto the stop.
-pub(crate) fn snap_to_stops(m: &Machine, y: &mut State) {
+pub(crate) fn snap_to_stops<const N: usize>(m: &Machine, y: &mut State<N>) {
     let b = y[IB];
     if b > m.beta_max + STOP_TOLERANCE || b < m.beta_min - STOP_TOLERANCE {
         y[IB] = b.clamp(m.beta_min, m.beta_max);

@@ -18,7 +18,9 @@ pub use driver::{
     communication_step, relative_tolerance, Piecewise, StepEnd, DEFAULT_RTOL, EVENT_BUDGET,
     STEP_BUDGET,
 };
-pub use rosenbrock::{Advance, Integrator, OdeSystem, SimError, State, NEVENT, NMAX};
+pub use rosenbrock::{
+    fd_column, Advance, Integrator, Matrix, OdeSystem, SimError, State, NEVENT, NMAX,
+};
 
 /// Events are located to within this time [s].
 pub const EVENT_TIME_TOL: f64 = 1e-11;

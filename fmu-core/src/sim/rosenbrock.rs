@@ -5,9 +5,11 @@
 /// The integrator is generic in the dimension `N`: a monolithic reference of
 /// a larger circuit uses its own.
 pub const NMAX: usize = 10;
-/// Largest number of event functions: two machines with seven each (three
-/// of the swivel, two per setting chamber for its void), or a component's.
-pub const NEVENT: usize = 16;
+/// Largest number of event functions: a piston-resolved machine (three of
+/// the swivel, two per setting chamber and two per displacement chamber
+/// for its void: 3 + 4 + 26), two machines with seven each, or a
+/// component's.
+pub const NEVENT: usize = 33;
 
 /// A state vector of dimension `N`; only the leading `dim()` entries are in use.
 pub type State<const N: usize = NMAX> = [f64; N];
@@ -30,6 +32,42 @@ pub trait OdeSystem<const N: usize = NMAX> {
     /// barely move.
     fn max_error_norm(&self) -> bool {
         false
+    }
+    /// A Jacobian formed with the system's structure: fill the leading
+    /// `n` rows and columns of `j` at `y` (`f0 = f(y)`) and return what it
+    /// cost in right-hand-side evaluations; `None` (the default): the
+    /// integrator differences every column ([`fd_column`]).
+    fn jacobian(
+        &self,
+        _y: &State<N>,
+        _f0: &State<N>,
+        _n: usize,
+        _j: &mut Matrix<N>,
+    ) -> Option<u64> {
+        None
+    }
+}
+
+/// A dense `N` by `N` matrix (rows of columns).
+pub type Matrix<const N: usize> = [[f64; N]; N];
+
+/// Column `c` of the Jacobian of `sys` at `y` (`f0 = f(y)`) by a forward
+/// difference into the leading `n` rows of `j`.
+pub fn fd_column<const N: usize, S: OdeSystem<N> + ?Sized>(
+    sys: &S,
+    y: &State<N>,
+    f0: &State<N>,
+    (c, n): (usize, usize),
+    atol: &State<N>,
+    j: &mut Matrix<N>,
+) {
+    let d = 1.5e-8 * y[c].abs().max(atol[c] * 1e3).max(1e-12);
+    let mut yp = *y;
+    yp[c] = y[c] + d;
+    let mut fp = [0.0; N];
+    sys.rhs(&yp, &mut fp);
+    for r in 0..n {
+        j[r][c] = (fp[r] - f0[r]) / d;
     }
 }
 
@@ -57,7 +95,7 @@ impl<const N: usize> Default for Integrator<N> {
     }
 }
 
-type M<const N: usize> = [[f64; N]; N];
+type M<const N: usize> = Matrix<N>;
 
 /// Where an accepted step starts: what every trial step from it (and the
 /// location of an event within it) needs.
@@ -188,18 +226,14 @@ impl<const N: usize> Integrator<N> {
         n: usize,
     ) -> M<N> {
         let mut j: M<N> = [[0.0; N]; N];
+        if let Some(evals) = sys.jacobian(y, f0, n, &mut j) {
+            self.rhs_evals += evals;
+            return j;
+        }
         let atol = sys.atol();
-        let mut yp = *y;
-        let mut fp = [0.0; N];
         for c in 0..n {
-            let d = 1.5e-8 * y[c].abs().max(atol[c] * 1e3).max(1e-12);
-            yp[c] = y[c] + d;
-            sys.rhs(&yp, &mut fp);
+            fd_column(sys, y, f0, (c, n), &atol, &mut j);
             self.rhs_evals += 1;
-            for r in 0..n {
-                j[r][c] = (fp[r] - f0[r]) / d;
-            }
-            yp[c] = y[c];
         }
         j
     }

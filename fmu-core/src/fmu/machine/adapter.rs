@@ -15,7 +15,9 @@ use crate::model::machine::{Inputs, Machine, Tables};
 use crate::model::swivel::{at_rest_mode, SwivelMode};
 use crate::registry::{Registry, Values};
 use crate::sim::coupled::CoupledMachineModel;
-use crate::sim::machine_piece::{pstate, snap_to_stops, Piece, IB, IP, IPHI, IV};
+use crate::sim::machine_piece::{
+    forces_at, piston_count, snap_to_stops, Piece, IB, IP, IPHI, IPIST, IQA, IQB, IV, NP,
+};
 use crate::sim::{
     communication_step, relative_tolerance, Integrator, State, StepEnd, DEFAULT_RTOL, NMAX,
 };
@@ -24,13 +26,24 @@ use crate::slave::{Category, Logger, ModelError, Severity, SimModel, StepOutcome
 /// Port pressure (absolute) below which a warning is logged [Pa].
 pub const LOW_PRESSURE_WARNING: f64 = 0.8e5;
 
+/// Layout of a machine's serialized state: 2 since the displacement
+/// chambers of `pistons` mode (20 states; layout 1 had 10).
+const STATE_LAYOUT: u32 = 2;
+
 /// Dynamic state of a machine instance.
 #[derive(Debug, Clone)]
 struct Dynamic {
     time: f64,
-    y: State,
+    /// The states (layout of `sim::machine_piece`; the first [`NMAX`]
+    /// unless `pistons`).
+    y: State<NP>,
     mode: SwivelMode,
     integrator: Integrator,
+    /// The integrator of a piston-resolved machine.
+    integrator_p: Integrator<NP>,
+    /// Length of the last communication step [s] (0 before the first):
+    /// the delivered volumes over it give the step-mean port flows.
+    last_h: f64,
     warned_pressure: bool,
     warned_speed: bool,
     warned_low_pressure: bool,
@@ -133,9 +146,11 @@ impl MachineModel {
             start_time: 0.0,
             dynamic: Dynamic {
                 time: 0.0,
-                y: [0.0; NMAX],
+                y: [0.0; NP],
                 mode: SwivelMode::Stuck,
                 integrator: Integrator::new(1e-3),
+                integrator_p: Integrator::new(1e-3),
+                last_h: 0.0,
                 warned_pressure: false,
                 warned_speed: false,
                 warned_low_pressure: false,
@@ -189,6 +204,18 @@ impl MachineModel {
         Ok(())
     }
 
+    /// Internal steps, rejected steps and right-hand-side evaluations of
+    /// the integrator in use since initialization (benchmarks).
+    pub fn integrator_counts(&self) -> (u64, u64, u64) {
+        let d = &self.dynamic;
+        let (a, b) = (&d.integrator, &d.integrator_p);
+        (
+            a.steps + b.steps,
+            a.rejected + b.rejected,
+            a.rhs_evals + b.rhs_evals,
+        )
+    }
+
     /// The assembled machine (after initialization).
     pub fn machine(&self) -> Option<&Machine> {
         self.machine.as_deref()
@@ -240,7 +267,7 @@ impl MachineModel {
             Machine::from_values(&self.registry, &self.values, &self.tables).map_err(ModelError)?;
         let r = &self.values.reals;
         let s = &self.slots;
-        let mut y = [0.0; NMAX];
+        let mut y = [0.0; NP];
         y[IB] = r[s.beta_start];
         y[IV] = r[s.velocity_start];
         let inp = self.inputs();
@@ -253,7 +280,9 @@ impl MachineModel {
                 inp.p_meas[c]
             };
         }
-        let f = m.forces(&inp, y[IB], y[IV], 0.0, pstate(&y));
+        let np = piston_count(&m);
+        m.piston_start(&inp, 0.0, &mut y[IPIST..IPIST + np]);
+        let f = forces_at(&m, &inp, &y, y[IV]);
         let mode = if y[IV] != 0.0 {
             SwivelMode::Free {
                 dir: y[IV].signum(),
@@ -265,6 +294,8 @@ impl MachineModel {
         self.dynamic.y = y;
         self.dynamic.mode = mode;
         self.dynamic.integrator = Integrator::new(1e-3);
+        self.dynamic.integrator_p = Integrator::new(1e-3);
+        self.dynamic.last_h = 0.0;
         self.machine = Some(Arc::new(m));
         self.write_outputs();
         Ok(())
@@ -274,7 +305,8 @@ impl MachineModel {
         let Some(m) = self.machine.clone() else {
             return;
         };
-        let ctx = OutputCtx::new(&m, self.inputs(), self.dynamic.y, self.dynamic.mode);
+        let d = &self.dynamic;
+        let ctx = OutputCtx::new(&m, self.inputs(), d.y, d.mode, d.last_h);
         let s = self.slots.clone();
         write_outputs(&ctx, &s.outputs, &mut self.values.reals);
         self.values.reals[s.displacement_max] = m.v_max;
@@ -346,6 +378,46 @@ impl MachineModel {
         warned
     }
 
+    /// Integrate the machine over the communication step `[t, t + h]`
+    /// (the piston-resolved machine on its larger state, with its delivered
+    /// volumes counted from zero).
+    fn advance(
+        &mut self,
+        m: &Machine,
+        inp: &Inputs,
+        t: f64,
+        h: f64,
+        log: &mut dyn Logger,
+    ) -> StepEnd {
+        let (d, rtol) = (&mut self.dynamic, self.rtol);
+        if piston_count(m) > 0 {
+            d.y[IQA] = 0.0;
+            d.y[IQB] = 0.0;
+            let mut piece = Piece::<NP> {
+                m,
+                inp,
+                mode: d.mode,
+                rtol,
+            };
+            let end =
+                communication_step(&mut piece, &mut d.y, &mut d.integrator_p, t, h, rtol, log);
+            d.mode = piece.mode;
+            return end;
+        }
+        let mut piece = Piece::<NMAX> {
+            m,
+            inp,
+            mode: d.mode,
+            rtol,
+        };
+        let mut y = [0.0; NMAX];
+        y.copy_from_slice(&d.y[..NMAX]);
+        let end = communication_step(&mut piece, &mut y, &mut d.integrator, t, h, rtol, log);
+        d.y[..NMAX].copy_from_slice(&y);
+        d.mode = piece.mode;
+        end
+    }
+
     fn discard(&mut self, t: f64) -> StepOutcome {
         self.dynamic.time = t;
         self.write_outputs();
@@ -358,7 +430,10 @@ impl MachineModel {
 impl MachineModel {
     /// Number of the machine's own states.
     pub fn machine_dim(&self) -> usize {
-        self.machine.as_ref().map_or(0, |m| 3 + m.chambers.len())
+        self.machine.as_ref().map_or(0, |m| match piston_count(m) {
+            0 => 3 + m.chambers.len(),
+            np => IPIST + np,
+        })
     }
 
     /// Write the inputs a coupled circuit set, so outputs and a later
@@ -393,10 +468,10 @@ impl CoupledMachineModel for MachineModel {
     fn held_inputs(&self) -> Inputs {
         self.inputs()
     }
-    fn motion(&self) -> (&State, SwivelMode) {
+    fn motion(&self) -> (&State<NP>, SwivelMode) {
         (&self.dynamic.y, self.dynamic.mode)
     }
-    fn motion_mut(&mut self) -> (&mut State, &mut SwivelMode) {
+    fn motion_mut(&mut self) -> (&mut State<NP>, &mut SwivelMode) {
         (&mut self.dynamic.y, &mut self.dynamic.mode)
     }
     fn end_coupled_step(&mut self, inputs: &Inputs, t_end: f64) {
@@ -440,23 +515,11 @@ impl SimModel for MachineModel {
         let inp = self.inputs();
         let t_end = t + h;
         self.dynamic.y[IPHI] = self.dynamic.y[IPHI].rem_euclid(std::f64::consts::TAU);
-        let mut piece = Piece {
-            m: &m,
-            inp: &inp,
-            mode: self.dynamic.mode,
-            rtol: self.rtol,
+        let end = self.advance(&m, &inp, t, h, log);
+        self.dynamic.last_h = match end {
+            StepEnd::Reached => h,
+            StepEnd::Discarded(t_stop) => t_stop - t,
         };
-        let d = &mut self.dynamic;
-        let end = communication_step(
-            &mut piece,
-            &mut d.y,
-            &mut d.integrator,
-            t,
-            h,
-            self.rtol,
-            log,
-        );
-        d.mode = piece.mode;
         if let StepEnd::Discarded(t_stop) = end {
             return Ok(self.discard(t_stop));
         }
@@ -491,6 +554,7 @@ impl SimModel for MachineModel {
 
     fn serialize_state(&self) -> Vec<u8> {
         let mut w = crate::state_bytes::Writer::new("machine");
+        w.u32(STATE_LAYOUT);
         w.values(&self.values);
         w.f64(self.rtol);
         w.f64(self.start_time);
@@ -503,20 +567,30 @@ impl SimModel for MachineModel {
         w.i32(code);
         w.f64(dir);
         w.f64(self.dynamic.integrator.h);
+        w.f64(self.dynamic.integrator_p.h);
+        w.f64(self.dynamic.last_h);
         w.i32(self.dynamic.last_op_mode);
         w.finish()
     }
 
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = crate::state_bytes::Reader::new(bytes, "machine")?;
+        let layout = r.u32()?;
+        if layout != STATE_LAYOUT {
+            return Err(ModelError(format!(
+                "serialized FMU state has machine state layout {layout}; this library reads layout {STATE_LAYOUT} (a state saved by another version)"
+            )));
+        }
         let values = r.checked_values(&self.registry, &self.values)?;
         let rtol = r.f64()?;
         let start_time = r.f64()?;
         let time = r.f64()?;
-        let yv = r.f64s(NMAX)?;
+        let yv = r.f64s(NP)?;
         let code = r.i32()?;
         let dir = r.f64()?;
         let h = r.f64()?;
+        let h_p = r.f64()?;
+        let last_h = r.f64()?;
         let op = r.i32()?;
         r.end()?;
         let mode = match code {
@@ -547,6 +621,9 @@ impl SimModel for MachineModel {
         self.dynamic.mode = mode;
         self.dynamic.integrator = Integrator::new(1e-3);
         self.dynamic.integrator.h = h;
+        self.dynamic.integrator_p = Integrator::new(1e-3);
+        self.dynamic.integrator_p.h = h_p;
+        self.dynamic.last_h = last_h;
         self.dynamic.last_op_mode = op;
         self.machine = Some(Arc::new(machine));
         Ok(())

@@ -15,6 +15,7 @@ use crate::model::losses::LossModel;
 use crate::model::machine::{ChamberData, Machine, PistonPressure, SettingPiston, Tables};
 use crate::model::mechanism;
 use crate::model::modules::{self, Lookup, PistonBiasParams, SettingPistonParams, Spring, SLOTS};
+use crate::model::piston_bank::PistonBank;
 use crate::model::pulsation::{PulsationMode, PulsationTable};
 use crate::model::swivel::Friction;
 use crate::model::valve_plate::ValvePlate;
@@ -367,14 +368,23 @@ impl Machine {
         let pulsation = match lk.choice("pulsation")? {
             "off" => PulsationMode::Off,
             "mean" => PulsationMode::Mean,
+            "pistons" => PulsationMode::Pistons,
             _ => PulsationMode::Table,
         };
-        if pulsation != PulsationMode::Off && tables.pump.is_none() {
+        let uses_table = matches!(pulsation, PulsationMode::Mean | PulsationMode::Table);
+        if uses_table && tables.pump.is_none() {
             return Err("pulsation mode 'mean' or 'table' needs a pulsation table".into());
         }
         let v_max = group.displacement(beta_abs_max).abs();
-        let oil = OilParams::read(&lk, "");
         let loss = LossParams::read(&lk, "");
+        let bank = if pulsation == PulsationMode::Pistons {
+            let range = (beta_min, beta_max);
+            let (v_comp, k_ext) = (loss.compression_volume, loss.leak_external);
+            Some(PistonBank::new(group.as_ref(), range, v_comp, k_ext)?)
+        } else {
+            None
+        };
+        let oil = OilParams::read(&lk, "");
         let rating = RatingParams::read(&lk, "");
         let scale = ScaleParams::read(&lk, "");
         let mut m = Machine {
@@ -394,6 +404,7 @@ impl Machine {
             pulsation,
             tables: tables.clone(),
             valve_plate: ValvePlate::read(&lk, ""),
+            bank,
             losses: LossModel {
                 k_int: loss.leak_internal,
                 k_ext: loss.leak_external,
@@ -423,8 +434,8 @@ impl Machine {
         };
         // A table follows the machine (a derived table derived anew from its
         // inputs, another regenerated or refused when made for other
-        // parameters); unused when off.
-        if pulsation != PulsationMode::Off {
+        // parameters); unused when off or pistons.
+        if uses_table {
             m.tables = tables.for_machine(&m)?;
         }
         Ok(m)

@@ -14,8 +14,9 @@ use crate::model::swivel::{reactions, SwivelMode};
 use crate::model::valve_plate::ValvePlate;
 use crate::params::{declare_params, ParamSpec, Provenance};
 use crate::registry::VarSpec;
-use crate::sim::machine_piece::{chamber_volume, pstate, IB, IP, IPHI, IV};
+use crate::sim::machine_piece::{chamber_volume, forces_at, IB, IP, IPHI, IQA, IQB, IV, NP};
 use crate::sim::State;
+
 use crate::units::u;
 
 pub(crate) const G_LIMITS: &str = "swivel limits";
@@ -320,8 +321,11 @@ pub(crate) fn input_specs(choice: &Choice) -> Vec<VarSpec> {
 pub(crate) struct OutputCtx<'a> {
     pub(crate) m: &'a Machine,
     pub(crate) inp: Inputs,
-    /// The state: swivel angle, velocity, shaft angle, chamber pressures.
-    pub(crate) y: State,
+    /// The state: swivel angle, velocity, shaft angle, chamber pressures
+    /// (and the displacement chambers in `pistons` mode).
+    pub(crate) y: State<NP>,
+    /// Length of the last communication step [s] (0 before the first).
+    pub(crate) last_h: f64,
     /// Swivel velocity, zero unless the swivel moves freely [rad/s].
     pub(crate) dbeta: f64,
     pub(crate) f: Forces,
@@ -334,13 +338,19 @@ pub(crate) struct OutputCtx<'a> {
 }
 
 impl<'a> OutputCtx<'a> {
-    pub(crate) fn new(m: &'a Machine, inp: Inputs, y: State, mode: SwivelMode) -> OutputCtx<'a> {
+    pub(crate) fn new(
+        m: &'a Machine,
+        inp: Inputs,
+        y: State<NP>,
+        mode: SwivelMode,
+        last_h: f64,
+    ) -> OutputCtx<'a> {
         let dbeta = if matches!(mode, SwivelMode::Free { .. }) {
             y[IV]
         } else {
             0.0
         };
-        let f = m.forces(&inp, y[IB], dbeta, y[IPHI], pstate(&y));
+        let f = forces_at(m, &inp, &y, dbeta);
         let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &m.friction);
         let ddbeta = if matches!(mode, SwivelMode::Free { .. }) {
             (f.active() + t_fric) / f.j_eff
@@ -353,6 +363,7 @@ impl<'a> OutputCtx<'a> {
             m,
             inp,
             y,
+            last_h,
             dbeta,
             f,
             t_fric,
@@ -462,6 +473,17 @@ fn chamber_void(c: &OutputCtx, i: usize) -> f64 {
     }
 }
 
+/// The volume delivered into a port over the last communication step (state
+/// `k`) divided by the step [m3/s] in `pistons` mode; `instantaneous`
+/// otherwise and before the first step.
+fn step_mean_flow(c: &OutputCtx, k: usize, instantaneous: f64) -> f64 {
+    if c.m.bank.is_some() && c.last_h > 0.0 {
+        c.y[k] / c.last_h
+    } else {
+        instantaneous
+    }
+}
+
 /// Outputs of the machine, after those of its chambers.
 const MACHINE_LAST: &[Output] = outputs![
     "valve.Q_supply", "m3/s", "Flow drawn from the control supply through the P edges (valve mode)", Deps::Valve => |c, _| c.f.q_sup;
@@ -478,6 +500,9 @@ const MACHINE_LAST: &[Output] = outputs![
     "torque.Mz", "N.m", "Moment of the setting piston forces about the z axis (information)", Deps::AllPressures => |c, _| c.f.mz;
     "swivel_inertia_effective", "kg.m2", "Swivel inertia with the reflected piston masses", NONE => |c, _| c.f.j_eff;
     "shaft_angle", "rad", "Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)", NONE => |c, _| c.y[IPHI].rem_euclid(std::f64::consts::TAU);
+    "piston.pressure", "Pa", "Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)", NONE => |c, _| c.f.bank.p0;
+    "Q_A_step", "m3/s", "Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; the instantaneous Q_A in the other modes and at the start): connect this one, not Q_A, to a volume for exact volume accounting", NONE => |c, _| step_mean_flow(c, IQA, c.pr.q_a);
+    "Q_B_step", "m3/s", "Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)", NONE => |c, _| step_mean_flow(c, IQB, c.pr.q_b);
     "power.loss", "W", "Power lost in the machine: friction and leakage (>= 0)", SPEED_PORTS_CASE => |c, _| c.pr.loss_total();
     "power.loss_friction", "W", "Shaft friction loss", SPEED_PORTS => |c, _| c.pr.loss_friction;
     "power.loss_leakage", "W", "Internal and external leakage loss", SPEED_PORTS_CASE => |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external;

@@ -23,7 +23,7 @@ fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-fn load(name: &str) -> (Description, PathBuf) {
+pub(super) fn load(name: &str) -> (Description, PathBuf) {
     let p = repo().join("machines").join(name);
     let text = std::fs::read_to_string(&p).unwrap();
     (
@@ -319,7 +319,7 @@ fn displacement_at_max_angle_matches_catalogue() {
 }
 
 /// Set variable `n` (Real, or Integer/Enumeration rounded down) to `x`.
-fn set(m: &mut MachineModel, n: &str, x: f64) {
+pub(super) fn set(m: &mut MachineModel, n: &str, x: f64) {
     let v = m.registry().by_name(n).unwrap_or_else(|| panic!("no {n}"));
     let s = v.slot;
     if v.var_type == crate::registry::VarType::Real {
@@ -330,13 +330,13 @@ fn set(m: &mut MachineModel, n: &str, x: f64) {
 }
 
 /// The machine of description file `f`, not initialized.
-fn model(f: &str) -> MachineModel {
+pub(super) fn model(f: &str) -> MachineModel {
     let (d, res) = load(f);
     MachineModel::new(&d, Some(&res)).unwrap()
 }
 
 /// The machine of `f` with the values `set`, initialized.
-fn model_with(f: &str, set_values: &[(&str, f64)]) -> MachineModel {
+pub(super) fn model_with(f: &str, set_values: &[(&str, f64)]) -> MachineModel {
     let mut m = model(f);
     for (n, x) in set_values {
         set(&mut m, n, *x);
@@ -398,7 +398,7 @@ fn bisect(mut lo: f64, mut hi: f64, n: usize, above: impl Fn(f64) -> bool) -> f6
     lo
 }
 
-fn get(m: &MachineModel, n: &str) -> f64 {
+pub(super) fn get(m: &MachineModel, n: &str) -> f64 {
     m.values().reals[m.registry().by_name(n).unwrap().slot]
 }
 
