@@ -19,6 +19,7 @@ strokes the FMU slowly from max to min once and tabulates travel vs angle.
 
 from __future__ import annotations
 
+import itertools
 import os
 import shutil
 import tempfile
@@ -258,6 +259,38 @@ def travel_to_angle(kin: tuple[np.ndarray, np.ndarray], travel: np.ndarray) -> n
 
 
 # ------------------------------------------------------------------ evaluator
+# fmpy's native logger proxy (fmpy.logging.addLoggerProxy: it formats the FMU's variadic message)
+# keeps ONE target per process: each call replaces it with the logger of the struct it is given,
+# and every FMU instantiated with a proxied struct logs through that target -- fmpy's default
+# callbacks (FMU2Slave.instantiate(), simulate_ssp) among them. A logger thunk per Evaluator left
+# that target dangling once the Evaluator was collected (a reference cycle through its closure made
+# that happen at some later gc), and the next message of any FMU in the process jumped into freed
+# memory: the segfault in fmi2DoStep of simulate_ssp after the twin tests. So the process has one
+# dispatcher, created once and never freed: it gives each Evaluator's messages to that Evaluator's
+# log (found by the componentEnvironment it instantiated with) and the rest to fmpy's printer.
+_LOGS: dict[int, list[tuple[int, str]]] = {}  # componentEnvironment -> the live Evaluator's log
+_LOG_KEYS = itertools.count(1)  # never 0: fmpy's default callbacks pass a NULL environment
+_LOGGER: Any = None  # the dispatcher's ctypes thunk; module-level, so it lives as long as the process
+
+
+def _process_logger() -> Any:
+    global _LOGGER
+    if _LOGGER is None:
+        from fmpy.fmi1 import printLogMessage
+        from fmpy.fmi2 import fmi2CallbackLoggerTYPE
+
+        def _dispatch(env: int | None, instance: bytes, status: int, category: bytes, message: bytes) -> None:
+            log = _LOGS.get(env or 0)
+            if log is None:  # an FMU that is not an Evaluator's: what fmpy's proxy did before
+                printLogMessage(env, instance, status, category, message)
+                return
+            log.append((int(status), message.decode("utf-8", "replace")))
+            del log[:-50]
+
+        _LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
+    return _LOGGER
+
+
 class Evaluator:
     """One FMU instance, run again and again with other parameters."""
 
@@ -291,7 +324,9 @@ class Evaluator:
 
     def _callbacks(self):
         """FMU logger that keeps the messages instead of printing them (the FMU reports
-        discarded steps as warnings; they are kept in ``self.log`` and counted)."""
+        discarded steps as warnings; they are kept in ``self.log`` and counted). The logger
+        is the process's one dispatcher (``_process_logger``); the instance is told apart by
+        the ``componentEnvironment`` the FMU passes back with each message."""
         from ctypes import byref
 
         from fmpy.fmi2 import (
@@ -299,20 +334,18 @@ class Evaluator:
             fmi2CallbackAllocateMemoryTYPE,
             fmi2CallbackFreeMemoryTYPE,
             fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
             free,
         )
         from fmpy.logging import addLoggerProxy
 
-        def _log(component: Any, instance: Any, status: int, category: bytes, message: bytes) -> None:
-            self.log.append((int(status), message.decode("utf-8", "replace")))
-            del self.log[:-50]
-
+        self._env = next(_LOG_KEYS)
+        _LOGS[self._env] = self.log
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(_log)
+        cb.logger = _process_logger()
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))
+        cb.componentEnvironment = self._env
+        addLoggerProxy(byref(cb))  # fmpy's process-wide proxy target becomes the dispatcher (never freed)
         self._cb = cb  # keep alive
         return cb
 
@@ -325,6 +358,7 @@ class Evaluator:
             except Exception:
                 pass
             self.fmu = None
+            _LOGS.pop(getattr(self, "_env", None), None)
             shutil.rmtree(self.tmp, ignore_errors=True)
 
     def __del__(self):
