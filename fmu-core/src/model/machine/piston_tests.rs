@@ -53,14 +53,13 @@ fn kinematic_machine(z: usize) -> Machine {
 
 /// Port-B flow out of the machine at the communication points, its step
 /// means (the volume delivered over each step divided by the step) and the
-/// volume delivered over `revs` revolutions after one to settle, the
-/// swivel held at `beta`, steps `1/(2 z n m)`.
+/// volume delivered over `revs` revolutions after `settle`, the swivel
+/// held at `beta`, steps `1/(2 z n m)`.
 fn held_run(
     mach: &Machine,
     inp: &Inputs,
     beta: f64,
-    m: usize,
-    revs: usize,
+    (m, settle, revs): (usize, usize, usize),
 ) -> (Vec<f64>, Vec<f64>, f64) {
     let z = mach.group.pistons();
     let n_rev = inp.w / TAU;
@@ -78,9 +77,9 @@ fn held_run(
     let mut integ = Integrator::<NP>::new(h);
     let mut log = VecLogger::default();
     let (mut q, mut q_step, mut vol) = (Vec::new(), Vec::new(), 0.0);
-    for k in 0..per_rev * (revs + 1) {
+    for k in 0..per_rev * (revs + settle) {
         let t = k as f64 * h;
-        if k >= per_rev {
+        if k >= per_rev * settle {
             let f = forces_at(mach, inp, &y, 0.0);
             q.push(-mach.ports(inp, (beta, 0.0, 0.0, y[IPHI]), &f).q_b);
         }
@@ -88,7 +87,7 @@ fn held_run(
         let end = communication_step(&mut piece, &mut y, &mut integ, t, h, RTOL_K, &mut log);
         assert_eq!(end, StepEnd::Reached, "{:?}", log.0.last());
         piece.mode = SwivelMode::Stuck;
-        if k >= per_rev {
+        if k >= per_rev * settle {
             vol -= y[IQB];
             q_step.push(-y[IQB] / h);
         }
@@ -119,7 +118,7 @@ fn kinematic_limit_port_flow_matches_the_closed_form() {
             ..Default::default()
         };
         let beta = 15.0 * DEG;
-        let (q, q_step, vol) = held_run(&mach, &inp, beta, 4, 1);
+        let (q, q_step, vol) = held_run(&mach, &inp, beta, (4, 1, 1));
         let mean = q.iter().sum::<f64>() / q.len() as f64;
         let (lo, hi) = q
             .iter()
@@ -162,6 +161,66 @@ fn kinematic_limit_port_flow_matches_the_closed_form() {
             "z = {z}: delivered {vol:.6e} m3 per revolution, displacement {disp:.6e}"
         );
     }
+}
+
+/// Amplitudes of the harmonics of `x` (uniform samples over `revs` whole
+/// revolutions) in multiples of the shaft frequency, by a direct DFT.
+fn spectrum(x: &[f64], revs: usize) -> Vec<f64> {
+    let n = x.len();
+    (0..n / 2 / revs)
+        .map(|k| {
+            let (re, im) = x.iter().enumerate().fold((0.0, 0.0), |(re, im), (j, &v)| {
+                let a = TAU * (k * revs * j) as f64 / n as f64;
+                (re + v * a.cos(), im - v * a.sin())
+            });
+            2.0 * (re * re + im * im).sqrt() / n as f64
+        })
+        .collect()
+}
+
+/// Compressible case (the check): PVplus 360 with its default
+/// valve plate, oil with air and gap leakage, 200 bar, swivel held at 20
+/// deg, after three revolutions: the port flow's spectral energy off the
+/// multiples of `z n` is at most 1e-6 of the ripple energy (every chamber
+/// runs the same cycle shifted by a pitch: independent of how the cycle
+/// looks), and the `z n` line of the odd piston count is at least 10 % of
+/// the largest line.
+#[test]
+fn compressible_port_flow_has_lines_only_at_multiples_of_z_n() {
+    let m = pvplus(4.0, 64e5, &[]);
+    let mut mach = m.machine().unwrap().clone();
+    mach.friction.stiction = 1e12;
+    let inp = Inputs {
+        w: 157.08,
+        pa: 1e5,
+        pb: 201e5,
+        pcase: 1e5,
+        ..Default::default()
+    };
+    let z = mach.group.pistons();
+    let (_, q_step, _) = held_run(&mach, &inp, 20.0 * DEG, (2, 3, 1));
+    let lines = spectrum(&q_step, 1);
+    let energy = |pick: &dyn Fn(usize) -> bool| -> f64 {
+        lines
+            .iter()
+            .enumerate()
+            .skip(1)
+            .filter(|(k, _)| pick(*k))
+            .map(|(_, a)| a * a)
+            .sum()
+    };
+    let (off, all) = (energy(&|k| k % z != 0), energy(&|_| true));
+    assert!(
+        off <= 1e-6 * all,
+        "energy off the z n lines: {:.3e} of the ripple's",
+        off / all
+    );
+    let largest = lines.iter().skip(1).fold(0.0f64, |a, &b| a.max(b));
+    assert!(
+        lines[z] >= 0.1 * largest,
+        "z n line {:.3e}, largest {largest:.3e}",
+        lines[z]
+    );
 }
 
 /// Means over the last `revs` revolutions (steps of `h`) of outputs `names`
