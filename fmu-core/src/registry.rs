@@ -123,6 +123,37 @@ pub struct Variable {
     pub depends_on: Vec<String>,
 }
 
+/// Name of the parameter every FMU carries: what an input set outside its
+/// declared range does ([`InputRange`]).
+pub const INPUT_RANGE: &str = "fmu.input_range";
+
+/// The values of [`INPUT_RANGE`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputRange {
+    /// The set call fails (`fmi2Error`).
+    Error = 1,
+    /// The input takes the nearest bound (`fmi2Warning`).
+    Clamp = 2,
+}
+
+/// The enumeration type of [`INPUT_RANGE`].
+fn input_range_type() -> EnumType {
+    EnumType {
+        name: "InputRangePolicy".into(),
+        description: "What an input set outside its declared min/max does".into(),
+        items: vec![
+            (
+                "error".into(),
+                "the set call fails with fmi2Error (the master's co-simulation stops)".into(),
+            ),
+            (
+                "clamp".into(),
+                "the input takes the nearest bound, with fmi2Warning and one log line per input until it is back in range".into(),
+            ),
+        ],
+    }
+}
+
 /// An enumeration type (TypeDefinitions/SimpleType/Enumeration). Items are
 /// numbered from 1 in order.
 #[derive(Debug, Clone, Serialize)]
@@ -384,9 +415,17 @@ pub struct Registry {
 impl Registry {
     /// Assign value references (in order, from 0) and slots.
     pub fn build(
-        specs: Vec<VarSpec>,
-        enum_types: Vec<EnumType>,
+        mut specs: Vec<VarSpec>,
+        mut enum_types: Vec<EnumType>,
     ) -> Result<Registry, RegistryError> {
+        // every FMU's policy for inputs outside their range, declared last
+        // so that it moves no other variable's value reference
+        enum_types.push(input_range_type());
+        specs.push(
+            VarSpec::enum_parameter(INPUT_RANGE, enum_types.len() - 1, 1).describe(
+                "What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error",
+            ),
+        );
         let mut variables = Vec::with_capacity(specs.len());
         let mut by_name = HashMap::new();
         let (mut nr, mut ni, mut nb, mut ns) = (0usize, 0usize, 0usize, 0usize);
@@ -464,6 +503,18 @@ impl Registry {
             n_boolean: nb,
             n_string: ns,
         })
+    }
+
+    /// The policy for inputs outside their range in `values`.
+    pub fn input_range(&self, values: &Values) -> InputRange {
+        let v = self
+            .by_name(INPUT_RANGE)
+            .and_then(|v| values.integers.get(v.slot));
+        if v == Some(&(InputRange::Clamp as i32)) {
+            InputRange::Clamp
+        } else {
+            InputRange::Error
+        }
     }
 
     /// Variable with this value reference.

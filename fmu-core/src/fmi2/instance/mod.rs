@@ -81,6 +81,9 @@ pub struct Instance {
     /// FMU states allocated by this instance (addresses), so foreign or
     /// freed pointers are refused instead of dereferenced.
     fmu_states: HashSet<usize>,
+    /// Inputs clamped to their range since their last in-range value
+    /// (value references): each is logged once until it is back in range.
+    pub(crate) clamped: HashSet<u32>,
 }
 
 impl Drop for Instance {
@@ -105,6 +108,7 @@ impl Instance {
             guid,
             clock: Clock::default(),
             strings: Vec::new(),
+            clamped: HashSet::new(),
             fmu_states: HashSet::new(),
         }
     }
@@ -227,6 +231,7 @@ impl Instance {
         self.model.reset();
         self.clock = Clock::default();
         self.strings.clear();
+        self.clamped.clear();
         self.state = State::Instantiated;
         Ok(Fmi2Status::Ok)
     }

@@ -12,7 +12,7 @@ use std::ffi::{CStr, CString};
 use super::{Instance, State};
 use crate::fmi2::types::*;
 use crate::registry::{
-    Causality, Initial, Registry, Store, Values, VarType, Variability, Variable,
+    Causality, Initial, InputRange, Registry, Store, Values, VarType, Variability, Variable,
 };
 
 /// Effective `initial` of a variable (FMI 2.0 section 2.2.7 defaults); None
@@ -109,11 +109,14 @@ fn range_violation(v: &Variable, x: f64) -> Option<String> {
 
 /// What a set call checks per value: an error stops the call before anything
 /// is written, a warning is logged and the value written.
-enum Check {
+enum Check<T> {
     Ok,
     /// Kept for checks that accept a value with a warning (none at present).
     #[allow(dead_code)]
     Warn(String),
+    /// Write this value instead (an input clamped to its range), with the
+    /// warning logged once until the input is back in range.
+    Clamp(T, String),
 }
 
 fn internal_slot(v: &Variable) -> String {
@@ -268,20 +271,35 @@ impl Instance {
         store: Store,
         vrs: &[u32],
         values: &[T],
-        check: impl Fn(&Registry, &Variable, T) -> Result<Check, String>,
+        check: impl Fn(&Registry, &Variable, T) -> Result<Check<T>, String>,
         write: impl Fn(&mut Values, usize, T) -> bool,
     ) -> Result<Fmi2Status, String> {
         let mut writes = Vec::with_capacity(vrs.len());
         let mut warnings = Vec::new();
         let mut tunable = false;
+        let mut clamped = false;
         {
             let reg = self.model.registry();
             for (&vr, &x) in vrs.iter().zip(values) {
                 let v = lookup(reg, vr, store, "Set")?;
                 Self::check_settable(v, self.state)?;
-                if let Check::Warn(w) = check(reg, v, x)? {
-                    warnings.push(w);
-                }
+                let x = match check(reg, v, x)? {
+                    Check::Ok => {
+                        self.clamped.remove(&vr);
+                        x
+                    }
+                    Check::Warn(w) => {
+                        warnings.push(w);
+                        x
+                    }
+                    Check::Clamp(xc, w) => {
+                        clamped = true;
+                        if self.clamped.insert(vr) {
+                            warnings.push(w);
+                        }
+                        xc
+                    }
+                };
                 tunable |= v.causality == Causality::Parameter;
                 writes.push((v.slot, x, vr));
             }
@@ -311,15 +329,18 @@ impl Instance {
             }
             _ => {}
         }
-        Ok(if warnings.is_empty() {
+        Ok(if warnings.is_empty() && !clamped {
             Fmi2Status::Ok
         } else {
             Fmi2Status::Warning
         })
     }
 
-    /// `fmi2SetReal`: values must be finite and within min/max.
+    /// `fmi2SetReal`: values must be finite and within min/max; with
+    /// `fmu.input_range = clamp` an input outside them takes the nearest
+    /// bound instead.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Fmi2Status, String> {
+        let clamp = self.model.registry().input_range(self.model.values()) == InputRange::Clamp;
         self.set_values(
             "fmi2SetReal",
             Store::Real,
@@ -333,10 +354,23 @@ impl Instance {
                     ));
                 }
                 // Declared min/max are hard limits (a negative absolute
-                // pressure, a negative area): an error for inputs too. The
-                // rated ranges are the model's, which warns at the step.
+                // pressure, a negative area): an error for inputs too, unless
+                // the importer chose to clamp inputs. The rated ranges are
+                // the model's, which warns at the step.
                 match range_violation(v, x) {
                     None => Ok(Check::Ok),
+                    Some(m) if clamp && v.causality == Causality::Input => {
+                        let lo = v.min.unwrap_or(f64::NEG_INFINITY);
+                        let xc = x.clamp(lo, v.max.unwrap_or(f64::INFINITY).max(lo));
+                        Ok(Check::Clamp(
+                            xc,
+                            format!(
+                                "{m}: clamped to {xc}{} ({} = clamp; logged once until it is back in range)",
+                                show_unit(v),
+                                crate::registry::INPUT_RANGE
+                            ),
+                        ))
+                    }
                     Some(m) => Err(m),
                 }
             },

@@ -117,7 +117,7 @@ fn bad_value_references_types_and_pointers() {
     let h = lag(&fmu);
     h.init();
     assert_eq!(h.gr(99).0, Fmi2Status::Error);
-    h.assert_logged_error(&["fmi2GetReal", "value reference 99", "valid: 0 .. 3"]);
+    h.assert_logged_error(&["fmi2GetReal", "value reference 99", "valid: 0 .. 4"]);
     h.reset();
     h.init();
     assert_eq!(h.sr(1234, 1.0), Fmi2Status::Error);
@@ -183,6 +183,59 @@ fn ranges_are_errors_for_parameters_and_inputs() {
     assert!(p.logged_error(&["'n' = 11", "allowed 1 .. 10"]));
     let p = probe_in(State::StepComplete);
     assert_eq!(p.si(pvr::FAULT, 9), Fmi2Status::Error);
+}
+
+/// `fmu.input_range = clamp` (every FMU has it): an input outside its
+/// range takes the nearest bound, the call returns fmi2Warning, the getter
+/// reads the clamped value, one log line names the variable, the value and
+/// the bound until the input is back in range; NaN stays an error, and a
+/// parameter out of range too.
+#[test]
+fn clamp_policy_clamps_inputs_and_logs_once_per_excursion() {
+    let p = probe_in(State::Instantiated);
+    let policy = p
+        .inst()
+        .model
+        .registry()
+        .by_name(crate::registry::INPUT_RANGE)
+        .unwrap()
+        .value_reference;
+    let fresh = probe_in(State::InitializationMode);
+    assert_eq!(
+        fresh.gi(policy),
+        (Fmi2Status::Ok, 1),
+        "the default is error"
+    );
+    assert_eq!(p.si(policy, 2), Fmi2Status::Ok);
+    p.init();
+    assert_eq!(p.gi(policy), (Fmi2Status::Ok, 2));
+    let clamp_lines = |p: &H| {
+        p.msgs()
+            .iter()
+            .filter(|m| m.text.contains("'u' = ") && m.text.contains("clamped to"))
+            .count()
+    };
+    assert_eq!(p.sr(pvr::U, 250.0), Fmi2Status::Warning);
+    assert_eq!(p.real(pvr::U), 100.0);
+    assert!(p.logged(&["'u' = 250", "-100 .. 100", "clamped to 100"]));
+    assert_eq!(p.sr(pvr::U, 300.0), Fmi2Status::Warning);
+    assert_eq!(p.real(pvr::U), 100.0);
+    assert_eq!(clamp_lines(&p), 1, "logged once while out of range");
+    assert_eq!(p.sr(pvr::U, -1e3), Fmi2Status::Warning);
+    assert_eq!(p.real(pvr::U), -100.0);
+    assert_eq!(clamp_lines(&p), 1, "still the same excursion");
+    assert_eq!(p.sr(pvr::U, 5.0), Fmi2Status::Ok);
+    assert_eq!(p.sr(pvr::U, -150.0), Fmi2Status::Warning);
+    assert_eq!(clamp_lines(&p), 2, "a new excursion is logged again");
+    assert_eq!(p.sr(pvr::U, f64::NAN), Fmi2Status::Error);
+    assert!(p.logged_error(&["'u'", "finite"]));
+    let p = probe_in(State::Instantiated);
+    assert_eq!(p.si(policy, 2), Fmi2Status::Ok);
+    assert_eq!(
+        p.sr(pvr::TAU, -1.0),
+        Fmi2Status::Error,
+        "parameters are not clamped"
+    );
 }
 
 #[test]
