@@ -184,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
             r = run_ssp.run_cosim("regeneration", a.step, a.stop)
         ref = None
         if a.monolithic:
-            import study_errors
+            from . import study_errors
 
             ref = balance(study_errors.monolithic("regeneration"))
     except (RuntimeError, FileNotFoundError) as e:
