@@ -36,6 +36,14 @@
       <DisplayUnit name="g" factor="1000.0"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
+      <Enumeration>
+        <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
+        <Item name="clamp" value="2" description="the input takes the nearest bound, with fmi2Warning and one log line per input until it is back in range"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Physical events: end-stop contact and release, stick and slip, pump/motor mode changes, a chamber&apos;s void opening and closing"/>
     <Category name="logStatusWarning" description="Values outside the rated range that are simulated anyway"/>
@@ -136,6 +144,10 @@
     <ScalarVariable name="void_volume" valueReference="22" description="Volume of the void in the port below fluid.p_release (0 while filled)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
+    <!-- Index 24 -->
+    <ScalarVariable name="fmu.input_range" valueReference="23" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="InputRangePolicy" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -147,12 +159,12 @@
       <Unknown index="23" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 24"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 24"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 24"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 24"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 24"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 24"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

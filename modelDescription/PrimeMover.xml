@@ -23,6 +23,14 @@
       <DisplayUnit name="kJ" factor="0.001"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
+      <Enumeration>
+        <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
+        <Item name="clamp" value="2" description="the input takes the nearest bound, with fmi2Warning and one log line per input until it is back in range"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Physical events: end-stop contact and release, stick and slip, pump/motor mode changes, a chamber&apos;s void opening and closing"/>
     <Category name="logStatusWarning" description="Values outside the rated range that are simulated anyway"/>
@@ -59,6 +67,10 @@
     <ScalarVariable name="energy.delivered" valueReference="6" description="Mechanical energy delivered since the start time (integral of power.shaft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- Index 8 -->
+    <ScalarVariable name="fmu.input_range" valueReference="7" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="InputRangePolicy" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -67,9 +79,9 @@
       <Unknown index="7" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="1 2"/>
-      <Unknown index="6" dependencies="1 2 4"/>
-      <Unknown index="7" dependencies="1 2"/>
+      <Unknown index="5" dependencies="1 2 8"/>
+      <Unknown index="6" dependencies="1 2 4 8"/>
+      <Unknown index="7" dependencies="1 2 8"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,6 +11,14 @@
       <DisplayUnit name="%" factor="100.0"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
+      <Enumeration>
+        <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
+        <Item name="clamp" value="2" description="the input takes the nearest bound, with fmi2Warning and one log line per input until it is back in range"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Physical events: end-stop contact and release, stick and slip, pump/motor mode changes, a chamber&apos;s void opening and closing"/>
     <Category name="logStatusWarning" description="Values outside the rated range that are simulated anyway"/>
@@ -155,13 +163,17 @@
     <ScalarVariable name="y" valueReference="33" description="Signal value at the communication point: the table interpolated linearly in time, held outside it; at a step (two points at one time t_s) the second value for t &gt;= t_s" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- Index 35 -->
+    <ScalarVariable name="fmu.input_range" valueReference="34" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="InputRangePolicy" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="34" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 35"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -526,3 +526,5 @@ mod piston_tests;
 mod table_tests;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod warning_tests;

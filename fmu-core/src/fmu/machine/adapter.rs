@@ -30,6 +30,36 @@ pub const LOW_PRESSURE_WARNING: f64 = 0.8e5;
 /// chambers of `pistons` mode (20 states; layout 1 had 10).
 const STATE_LAYOUT: u32 = 2;
 
+/// The likely mistake behind a shaft speed above the rated speed: a speed
+/// in rpm where rad/s is expected.
+fn rpm_hint(w: f64, w_rated: f64) -> String {
+    let as_rpm = w.abs() * std::f64::consts::TAU / 60.0;
+    if as_rpm <= 1.05 * w_rated {
+        format!(
+            " - did you pass rpm? shaft_speed is in rad/s ({:.0} rpm = {:.1} rad/s)",
+            w.abs(),
+            as_rpm
+        )
+    } else {
+        String::new()
+    }
+}
+
+/// The likely mistake behind a tiny port pressure: a value in bar where
+/// pascals (absolute) are expected, or a master's connector still at 0.
+fn bar_hint(p: f64, p_rated: f64) -> String {
+    if p == 0.0 {
+        " (a master that starts its connectors at 0 sends this at the start)".into()
+    } else if p > 0.0 && p <= 1e3 && p * 1e5 <= 1.5 * p_rated {
+        format!(
+            " - did you pass bar? pressures are absolute in Pa ({p} bar = {:.3e} Pa)",
+            p * 1e5
+        )
+    } else {
+        String::new()
+    }
+}
+
 /// Dynamic state of a machine instance.
 #[derive(Debug, Clone)]
 struct Dynamic {
@@ -46,7 +76,8 @@ struct Dynamic {
     last_h: f64,
     warned_pressure: bool,
     warned_speed: bool,
-    warned_low_pressure: bool,
+    /// Low-pressure warning given for port A, port B (until it recovers).
+    warned_low_pressure: [bool; 2],
     last_op_mode: i32,
 }
 
@@ -153,7 +184,7 @@ impl MachineModel {
                 last_h: 0.0,
                 warned_pressure: false,
                 warned_speed: false,
-                warned_low_pressure: false,
+                warned_low_pressure: [false; 2],
                 last_op_mode: 0,
             },
         };
@@ -351,9 +382,10 @@ impl MachineModel {
         warn(&mut self.dynamic.warned_speed, fast || slow, &|| {
             if fast {
                 format!(
-                    "shaft speed {:.0} rpm is above the rated speed {:.0} rpm (machine.speed_rated); simulating anyway",
+                    "shaft speed {:.0} rpm is above the rated speed {:.0} rpm (machine.speed_rated); simulating anyway{}",
                     inp.w * rpm,
-                    m.w_rated * rpm
+                    m.w_rated * rpm,
+                    rpm_hint(inp.w, m.w_rated)
                 )
             } else {
                 format!(
@@ -363,18 +395,17 @@ impl MachineModel {
                 )
             }
         });
-        let pmin = inp.pa.min(inp.pb);
-        warn(
-            &mut self.dynamic.warned_low_pressure,
-            pmin < LOW_PRESSURE_WARNING,
-            &|| {
+        let flags = &mut self.dynamic.warned_low_pressure;
+        for ((flag, port), p) in flags.iter_mut().zip(["A", "B"]).zip([inp.pa, inp.pb]) {
+            warn(flag, p < LOW_PRESSURE_WARNING, &|| {
                 format!(
-                "port pressure {:.2} bar (absolute) is below {:.1} bar: the inlet may cavitate, which this model does not represent; simulating anyway",
-                pmin / 1e5,
-                LOW_PRESSURE_WARNING / 1e5
-            )
-            },
-        );
+                    "port {port} pressure {:.2} bar (absolute) is below {:.1} bar: the inlet may cavitate, which this model does not represent; simulating anyway (logged once until it recovers){}",
+                    p / 1e5,
+                    LOW_PRESSURE_WARNING / 1e5,
+                    bar_hint(p, m.p_rated)
+                )
+            });
+        }
         warned
     }
 
@@ -547,7 +578,7 @@ impl SimModel for MachineModel {
         self.start_time = 0.0;
         self.dynamic.warned_pressure = false;
         self.dynamic.warned_speed = false;
-        self.dynamic.warned_low_pressure = false;
+        self.dynamic.warned_low_pressure = [false; 2];
         self.dynamic.last_op_mode = 0;
         let _ = self.init_state();
     }
