@@ -117,26 +117,6 @@ impl Machine {
         phi + TAU * i as f64 / self.group.pistons() as f64
     }
 
-    /// Piston `i`'s terms in chamber state `z` (kinematics `k` at its
-    /// angle `theta`), the swivel at `beta` moving at `dbeta`.
-    #[inline]
-    pub fn piston_terms(
-        ch: &DisplacementChamber,
-        k: &PistonKinematics,
-        z: f64,
-        theta: f64,
-        dbeta: f64,
-        op: &OperatingPoint,
-    ) -> PistonTerms {
-        let flows = ch.flows_kin(z, theta, k, dbeta, op);
-        let fa = ch.group.piston_area() * (flows.p - op.p_case);
-        PistonTerms {
-            flows,
-            torque: fa * k.s_p,
-            moment: -fa * k.s_b,
-        }
-    }
-
     /// The sums over the pistons in chamber states `zs` (one per piston),
     /// the swivel at `beta` moving at `dbeta`, piston 0 at shaft angle
     /// `phi`; each chamber's state rate into `rates` when given.
@@ -156,7 +136,7 @@ impl Machine {
         for (i, &z) in zs.iter().enumerate() {
             let theta = self.piston_angle(i, phi);
             let k = self.group.piston(beta, theta);
-            let t = Machine::piston_terms(&ch, &k, z, theta, dbeta, &op);
+            let t = piston_terms(&ch, &k, z, theta, dbeta, &op);
             s.q_a += t.flows.q_a;
             s.q_b += t.flows.q_b;
             s.q_leak += t.flows.q_leak;
@@ -216,6 +196,26 @@ impl Machine {
             loss_leak_internal: q_x * dp,
             loss_leak_external: s.leak_power,
         }
+    }
+}
+
+/// One piston's terms in chamber state `z` (kinematics `k` at its angle
+/// `theta`), the swivel at `op.beta` moving at `dbeta`.
+#[inline]
+pub fn piston_terms(
+    ch: &DisplacementChamber,
+    k: &PistonKinematics,
+    z: f64,
+    theta: f64,
+    dbeta: f64,
+    op: &OperatingPoint,
+) -> PistonTerms {
+    let flows = ch.flows_kin(z, theta, k, dbeta, op);
+    let fa = ch.group.piston_area() * (flows.p - op.p_case);
+    PistonTerms {
+        flows,
+        torque: fa * k.s_p,
+        moment: -fa * k.s_b,
     }
 }
 

@@ -7,7 +7,7 @@
 use crate::error::{Category, Logger, Severity};
 use crate::model::fluid::EVENT_NAMES;
 use crate::model::machine::{Forces, Inputs, Machine};
-use crate::model::piston_bank::{operating_point, MAX_PISTONS};
+use crate::model::piston_bank::{operating_point, piston_terms, MAX_PISTONS};
 use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
 use crate::sim::driver::Piecewise;
 use crate::sim::{fd_column, Matrix, OdeSystem, State, NEVENT, NMAX};
@@ -52,6 +52,15 @@ pub(crate) fn piston_count(m: &Machine) -> usize {
     }
 }
 
+/// Number of states of `m` in use (the layout above).
+#[inline]
+pub(crate) fn state_dim(m: &Machine) -> usize {
+    match piston_count(m) {
+        0 => 3 + m.chambers.len(),
+        np => IPIST + np,
+    }
+}
+
 /// The forces at state `y` with swivel rate `dbeta` (the pistons' moment
 /// included in `pistons` mode).
 #[inline]
@@ -88,7 +97,7 @@ impl<const N: usize> Piece<'_, N> {
     /// its own state only; the swivel acceleration and the delivered
     /// volumes on each (the arrow's border), all from one piston
     /// evaluation each.
-    fn piston_columns(&self, y: &State<N>, f: &Forces, j: &mut Matrix<N>) {
+    fn piston_columns(&self, y: &State<N>, j_eff: f64, j: &mut Matrix<N>) {
         let m = self.m;
         let Some(bank) = &m.bank else { return };
         let ch = m.chamber_model(bank);
@@ -101,13 +110,13 @@ impl<const N: usize> Piece<'_, N> {
             let theta = m.piston_angle(i, y[IPHI]);
             let k = m.group.piston(beta, theta);
             let d = 1.5e-8 * y[c].abs().max(atol[c] * 1e3).max(1e-12);
-            let t0 = Machine::piston_terms(&ch, &k, y[c], theta, dbeta, &op);
-            let t1 = Machine::piston_terms(&ch, &k, y[c] + d, theta, dbeta, &op);
+            let t0 = piston_terms(&ch, &k, y[c], theta, dbeta, &op);
+            let t1 = piston_terms(&ch, &k, y[c] + d, theta, dbeta, &op);
             j[c][c] = (t1.flows.dz - t0.flows.dz) / d;
             j[IQA][c] = (t1.flows.q_a - t0.flows.q_a) / d;
             j[IQB][c] = (t1.flows.q_b - t0.flows.q_b) / d;
             if free {
-                j[IV][c] = m.scale[3] * (t1.moment - t0.moment) / d / f.j_eff;
+                j[IV][c] = m.scale[3] * (t1.moment - t0.moment) / d / j_eff;
             }
         }
     }
@@ -115,10 +124,7 @@ impl<const N: usize> Piece<'_, N> {
 
 impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
     fn dim(&self) -> usize {
-        match piston_count(self.m) {
-            0 => 3 + self.m.chambers.len(),
-            np => IPIST + np,
-        }
+        state_dim(self.m)
     }
 
     fn rhs(&self, y: &State<N>, dy: &mut State<N>) {
@@ -206,8 +212,13 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
         for c in IB..IQA {
             fd_column(self, y, f0, (c, n), &atol, j);
         }
-        let f = self.forces_at(y, self.motion(y).1);
-        self.piston_columns(y, &f, j);
+        // the effective inertia does not depend on the chamber pressures
+        let (beta, dbeta) = self.motion(y);
+        let j_eff = self
+            .m
+            .forces(self.inp, beta, dbeta, y[IPHI], pstate(y))
+            .j_eff;
+        self.piston_columns(y, j_eff, j);
         // five right-hand sides and two evaluations of every piston
         Some(7)
     }

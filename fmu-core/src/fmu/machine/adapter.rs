@@ -16,7 +16,7 @@ use crate::model::swivel::{at_rest_mode, SwivelMode};
 use crate::registry::{Registry, Values};
 use crate::sim::coupled::CoupledMachineModel;
 use crate::sim::machine_piece::{
-    forces_at, piston_count, snap_to_stops, Piece, IB, IP, IPHI, IPIST, IQA, IQB, IV, NP,
+    forces_at, piston_count, snap_to_stops, state_dim, Piece, IB, IP, IPHI, IPIST, IQA, IQB, IV, NP,
 };
 use crate::sim::{
     communication_step, relative_tolerance, Integrator, State, StepEnd, DEFAULT_RTOL, NMAX,
@@ -461,10 +461,7 @@ impl MachineModel {
 impl MachineModel {
     /// Number of the machine's own states.
     pub fn machine_dim(&self) -> usize {
-        self.machine.as_ref().map_or(0, |m| match piston_count(m) {
-            0 => 3 + m.chambers.len(),
-            np => IPIST + np,
-        })
+        self.machine.as_ref().map_or(0, |m| state_dim(m))
     }
 
     /// Write the inputs a coupled circuit set, so outputs and a later
