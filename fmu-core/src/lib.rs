@@ -17,6 +17,8 @@ pub mod description;
 pub mod error;
 pub mod fmi2;
 pub mod fmu;
+#[cfg(test)]
+mod initial_unknowns_tests;
 pub mod model;
 pub mod models;
 pub mod params;

@@ -121,6 +121,39 @@ pub struct Variable {
     /// For outputs: names of the inputs this output depends on directly at a
     /// communication point (ModelStructure dependencies). Empty: none.
     pub depends_on: Vec<String>,
+    /// For outputs: names of the further inputs its value in Initialization
+    /// Mode depends on, beyond `depends_on`: the inputs the initial state is
+    /// computed from (a spool starting at rest in equilibrium with the start
+    /// inputs). Its `InitialUnknowns` dependencies are these, `depends_on`
+    /// and every variable with `initial="exact"`; see
+    /// [`Registry::initial_unknowns`].
+    pub initial_depends_on: Vec<String>,
+}
+
+impl Variable {
+    /// `initial` as declared, or the FMI 2.0 default for the causality and
+    /// variability when absent (FMI 2.0 section 2.2.7, table of `initial`).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        use Causality as C;
+        self.initial.or(match (self.causality, self.variability) {
+            (C::Input, _) => None,
+            (C::Parameter, _) | (_, Variability::Constant) => Some(Initial::Exact),
+            (C::CalculatedParameter | C::Output | C::Local, _) => Some(Initial::Calculated),
+        })
+    }
+
+    /// An `InitialUnknown` of FMI 2.0 (ModelStructure): an output with
+    /// `initial` approx or calculated, or a calculated parameter.
+    pub fn is_initial_unknown(&self) -> bool {
+        match self.causality {
+            Causality::Output => matches!(
+                self.effective_initial(),
+                Some(Initial::Approx | Initial::Calculated)
+            ),
+            Causality::CalculatedParameter => true,
+            _ => false,
+        }
+    }
 }
 
 /// An enumeration type (TypeDefinitions/SimpleType/Enumeration). Items are
@@ -160,6 +193,7 @@ pub struct VarSpec {
     pub provenance_note: Option<String>,
     pub group: Option<String>,
     pub depends_on: Vec<String>,
+    pub initial_depends_on: Vec<String>,
 }
 
 impl VarSpec {
@@ -180,6 +214,7 @@ impl VarSpec {
             provenance_note: None,
             group: None,
             depends_on: Vec::new(),
+            initial_depends_on: Vec::new(),
         }
     }
 
@@ -315,6 +350,20 @@ impl VarSpec {
         self.depends_on = inputs.iter().map(|s| s.to_string()).collect();
         self
     }
+    /// The further inputs an output depends on in Initialization Mode
+    /// (those its initial state is computed from); ones already in
+    /// `depends_on` are left out.
+    pub fn initial_depends<S: AsRef<str>>(mut self, inputs: &[S]) -> Self {
+        for i in inputs {
+            let i = i.as_ref();
+            if !self.depends_on.iter().any(|d| d == i)
+                && !self.initial_depends_on.iter().any(|d| d == i)
+            {
+                self.initial_depends_on.push(i.to_string());
+            }
+        }
+        self
+    }
 }
 
 /// Why a list of variable declarations does not form a registry (a bug in a
@@ -438,10 +487,11 @@ impl Registry {
                 group: s.group,
                 slot,
                 depends_on: s.depends_on,
+                initial_depends_on: s.initial_depends_on,
             });
         }
         for v in &variables {
-            for d in &v.depends_on {
+            for d in v.depends_on.iter().chain(&v.initial_depends_on) {
                 match by_name.get(d) {
                     Some(&j) if variables[j].causality == Causality::Input => {}
                     _ => {
@@ -571,6 +621,41 @@ impl Registry {
                     out.push(u);
                 }
             }
+        }
+        out
+    }
+
+    /// FMI 2.0 `ModelStructure/InitialUnknowns`: each initial unknown
+    /// ([`Variable::is_initial_unknown`]) with the knowns it depends on, as
+    /// indices into [`Registry::variables`], both in registry order. The
+    /// knowns of Initialization Mode are the inputs and the variables with
+    /// `initial="exact"`: every exact variable is listed (a superset is
+    /// correct, a missing known is not), and for an output the inputs of its
+    /// `depends_on` and `initial_depends_on`. The XML writer writes this list.
+    pub fn initial_unknowns(&self) -> Vec<(usize, Vec<usize>)> {
+        let exact: Vec<usize> = (0..self.variables.len())
+            .filter(|&i| {
+                let v = &self.variables[i];
+                v.causality != Causality::Input && v.effective_initial() == Some(Initial::Exact)
+            })
+            .collect();
+        let mut out = Vec::new();
+        for (i, v) in self.variables.iter().enumerate() {
+            if !v.is_initial_unknown() {
+                continue;
+            }
+            let mut deps = exact.clone();
+            if v.causality == Causality::Output {
+                deps.extend(
+                    v.depends_on
+                        .iter()
+                        .chain(&v.initial_depends_on)
+                        .filter_map(|n| self.by_name.get(n).copied()),
+                );
+            }
+            deps.sort_unstable();
+            deps.dedup();
+            out.push((i, deps));
         }
         out
     }

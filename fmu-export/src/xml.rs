@@ -81,17 +81,6 @@ fn type_name(t: VarType) -> &'static str {
     }
 }
 
-/// `initial` as declared, or the FMI 2.0 default for the causality and
-/// variability when absent (FMI 2.0 section 2.2.7, table of `initial`).
-fn effective_initial(v: &Variable) -> Option<Initial> {
-    use Causality as C;
-    v.initial.or(match (v.causality, v.variability) {
-        (C::Input, _) => None,
-        (C::Parameter, _) | (_, Variability::Constant) => Some(Initial::Exact),
-        (C::CalculatedParameter | C::Output | C::Local, _) => Some(Initial::Calculated),
-    })
-}
-
 /// The FMI 2.0 rules on one variable that importers (and `fmpy validate`) check.
 fn check_variable(v: &Variable, registry: &Registry) -> Result<(), String> {
     check_kind(v)?;
@@ -134,7 +123,7 @@ fn check_kind(v: &Variable) -> Result<(), String> {
     }
     let needs_start =
         v.causality == C::Input || matches!(v.initial, Some(Initial::Exact | Initial::Approx));
-    let effective_initial = effective_initial(v);
+    let effective_initial = v.effective_initial();
     if needs_start && v.start.is_none() {
         return err("needs a start value (input, or initial exact/approx)".into());
     }
@@ -262,10 +251,12 @@ fn check_enumeration_and_dependencies(v: &Variable, registry: &Registry) -> Resu
             }
         }
     }
-    if !v.depends_on.is_empty() && v.causality != Causality::Output {
+    if !(v.depends_on.is_empty() && v.initial_depends_on.is_empty())
+        && v.causality != Causality::Output
+    {
         return err("only outputs can declare dependencies".into());
     }
-    for d in &v.depends_on {
+    for d in v.depends_on.iter().chain(&v.initial_depends_on) {
         if registry.by_name(d).map(|x| x.causality) != Some(Causality::Input) {
             return err(format!("depends on '{d}', which is not an input"));
         }
@@ -418,7 +409,7 @@ impl Xml {
         }
         self.end("ModelVariables")?;
 
-        self.model_structure(vars)?;
+        self.model_structure(registry, vars)?;
         self.end("fmiModelDescription")
     }
 
@@ -508,7 +499,7 @@ impl Xml {
         self.end("ScalarVariable")
     }
 
-    fn model_structure(&mut self, vars: &[&Variable]) -> io::Result<()> {
+    fn model_structure(&mut self, registry: &Registry, vars: &[&Variable]) -> io::Result<()> {
         // 1-based ScalarVariable index by name
         let index: HashMap<&str, usize> = vars
             .iter()
@@ -527,20 +518,6 @@ impl Xml {
                 .filter_map(|n| index.get(n.as_str()).copied())
                 .collect()
         };
-        // Knowns in initialization mode: inputs and variables with initial
-        // exact (parameters). An output's value at initialization is computed
-        // from the parameters and from the inputs it depends on at a
-        // communication point; every exact variable is listed (a superset
-        // is always correct, a missing known would not be).
-        let exact_params: BTreeSet<usize> = vars
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                v.causality != Causality::Input && effective_initial(v) == Some(Initial::Exact)
-            })
-            .map(|(i, _)| i + 1)
-            .collect();
-
         self.start("ModelStructure", vec![])?;
         let outputs: Vec<(usize, &&Variable)> = vars
             .iter()
@@ -560,31 +537,25 @@ impl Xml {
             }
             self.end("Outputs")?;
         }
-        let initial_unknowns: Vec<(usize, &&Variable)> = vars
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| match v.causality {
-                Causality::Output => matches!(
-                    effective_initial(v),
-                    Some(Initial::Approx | Initial::Calculated)
-                ),
-                Causality::CalculatedParameter => true,
-                _ => false,
-            })
-            .collect();
+        // Knowns in initialization mode and what each initial unknown
+        // depends on: the registry's list, in its variable indices.
+        let initial_unknowns = registry.initial_unknowns();
         if !initial_unknowns.is_empty() {
+            let xml_index = |i: usize| index.get(registry.variables[i].name.as_str()).copied();
+            // in ascending index order, as FMI 2.0 asks
+            let mut rows: Vec<(usize, BTreeSet<usize>)> = initial_unknowns
+                .iter()
+                .filter_map(|(i, deps)| {
+                    let deps = deps.iter().filter_map(|&d| xml_index(d)).collect();
+                    Some((xml_index(*i)?, deps))
+                })
+                .collect();
+            rows.sort_by_key(|r| r.0);
             self.start("InitialUnknowns", vec![])?;
-            for (i, v) in &initial_unknowns {
-                let mut deps = exact_params.clone();
-                if v.causality == Causality::Output {
-                    deps.extend(input_deps(v));
-                }
+            for (at, deps) in &rows {
                 self.empty(
                     "Unknown",
-                    vec![
-                        ("index", (i + 1).to_string()),
-                        ("dependencies", list(&deps)),
-                    ],
+                    vec![("index", at.to_string()), ("dependencies", list(deps))],
                 )?;
             }
             self.end("InitialUnknowns")?;

@@ -61,6 +61,11 @@ impl Component for AngleController {
         ]
     }
 
+    /// The measurement filter starts at the start angle.
+    fn init_inputs() -> Vec<&'static str> {
+        vec!["angle"]
+    }
+
     fn n_states() -> usize {
         2
     }

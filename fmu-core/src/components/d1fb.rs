@@ -259,6 +259,11 @@ impl Component for D1fb {
         ]
     }
 
+    /// The spool starts at the target position of the start command.
+    fn init_inputs() -> Vec<&'static str> {
+        vec!["command"]
+    }
+
     fn calculated_params() -> Vec<VarSpec> {
         real_outputs![
             "metering.area_full", "m2", "Area of the holes of one edge, fully open: Q_nom (dp_nom^2 + dp_t^2)^(1/4) / (Cd sqrt(2/rho) dp_nom)", &[];

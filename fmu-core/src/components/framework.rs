@@ -75,6 +75,14 @@ pub trait Component: Clone + Send + Sync + 'static {
     /// Real outputs; `depends` lists the inputs with direct feed-through.
     fn outputs() -> Vec<VarSpec>;
 
+    /// The inputs [`Component::init`] reads: the initial state, and so
+    /// every output in Initialization Mode, depends on them besides the
+    /// parameters (each output's `InitialUnknowns` dependencies). Default:
+    /// none (the initial state comes from the parameters alone).
+    fn init_inputs() -> Vec<&'static str> {
+        Vec::new()
+    }
+
     /// Calculated parameters (Real, fixed), filled by [`Component::calculated`].
     fn calculated_params() -> Vec<VarSpec> {
         Vec::new()
@@ -192,7 +200,12 @@ pub fn registry<C: Component>(desc: &Description) -> Result<Registry, BuildError
         specs.push(c);
     }
     specs.extend(inputs);
-    specs.extend(C::outputs());
+    let init_inputs = C::init_inputs();
+    specs.extend(
+        C::outputs()
+            .into_iter()
+            .map(|o| o.initial_depends(&init_inputs)),
+    );
     if !errors.is_empty() {
         return Err(DescriptionErrors(errors).into());
     }

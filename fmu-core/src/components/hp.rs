@@ -131,7 +131,7 @@ declare_params! {
         mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool, pilot piston and a third of the spring".range(1e-4, 10.0);
         damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool".range(0.0, 1e5).tunable();
         stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the metering null to either stop".range(1e-5, 0.02);
-        x_start: "spool.x_start", "m", G_SPOOL, "Spool travel at the start time; below -1 m: at rest in equilibrium with the start inputs".range(-2.0, 0.02).default(-2.0, Provenance::Assumed, "start at rest in equilibrium");
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool travel at the start time, must lie between -spool.stroke and spool.stroke; below -1 m: at rest in equilibrium with the start inputs".range(-2.0, 0.02).default(-2.0, Provenance::Assumed, "start at rest in equilibrium");
         w_pa: "metering.w_PA", "m", G_METER, "Area gradient of the P->A edge".range(1e-5, 1.0);
         w_at: "metering.w_AT", "m", G_METER, "Area gradient of the A->T edge".range(1e-5, 1.0);
         overlap: "metering.overlap", "m", G_METER, "Overlap of each edge at the null (0: zero lap, negative: underlap)".range(-1e-3, 1e-3);
@@ -174,6 +174,11 @@ impl Component for Hp {
             "power.loss", "W", "Power dissipated by the spool damping and the stop contact", &[];
             "energy.stored", "J", "Kinetic energy of the spool plus the energy of the feedback spring and the stop contact", &["x_piston"];
         ]
+    }
+
+    /// The spool starts at rest in equilibrium: pilot force (p_pilot - p_tank) A_x against the feedback spring at x_piston.
+    fn init_inputs() -> Vec<&'static str> {
+        vec!["p_pilot", "p_tank", "x_piston"]
     }
 
     fn calculated_params() -> Vec<VarSpec> {

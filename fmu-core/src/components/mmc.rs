@@ -192,7 +192,7 @@ declare_params! {
         mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses".range(1e-4, 10.0);
         damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)".range(0.0, 1e5).tunable();
         stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop".range(1e-4, 0.05);
-        x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time; negative: at rest in equilibrium with the start inputs".range(-1e-3, 0.05).default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
+        x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time, at most spool.stroke; negative: at rest in equilibrium with the start inputs".range(-1e-3, 0.05).default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
         k1: "spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)".range(1.0, 1e8);
         f1: "spring1.preload", "N", G_SPRING, "Force of the small spring at the neutral stop".range(0.0, 1e5);
         k2: "spring2.k", "N/m", G_SPRING, "Rate of the larger spring, reached at the control position".range(0.0, 1e9);
@@ -245,6 +245,11 @@ impl Component for Mmc {
             "power.hydraulic", "W", "Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v",
                 &["p_sys", "p_ref", "p_tank", "p_A"];
         ]
+    }
+
+    /// The spool starts at rest in equilibrium: the pressure force (p_sys, the spring chamber from p_ref and p_tank) against the springs and the flow forces (p_sys, p_A, p_tank).
+    fn init_inputs() -> Vec<&'static str> {
+        vec!["p_sys", "p_ref", "p_tank", "p_A"]
     }
 
     fn calculated_params() -> Vec<VarSpec> {

@@ -63,6 +63,11 @@ impl Component for ReliefValve {
         ]
     }
 
+    /// The poppet starts at its static opening for the start pressure difference.
+    fn init_inputs() -> Vec<&'static str> {
+        vec!["p_1", "p_2"]
+    }
+
     fn n_states() -> usize {
         1
     }

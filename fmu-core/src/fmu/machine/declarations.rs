@@ -149,7 +149,7 @@ declare_params! {
     pub struct SwivelParams {
         beta_max: "swivel.beta_max", "rad", G_LIMITS, "Maximum swivel angle (end stop)".range(-45.0 * DEG, 45.0 * DEG);
         beta_min: "swivel.beta_min", "rad", G_LIMITS, "Minimum swivel angle (end stop)".range(-45.0 * DEG, 45.0 * DEG);
-        beta_start: "swivel.beta_start", "rad", G_LIMITS, "Swivel angle at the start time".range(-45.0 * DEG, 45.0 * DEG);
+        beta_start: "swivel.beta_start", "rad", G_LIMITS, "Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)".range(-45.0 * DEG, 45.0 * DEG);
         velocity_start: "swivel.velocity_start", "rad/s", G_LIMITS, "Swivel velocity at the start time".range(-100.0, 100.0).display("deg/s");
         j: "swivel.J", "kg.m2", G_SWIVEL, "Inertia of the swash plate (or yoke) about the swivel axis".range(1e-7, 10.0);
         viscous: "friction.viscous", "N.m.s/rad", G_SWIVEL, "Viscous friction coefficient of the swivel bearing".range(0.0, 1e4).tunable();
@@ -602,14 +602,22 @@ fn output_deps(choice: &Choice, per: Per, i: usize, deps: Deps) -> Vec<String> {
 
 /// The outputs of a module choice: the real ones in the order
 /// [`write_outputs`] writes them, then the integer modes.
+///
+/// In Initialization Mode every output also depends on the inputs the
+/// initial state is computed from (`MachineModel::init_state`): the measured
+/// chamber pressures (the chamber states in control_mode measured_pressure)
+/// and the inputs of the forces that set the swivel's mode at rest and of
+/// the start flows (shaft speed, port and case pressures): [`Deps::AllPressures`].
 pub(crate) fn output_specs(choice: &Choice) -> Vec<VarSpec> {
+    let init = output_deps(choice, Per::Machine, 0, Deps::AllPressures);
     let mut v = Vec::new();
     each_output(choice.pistons().len(), choice.chambers(), |per, i, o| {
         let deps = output_deps(choice, per, i, o.deps);
         let deps: Vec<&str> = deps.iter().map(|s| s.as_str()).collect();
         let mut s = VarSpec::real_output(&output_name(choice, per, i, o), u(o.unit))
             .describe(o.description)
-            .depends(&deps);
+            .depends(&deps)
+            .initial_depends(&init);
         if let Some(d) = o.display {
             s.display_unit = Some(d);
         }
@@ -617,11 +625,13 @@ pub(crate) fn output_specs(choice: &Choice) -> Vec<VarSpec> {
     });
     v.push(
         VarSpec::integer_output("swivel_state")
-            .describe("Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop"),
+            .describe("Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop")
+            .initial_depends(&init),
     );
     v.push(
         VarSpec::integer_output("operating_mode")
-            .describe("1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow"),
+            .describe("1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow")
+            .initial_depends(&init),
     );
     v
 }
