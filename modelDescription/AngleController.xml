@@ -91,7 +91,7 @@
       <Unknown index="10" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="11" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 9"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -96,7 +96,7 @@
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="11" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9"/>
     </InitialUnknowns>
   </ModelStructure>

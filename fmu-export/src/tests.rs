@@ -668,3 +668,43 @@ fn documentation_lists_parameters_with_provenance() {
     assert!(h.contains("<code>chain_link</code>"));
     assert!(h.contains("<svg></svg>"));
 }
+
+/// An output's `initial_depends_on` inputs (those its initial state is
+/// computed from) appear in its `InitialUnknowns` dependencies, not in its
+/// `Outputs` ones.
+#[test]
+fn initial_dependencies_are_written_to_initial_unknowns_only() {
+    let d = Description::parse(r#"{"kind":"test_lag","model_identifier":"Init"}"#).unwrap();
+    let r = Registry::build(
+        vec![
+            VarSpec::real_parameter("k", u("1"), 2.0, Variability::Fixed),
+            VarSpec::real_input("u", u("1"), 0.0),
+            VarSpec::real_input("w", u("1"), 0.0),
+            VarSpec::real_output("x", u("1")).initial_depends(&["w"]),
+            VarSpec::real_output("y", u("1"))
+                .depends(&["u"])
+                .initial_depends(&["u", "w"]),
+        ],
+        vec![],
+    )
+    .unwrap();
+    assert_eq!(r.by_name("y").unwrap().initial_depends_on, vec!["w"]);
+    let xml = model_description_xml(&d, &r, "{x}").unwrap();
+    let els = parse(&xml);
+    let outs: Vec<&El> = unknowns(&els, "Outputs");
+    assert_eq!(outs[0].attrs["dependencies"], "");
+    assert_eq!(outs[1].attrs["dependencies"], "2");
+    let inits: Vec<&El> = unknowns(&els, "InitialUnknowns");
+    assert_eq!(inits[0].attrs["index"], "4");
+    assert_eq!(inits[0].attrs["dependencies"], "1 3");
+    assert_eq!(inits[1].attrs["dependencies"], "1 2 3");
+    // an initial dependency on a non-input is refused
+    let bad = Registry::build(
+        vec![
+            VarSpec::real_parameter("k", u("1"), 2.0, Variability::Fixed),
+            VarSpec::real_output("x", u("1")).initial_depends(&["k"]),
+        ],
+        vec![],
+    );
+    assert!(bad.is_err());
+}

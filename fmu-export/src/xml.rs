@@ -409,7 +409,7 @@ impl Xml {
         }
         self.end("ModelVariables")?;
 
-        self.model_structure(registry, vars)?;
+        self.model_structure(reg, vars)?;
         self.end("fmiModelDescription")
     }
 
