@@ -237,9 +237,11 @@ fn knowns(reg: &Registry) -> Vec<usize> {
 
 /// Every initial unknown declares every known it is seen to depend on.
 ///
-/// For each FMU kind ([`descriptions`]) and each known an importer may set
+/// For each FMU kind ([`descriptions`], [`machine_descriptions`]) at each of
+/// its start points ([`start_points`]) and each known an importer may set
 /// in Initialization Mode (each input and each parameter, fixed or tunable,
-/// of any type but String), a fresh instance in Initialization Mode gets
+/// of any type but String), a fresh instance in Initialization Mode (a copy
+/// of one just instantiated, set up and entered into Initialization Mode) gets
 /// that one known perturbed (relative `REL`, or `REL` of its range at zero;
 /// the next integer or another enumeration item; booleans flipped; the
 /// other direction when the first is refused) and recomputes its initial
