@@ -31,6 +31,14 @@
       <DisplayUnit name="kW" factor="0.001"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
+      <Enumeration>
+        <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
+        <Item name="clamp" value="2" description="the input takes the nearest bound, with fmi2Warning and one log line per input until it is back in range"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Physical events: end-stop contact and release, stick and slip, pump/motor mode changes, a chamber&apos;s void opening and closing"/>
     <Category name="logStatusWarning" description="Values outside the rated range that are simulated anyway"/>
@@ -87,6 +95,10 @@
     <ScalarVariable name="power.loss" valueReference="11" description="Power dissipated, Q (p_1 - p_2) &gt;= 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <!-- Index 13 -->
+    <ScalarVariable name="fmu.input_range" valueReference="12" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="InputRangePolicy" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -95,9 +107,9 @@
       <Unknown index="12" dependencies="8 9"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="10" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="11" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 8 9 13"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 7 8 9 13"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 6 7 8 9 13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -473,10 +473,6 @@ impl Registry {
         specs.push(
             VarSpec::enum_parameter(INPUT_RANGE, enum_types.len() - 1, 1).describe(
                 "What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error",
-            )
-            .provenance(
-                Provenance::Assumed,
-                Some("a simulation setting, not a physical parameter: the importer's choice".into()),
             ),
         );
         let mut variables = Vec::with_capacity(specs.len());

@@ -140,6 +140,12 @@ fn what_this_is(h: &mut String, desc: &Description) {
 
 /// The note on where the values come from, with the count of assumed ones.
 fn data_basis(h: &mut String, params: &[&Variable]) {
+    // the FMU's own setting is no data
+    let params: Vec<&Variable> = params
+        .iter()
+        .copied()
+        .filter(|v| v.name != axial_piston_fmu::registry::INPUT_RANGE)
+        .collect();
     let n_assumed = params
         .iter()
         .filter(|v| v.provenance == Some(Provenance::Assumed))

@@ -152,6 +152,8 @@ fn xml_is_well_formed_and_lists_every_variable() {
         [
             "CoSimulation",
             "UnitDefinitions",
+            // every FMU's fmu.input_range
+            "TypeDefinitions",
             "LogCategories",
             "ModelVariables",
             "ModelStructure"
@@ -184,7 +186,12 @@ fn xml_is_well_formed_and_lists_every_variable() {
 
     let svs = scalar_variables(&els);
     assert_eq!(svs.len(), r.variables.len());
-    for (v, (sv, t)) in r.variables.iter().zip(&svs) {
+    // the lag's own Real variables (the registry adds fmu.input_range last)
+    let own = r
+        .variables
+        .iter()
+        .filter(|v| v.var_type == axial_piston_fmu::registry::VarType::Real);
+    for (v, (sv, t)) in own.zip(&svs) {
         assert_eq!(sv.attrs["name"], v.name);
         assert_eq!(sv.attrs["valueReference"], v.value_reference.to_string());
         assert_eq!(sv.attrs["causality"], v.causality.as_str());
@@ -209,7 +216,8 @@ fn xml_is_well_formed_and_lists_every_variable() {
         }
     }
     // ModelStructure: y (index 4) is the only output, with no direct feedthrough;
-    // at initialization it depends on the exact parameters tau (1) and y0 (2).
+    // at initialization it depends on the exact parameters tau (1), y0 (2)
+    // and fmu.input_range (5).
     let outs: Vec<&El> = unknowns(&els, "Outputs");
     assert_eq!(outs.len(), 1);
     assert_eq!(outs[0].attrs["index"], "4");
@@ -218,7 +226,7 @@ fn xml_is_well_formed_and_lists_every_variable() {
     let inits: Vec<&El> = unknowns(&els, "InitialUnknowns");
     assert_eq!(inits.len(), 1);
     assert_eq!(inits[0].attrs["index"], "4");
-    assert_eq!(inits[0].attrs["dependencies"], "1 2");
+    assert_eq!(inits[0].attrs["dependencies"], "1 2 5");
 }
 
 /// A registry exercising every type, awkward numbers, display units,
@@ -317,7 +325,16 @@ fn start_values_and_bounds_round_trip_exactly() {
         .filter(|e| e.name == "Item")
         .map(|e| (e.attrs["name"].as_str(), e.attrs["value"].as_str()))
         .collect();
-    assert_eq!(items, [("chain_link", "1"), ("pin_slider", "2")]);
+    // the registry's own InputRangePolicy (fmu.input_range) follows
+    assert_eq!(
+        items,
+        [
+            ("chain_link", "1"),
+            ("pin_slider", "2"),
+            ("error", "1"),
+            ("clamp", "2")
+        ]
+    );
     // display units used by variables are declared under their unit
     let mut declared: HashMap<String, Vec<String>> = HashMap::new();
     let mut current = String::new();
@@ -365,9 +382,9 @@ fn start_values_and_bounds_round_trip_exactly() {
     assert_eq!(outs[1].attrs["dependencies"], "");
     let inits: Vec<&El> = unknowns(&els, "InitialUnknowns");
     assert_eq!(inits.len(), 3);
-    // exact parameters 1..6 plus the inputs of q
-    assert_eq!(inits[0].attrs["dependencies"], "1 2 3 4 5 6 7 8");
-    assert_eq!(inits[1].attrs["dependencies"], "1 2 3 4 5 6");
+    // exact parameters 1..6 and 12 (fmu.input_range) plus the inputs of q
+    assert_eq!(inits[0].attrs["dependencies"], "1 2 3 4 5 6 7 8 12");
+    assert_eq!(inits[1].attrs["dependencies"], "1 2 3 4 5 6 12");
 }
 
 #[test]
@@ -406,7 +423,8 @@ fn registry_mistakes_are_refused_with_the_variable_named() {
     let mut s = VarSpec::real_input("bad", u("m"), 0.0);
     s.start = None;
     check(s, "start value");
-    check(VarSpec::enum_parameter("bad", 0, 1), "enumeration type");
+    // index 0 is the registry's own InputRangePolicy; 7 is none
+    check(VarSpec::enum_parameter("bad", 7, 1), "enumeration type");
 }
 
 const GOOD_SO: &[u8] = b"\x7fELF dummy shared library bytes";
@@ -696,8 +714,9 @@ fn initial_dependencies_are_written_to_initial_unknowns_only() {
     assert_eq!(outs[1].attrs["dependencies"], "2");
     let inits: Vec<&El> = unknowns(&els, "InitialUnknowns");
     assert_eq!(inits[0].attrs["index"], "4");
-    assert_eq!(inits[0].attrs["dependencies"], "1 3");
-    assert_eq!(inits[1].attrs["dependencies"], "1 2 3");
+    // 6: fmu.input_range, every FMU's exact parameter
+    assert_eq!(inits[0].attrs["dependencies"], "1 3 6");
+    assert_eq!(inits[1].attrs["dependencies"], "1 2 3 6");
     // an initial dependency on a non-input is refused
     let bad = Registry::build(
         vec![

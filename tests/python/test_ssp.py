@@ -334,7 +334,7 @@ def test_study_files_name_their_errors(tmp_path: Path) -> None:
     bad["connections"].append("c24.no_such_output -> valve.p_T")
     bad["connections"].append("ctl.error -> valve.command")  # valve.command is already fed by ctl.command
     bad["parameters"]["valve.metering.holes"] = 2.5
-    bad["parameters"]["c24.module.pulsation"] = 4  # items: 1 off, 2 mean, 3 table
+    bad["parameters"]["c24.module.pulsation"] = 5  # items: 1 off, 2 mean, 3 table, 4 pistons
     bad["inputs"]["angle_set"]["signal"][1][0] = bad["inputs"]["angle_set"]["signal"][2][0] = 0.05005
     bad["default_experiment"]["gauss_seidel_order"] = ["c24", "ctl"]
     d = tmp_path / "studies"
@@ -352,7 +352,7 @@ def test_study_files_name_their_errors(tmp_path: Path) -> None:
     assert "no_such_output" in out.stderr and "bad.json" in out.stderr
     assert "valve.command" in out.stderr and "fed twice" in out.stderr
     assert "metering.holes" in out.stderr and "integer" in out.stderr
-    assert "module.pulsation" in out.stderr and "3 = table" in out.stderr
+    assert "module.pulsation" in out.stderr and "4 = pistons" in out.stderr
     assert "angle_set" in out.stderr and "not on a communication point" in out.stderr
     assert "gauss_seidel_order" in out.stderr and "every instance once" in out.stderr
     assert not (tmp_path / "o").exists(), "nothing written"

@@ -140,7 +140,8 @@ fn every_component_description_builds_steps_and_documents() {
     for (f, d) in &files {
         let reg = super::registry(d, None).unwrap_or_else(|e| panic!("{f}: {e}"));
         for v in &reg.variables {
-            if v.causality == Causality::Parameter {
+            // the FMU's own setting (not data) has no provenance
+            if v.causality == Causality::Parameter && v.name != crate::registry::INPUT_RANGE {
                 assert!(v.provenance.is_some(), "{f}: {} has no provenance", v.name);
                 assert!(v.start.is_some(), "{f}: {} has no start value", v.name);
             }

@@ -519,6 +519,8 @@ mod chamber_tests;
 #[cfg(test)]
 mod energy_tests;
 #[cfg(test)]
+mod feedthrough_tests;
+#[cfg(test)]
 mod kidney_tests;
 #[cfg(test)]
 mod piston_tests;

@@ -74,6 +74,10 @@ struct Dynamic {
     /// Length of the last communication step [s] (0 before the first):
     /// the delivered volumes over it give the step-mean port flows.
     last_h: f64,
+    /// The step-mean port flows (A, B) [m3/s] of the last communication
+    /// step, the outputs `Q_A_step`, `Q_B_step`: kept while inputs change
+    /// between steps (no direct feed-through).
+    q_step: [f64; 2],
     warned_pressure: bool,
     warned_speed: bool,
     /// Low-pressure warning given for port A, port B (until it recovers).
@@ -182,6 +186,7 @@ impl MachineModel {
                 integrator: Integrator::new(1e-3),
                 integrator_p: Integrator::new(1e-3),
                 last_h: 0.0,
+                q_step: [0.0; 2],
                 warned_pressure: false,
                 warned_speed: false,
                 warned_low_pressure: [false; 2],
@@ -328,16 +333,33 @@ impl MachineModel {
         self.dynamic.integrator_p = Integrator::new(1e-3);
         self.dynamic.last_h = 0.0;
         self.machine = Some(Arc::new(m));
-        self.write_outputs();
+        self.write_outputs_at(true);
         Ok(())
     }
 
+    /// Write the outputs at the current state and inputs (the step-mean
+    /// flows as they were at the end of the last step).
     pub(crate) fn write_outputs(&mut self) {
+        self.write_outputs_at(false)
+    }
+
+    /// Write the outputs; at the end of a step (`step_end`) the step-mean
+    /// flows too: in `pistons` mode the delivered volumes over the step,
+    /// otherwise (and at the start) the instantaneous flows.
+    fn write_outputs_at(&mut self, step_end: bool) {
         let Some(m) = self.machine.clone() else {
             return;
         };
         let d = &self.dynamic;
-        let ctx = OutputCtx::new(&m, self.inputs(), d.y, d.mode, d.last_h);
+        let mut ctx = OutputCtx::new(&m, self.inputs(), d.y, d.mode, d.q_step);
+        if step_end {
+            ctx.q_step = if piston_count(&m) > 0 && d.last_h > 0.0 {
+                [d.y[IQA] / d.last_h, d.y[IQB] / d.last_h]
+            } else {
+                [ctx.pr.q_a, ctx.pr.q_b]
+            };
+            self.dynamic.q_step = ctx.q_step;
+        }
         let s = self.slots.clone();
         write_outputs(&ctx, &s.outputs, &mut self.values.reals);
         self.values.reals[s.displacement_max] = m.v_max;
@@ -451,7 +473,7 @@ impl MachineModel {
 
     fn discard(&mut self, t: f64) -> StepOutcome {
         self.dynamic.time = t;
-        self.write_outputs();
+        self.write_outputs_at(true);
         StepOutcome::Discard {
             last_successful_time: t,
         }
@@ -505,7 +527,7 @@ impl CoupledMachineModel for MachineModel {
     fn end_coupled_step(&mut self, inputs: &Inputs, t_end: f64) {
         self.set_inputs(inputs);
         self.dynamic.time = t_end;
-        self.write_outputs();
+        self.write_outputs_at(true);
     }
 }
 
@@ -553,7 +575,7 @@ impl SimModel for MachineModel {
         }
         snap_to_stops(&m, &mut self.dynamic.y);
         self.dynamic.time = t_end;
-        self.write_outputs();
+        self.write_outputs_at(true);
         let op = self.values.integers[self.slots.operating_mode];
         if op != self.dynamic.last_op_mode && op != 0 {
             log.log(
@@ -597,6 +619,7 @@ impl SimModel for MachineModel {
         w.f64(self.dynamic.integrator.h);
         w.f64(self.dynamic.integrator_p.h);
         w.f64(self.dynamic.last_h);
+        w.f64s(&self.dynamic.q_step);
         w.i32(self.dynamic.last_op_mode);
         w.finish()
     }
@@ -619,6 +642,7 @@ impl SimModel for MachineModel {
         let h = r.f64()?;
         let h_p = r.f64()?;
         let last_h = r.f64()?;
+        let q_step = r.f64s(2)?;
         let op = r.i32()?;
         r.end()?;
         let mode = match code {
@@ -652,6 +676,7 @@ impl SimModel for MachineModel {
         self.dynamic.integrator_p = Integrator::new(1e-3);
         self.dynamic.integrator_p.h = h_p;
         self.dynamic.last_h = last_h;
+        self.dynamic.q_step = [q_step[0], q_step[1]];
         self.dynamic.last_op_mode = op;
         self.machine = Some(Arc::new(machine));
         Ok(())

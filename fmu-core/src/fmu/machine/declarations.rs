@@ -14,7 +14,7 @@ use crate::model::swivel::{reactions, SwivelMode};
 use crate::model::valve_plate::ValvePlate;
 use crate::params::{declare_params, ParamSpec, Provenance};
 use crate::registry::VarSpec;
-use crate::sim::machine_piece::{chamber_volume, forces_at, IB, IP, IPHI, IQA, IQB, IV, NP};
+use crate::sim::machine_piece::{chamber_volume, forces_at, IB, IP, IPHI, IV, NP};
 use crate::sim::State;
 
 use crate::units::u;
@@ -324,8 +324,8 @@ pub(crate) struct OutputCtx<'a> {
     /// The state: swivel angle, velocity, shaft angle, chamber pressures
     /// (and the displacement chambers in `pistons` mode).
     pub(crate) y: State<NP>,
-    /// Length of the last communication step [s] (0 before the first).
-    pub(crate) last_h: f64,
+    /// Step-mean port flows (A, B) of the last communication step [m3/s].
+    pub(crate) q_step: [f64; 2],
     /// Swivel velocity, zero unless the swivel moves freely [rad/s].
     pub(crate) dbeta: f64,
     pub(crate) f: Forces,
@@ -343,7 +343,7 @@ impl<'a> OutputCtx<'a> {
         inp: Inputs,
         y: State<NP>,
         mode: SwivelMode,
-        last_h: f64,
+        q_step: [f64; 2],
     ) -> OutputCtx<'a> {
         let dbeta = if matches!(mode, SwivelMode::Free { .. }) {
             y[IV]
@@ -363,7 +363,7 @@ impl<'a> OutputCtx<'a> {
             m,
             inp,
             y,
-            last_h,
+            q_step,
             dbeta,
             f,
             t_fric,
@@ -473,17 +473,6 @@ fn chamber_void(c: &OutputCtx, i: usize) -> f64 {
     }
 }
 
-/// The volume delivered into a port over the last communication step (state
-/// `k`) divided by the step [m3/s] in `pistons` mode; `instantaneous`
-/// otherwise and before the first step.
-fn step_mean_flow(c: &OutputCtx, k: usize, instantaneous: f64) -> f64 {
-    if c.m.bank.is_some() && c.last_h > 0.0 {
-        c.y[k] / c.last_h
-    } else {
-        instantaneous
-    }
-}
-
 /// Outputs of the machine, after those of its chambers.
 const MACHINE_LAST: &[Output] = outputs![
     "valve.Q_supply", "m3/s", "Flow drawn from the control supply through the P edges (valve mode)", Deps::Valve => |c, _| c.f.q_sup;
@@ -491,7 +480,7 @@ const MACHINE_LAST: &[Output] = outputs![
     "torque.setting_piston", "N.m", "Torque of the setting pistons on the swivel", Deps::AllPressures => |c, _| c.f.t_setting;
     "torque.servo_spring", "N.m", "Torque of the servo spring on the swivel", NONE => |c, _| c.f.t_spring;
     "torque.pumping_group", "N.m", "Inertial torque of the pumping pistons on the swivel", Deps::Inputs(&["shaft_speed"]) => |c, _| c.f.t_group;
-    "torque.pulsation", "N.m", "Pressure-pulsation torque of the pumping pistons on the swivel", Deps::Inputs(&["p_A", "p_B"]) => |c, _| c.f.t_pulsation;
+    "torque.pulsation", "N.m", "Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)", SPEED_PORTS_CASE => |c, _| c.f.t_pulsation;
     "torque.active", "N.m", "Sum of the active torques (setting pistons, spring, pumping group, pulsation)", Deps::AllPressures => |c, _| c.f.active();
     "torque.friction", "N.m", "Friction torque of the swivel bearing (stick reaction while stuck)", Deps::AllPressures => |c, _| c.t_fric;
     "torque.stop_reaction", "N.m", "Reaction torque of the end stops", Deps::AllPressures => |c, _| c.t_stop;
@@ -501,8 +490,8 @@ const MACHINE_LAST: &[Output] = outputs![
     "swivel_inertia_effective", "kg.m2", "Swivel inertia with the reflected piston masses", NONE => |c, _| c.f.j_eff;
     "shaft_angle", "rad", "Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)", NONE => |c, _| c.y[IPHI].rem_euclid(std::f64::consts::TAU);
     "piston.pressure", "Pa", "Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)", NONE => |c, _| c.f.bank.p0;
-    "Q_A_step", "m3/s", "Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; the instantaneous Q_A in the other modes and at the start): connect this one, not Q_A, to a volume for exact volume accounting", NONE => |c, _| step_mean_flow(c, IQA, c.pr.q_a);
-    "Q_B_step", "m3/s", "Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)", NONE => |c, _| step_mean_flow(c, IQB, c.pr.q_b);
+    "Q_A_step", "m3/s", "Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting", NONE => |c, _| c.q_step[0];
+    "Q_B_step", "m3/s", "Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)", NONE => |c, _| c.q_step[1];
     "power.loss", "W", "Power lost in the machine: friction and leakage (>= 0)", SPEED_PORTS_CASE => |c, _| c.pr.loss_total();
     "power.loss_friction", "W", "Shaft friction loss", SPEED_PORTS => |c, _| c.pr.loss_friction;
     "power.loss_leakage", "W", "Internal and external leakage loss", SPEED_PORTS_CASE => |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external;
@@ -631,6 +620,8 @@ pub(crate) fn output_specs(choice: &Choice) -> Vec<VarSpec> {
     v.push(
         VarSpec::integer_output("operating_mode")
             .describe("1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow")
+            // the sign of displacement x speed x (p_B - p_A), from the inputs
+            .depends(&["shaft_speed", "p_A", "p_B"])
             .initial_depends(&init),
     );
     v
