@@ -53,6 +53,14 @@
       <BaseUnit kg="1" s="-2"/>
       <DisplayUnit name="N/mm" factor="0.001"/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="N.s/mm" factor="0.001"/>
+    </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
       <DisplayUnit name="mm2" factor="1000000.0"/>
@@ -64,10 +72,6 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="mm/s" factor="1000.0"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
-      <DisplayUnit name="kN" factor="0.001"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -432,676 +436,746 @@
       <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="setting_piston_B.Rswash" valueReference="72" description="Radius of the swash plate&apos;s circular cradle face about the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.11" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.stribeck_speed" valueReference="72" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="setting_piston_B.dess" valueReference="73" description="Horizontal distance from the cradle face end point to the chain attachment point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
+    <ScalarVariable name="friction.bearing_radius" valueReference="73" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="setting_piston_B.dl2s" valueReference="74" description="Height of the chain attachment point above the swivel axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.12" min="-1.0" max="1.0"/>
+    <ScalarVariable name="friction.mu_coulomb" valueReference="74" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="setting_piston_B.Lact" valueReference="75" description="Height of the setting piston axis above the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.135" min="-1.0" max="1.0"/>
+    <ScalarVariable name="friction.mu_stiction" valueReference="75" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="setting_piston_B.lchain" valueReference="76" description="Length of the chain link between its pins" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.bearing_span" valueReference="76" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="setting_piston_B.alpha" valueReference="77" description="Inclination of the setting piston axis to the shaft axis (0: horizontal)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.0471975511965976" max="1.0471975511965976"/>
+    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="77" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="setting_piston_B.mass" valueReference="78" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.25" min="0.0" max="100.0"/>
+    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="78" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="setting_piston_B.d_control" valueReference="79" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.02" min="0.001" max="0.5"/>
+    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="79" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="chamber_B.dead_volume" valueReference="80" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="3e-5" min="1e-8" max="0.01"/>
+    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="80" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="chamber_B.leak_conductance" valueReference="81" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="5e-14" min="0.0" max="1e-8"/>
+    <ScalarVariable name="setting_piston_B.Rswash" valueReference="81" description="Radius of the swash plate&apos;s circular cradle face about the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="chamber_B.lubrication_d" valueReference="82" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
+    <ScalarVariable name="setting_piston_B.dess" valueReference="82" description="Horizontal distance from the cradle face end point to the chain attachment point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="chamber_B.p_start" valueReference="83" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
+    <ScalarVariable name="setting_piston_B.dl2s" valueReference="83" description="Height of the chain attachment point above the swivel axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.12" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="setting_piston_A.b1" valueReference="84" description="Swivel angle where Lact1 is measured (min angle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.8" max="0.8"/>
+    <ScalarVariable name="setting_piston_B.Lact" valueReference="84" description="Height of the setting piston axis above the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.135" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="setting_piston_A.b2" valueReference="85" description="Swivel angle where Lact2 is measured (max angle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.8" max="0.8"/>
+    <ScalarVariable name="setting_piston_B.lchain" valueReference="85" description="Length of the chain link between its pins" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="setting_piston_A.Lact1" valueReference="86" description="Height of the piston pin above the swivel axis at b1 (the thesis&apos;s linear fit only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07583" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.alpha" valueReference="86" description="Inclination of the setting piston axis to the shaft axis (0: horizontal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.0471975511965976" max="1.0471975511965976"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="setting_piston_A.Lact2" valueReference="87" description="Height of the piston pin above the swivel axis at b2 (locates the inclined axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08287" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.mass" valueReference="87" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.25" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="setting_piston_A.dcs" valueReference="88" description="x of the chain attachment on the swash plate at zero angle (negative: behind the swivel axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.02" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.d_control" valueReference="88" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="setting_piston_A.Lchain" valueReference="89" description="Chain link length between its pins" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.04" min="0.001" max="1.0"/>
+    <ScalarVariable name="chamber_B.dead_volume" valueReference="89" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="3e-5" min="1e-8" max="0.01"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="setting_piston_A.l1" valueReference="90" description="x of the setting piston end stop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07461" min="-1.0" max="1.0"/>
+    <ScalarVariable name="chamber_B.leak_conductance" valueReference="90" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="5e-14" min="0.0" max="1e-8"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="setting_piston_A.l2" valueReference="91" description="Setting piston length, pin to rear face" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.035" min="0.001" max="1.0"/>
+    <ScalarVariable name="chamber_B.lubrication_d" valueReference="91" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="setting_piston_A.lact" valueReference="92" description="Distance from the swivel axis to the piston axis on the vertical through it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="0.0001" max="1.0"/>
+    <ScalarVariable name="chamber_B.p_start" valueReference="92" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="setting_piston_A.theta" valueReference="93" description="Inclination of the piston axis from the shaft axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
+    <ScalarVariable name="setting_piston_B.seal_coulomb" valueReference="93" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="setting_piston_A.dface" valueReference="94" description="Signed distance from the swivel axis to the plate face the piston tip runs on" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.01" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.seal_stiction" valueReference="94" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="setting_piston_A.gamma" valueReference="95" description="Angle of the plate face normal from the shaft axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
+    <ScalarVariable name="setting_piston_B.seal_viscous" valueReference="95" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="setting_piston_A.l3" valueReference="96" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.seal_pressure" valueReference="96" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="setting_piston_A.l4" valueReference="97" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 99 -->
-    <ScalarVariable name="setting_piston_A.l5" valueReference="98" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 100 -->
-    <ScalarVariable name="setting_piston_A.l6" valueReference="99" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 101 -->
-    <ScalarVariable name="setting_piston_A.l6c" valueReference="100" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 102 -->
-    <ScalarVariable name="setting_piston_A.a" valueReference="101" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 103 -->
-    <ScalarVariable name="setting_piston_A.b" valueReference="102" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 104 -->
-    <ScalarVariable name="setting_piston_A.xmin" valueReference="103" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 105 -->
-    <ScalarVariable name="setting_piston_A.thetas" valueReference="104" description="Inclination of the piston axis from the normal to the shaft axis (0: V14)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
-    </ScalarVariable>
-    <!-- Index 106 -->
-    <ScalarVariable name="setting_piston_A.lpin" valueReference="105" description="Pin length between its joint centres" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07" min="0.001" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 107 -->
-    <ScalarVariable name="setting_piston_A.lyoke" valueReference="106" description="Yoke joint of the pin at zero angle, along the barrel axis from the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.115" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 108 -->
-    <ScalarVariable name="setting_piston_A.hyoke" valueReference="107" description="Yoke joint of the pin at zero angle, off the barrel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 109 -->
-    <ScalarVariable name="setting_piston_A.branch" valueReference="108" description="Assembly branch of the pin: +1 pulled along the piston axis, -1 pushed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 110 -->
-    <ScalarVariable name="setting_piston_B.b1" valueReference="109" description="Swivel angle where Lact1 is measured (min angle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="setting_piston_A.b1" valueReference="97" description="Swivel angle where Lact1 is measured (min angle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0" min="-0.8" max="0.8"/>
     </ScalarVariable>
-    <!-- Index 111 -->
-    <ScalarVariable name="setting_piston_B.b2" valueReference="110" description="Swivel angle where Lact2 is measured (max angle)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 99 -->
+    <ScalarVariable name="setting_piston_A.b2" valueReference="98" description="Swivel angle where Lact2 is measured (max angle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.8" max="0.8"/>
     </ScalarVariable>
-    <!-- Index 112 -->
-    <ScalarVariable name="setting_piston_B.Lact1" valueReference="111" description="Height of the piston pin above the swivel axis at b1 (the thesis&apos;s linear fit only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.07583" min="-1.0" max="1.0"/>
+    <!-- Index 100 -->
+    <ScalarVariable name="setting_piston_A.Lact1" valueReference="99" description="Height of the piston pin above the swivel axis at b1 (the thesis&apos;s linear fit only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07583" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 113 -->
-    <ScalarVariable name="setting_piston_B.Lact2" valueReference="112" description="Height of the piston pin above the swivel axis at b2 (locates the inclined axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.08287" min="-1.0" max="1.0"/>
+    <!-- Index 101 -->
+    <ScalarVariable name="setting_piston_A.Lact2" valueReference="100" description="Height of the piston pin above the swivel axis at b2 (locates the inclined axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08287" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 114 -->
-    <ScalarVariable name="setting_piston_B.dcs" valueReference="113" description="x of the chain attachment on the swash plate at zero angle (negative: behind the swivel axis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 102 -->
+    <ScalarVariable name="setting_piston_A.dcs" valueReference="101" description="x of the chain attachment on the swash plate at zero angle (negative: behind the swivel axis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.02" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 115 -->
-    <ScalarVariable name="setting_piston_B.Lchain" valueReference="114" description="Chain link length between its pins" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 103 -->
+    <ScalarVariable name="setting_piston_A.Lchain" valueReference="102" description="Chain link length between its pins" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.04" min="0.001" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 116 -->
-    <ScalarVariable name="setting_piston_B.l1" valueReference="115" description="x of the setting piston end stop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.09" min="-1.0" max="1.0"/>
+    <!-- Index 104 -->
+    <ScalarVariable name="setting_piston_A.l1" valueReference="103" description="x of the setting piston end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07461" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 117 -->
-    <ScalarVariable name="setting_piston_B.l2" valueReference="116" description="Setting piston length, pin to rear face" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 105 -->
+    <ScalarVariable name="setting_piston_A.l2" valueReference="104" description="Setting piston length, pin to rear face" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.035" min="0.001" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 118 -->
-    <ScalarVariable name="setting_piston_B.lact" valueReference="117" description="Distance from the swivel axis to the piston axis on the vertical through it" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 106 -->
+    <ScalarVariable name="setting_piston_A.lact" valueReference="105" description="Distance from the swivel axis to the piston axis on the vertical through it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.06" min="0.0001" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 119 -->
-    <ScalarVariable name="setting_piston_B.theta" valueReference="118" description="Inclination of the piston axis from the shaft axis" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 107 -->
+    <ScalarVariable name="setting_piston_A.theta" valueReference="106" description="Inclination of the piston axis from the shaft axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
     </ScalarVariable>
-    <!-- Index 120 -->
-    <ScalarVariable name="setting_piston_B.dface" valueReference="119" description="Signed distance from the swivel axis to the plate face the piston tip runs on" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 108 -->
+    <ScalarVariable name="setting_piston_A.dface" valueReference="107" description="Signed distance from the swivel axis to the plate face the piston tip runs on" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="-0.01" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 121 -->
-    <ScalarVariable name="setting_piston_B.gamma" valueReference="120" description="Angle of the plate face normal from the shaft axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 109 -->
+    <ScalarVariable name="setting_piston_A.gamma" valueReference="108" description="Angle of the plate face normal from the shaft axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
     </ScalarVariable>
-    <!-- Index 122 -->
-    <ScalarVariable name="setting_piston_B.l3" valueReference="121" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 110 -->
+    <ScalarVariable name="setting_piston_A.l3" valueReference="109" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 123 -->
-    <ScalarVariable name="setting_piston_B.l4" valueReference="122" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 111 -->
+    <ScalarVariable name="setting_piston_A.l4" valueReference="110" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 124 -->
-    <ScalarVariable name="setting_piston_B.l5" valueReference="123" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 112 -->
+    <ScalarVariable name="setting_piston_A.l5" valueReference="111" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 125 -->
-    <ScalarVariable name="setting_piston_B.l6" valueReference="124" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 113 -->
+    <ScalarVariable name="setting_piston_A.l6" valueReference="112" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 126 -->
-    <ScalarVariable name="setting_piston_B.l6c" valueReference="125" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 114 -->
+    <ScalarVariable name="setting_piston_A.l6c" valueReference="113" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 127 -->
-    <ScalarVariable name="setting_piston_B.a" valueReference="126" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 115 -->
+    <ScalarVariable name="setting_piston_A.a" valueReference="114" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 128 -->
-    <ScalarVariable name="setting_piston_B.b" valueReference="127" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 116 -->
+    <ScalarVariable name="setting_piston_A.b" valueReference="115" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 129 -->
-    <ScalarVariable name="setting_piston_B.xmin" valueReference="128" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 117 -->
+    <ScalarVariable name="setting_piston_A.xmin" valueReference="116" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 130 -->
-    <ScalarVariable name="setting_piston_B.thetas" valueReference="129" description="Inclination of the piston axis from the normal to the shaft axis (0: V14)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 118 -->
+    <ScalarVariable name="setting_piston_A.thetas" valueReference="117" description="Inclination of the piston axis from the normal to the shaft axis (0: V14)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
     </ScalarVariable>
-    <!-- Index 131 -->
-    <ScalarVariable name="setting_piston_B.lpin" valueReference="130" description="Pin length between its joint centres" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 119 -->
+    <ScalarVariable name="setting_piston_A.lpin" valueReference="118" description="Pin length between its joint centres" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.07" min="0.001" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 132 -->
-    <ScalarVariable name="setting_piston_B.lyoke" valueReference="131" description="Yoke joint of the pin at zero angle, along the barrel axis from the swivel axis" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 120 -->
+    <ScalarVariable name="setting_piston_A.lyoke" valueReference="119" description="Yoke joint of the pin at zero angle, along the barrel axis from the swivel axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.115" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 133 -->
-    <ScalarVariable name="setting_piston_B.hyoke" valueReference="132" description="Yoke joint of the pin at zero angle, off the barrel axis" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 121 -->
+    <ScalarVariable name="setting_piston_A.hyoke" valueReference="120" description="Yoke joint of the pin at zero angle, off the barrel axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 134 -->
-    <ScalarVariable name="setting_piston_B.branch" valueReference="133" description="Assembly branch of the pin: +1 pulled along the piston axis, -1 pushed" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 122 -->
+    <ScalarVariable name="setting_piston_A.branch" valueReference="121" description="Assembly branch of the pin: +1 pulled along the piston axis, -1 pushed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- Index 135 -->
-    <ScalarVariable name="servo_spring.l1" valueReference="134" description="Horizontal distance from the swivel axis to the spring&apos;s fixed end point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.1" min="-1.0" max="1.0"/>
+    <!-- Index 123 -->
+    <ScalarVariable name="setting_piston_B.b1" valueReference="122" description="Swivel angle where Lact1 is measured (min angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.8" max="0.8"/>
     </ScalarVariable>
-    <!-- Index 136 -->
-    <ScalarVariable name="servo_spring.l3" valueReference="135" description="Depth of the spring axis below the swivel axis (thesis: lspring)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 124 -->
+    <ScalarVariable name="setting_piston_B.b2" valueReference="123" description="Swivel angle where Lact2 is measured (max angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.8" max="0.8"/>
+    </ScalarVariable>
+    <!-- Index 125 -->
+    <ScalarVariable name="setting_piston_B.Lact1" valueReference="124" description="Height of the piston pin above the swivel axis at b1 (the thesis&apos;s linear fit only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.07583" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 126 -->
+    <ScalarVariable name="setting_piston_B.Lact2" valueReference="125" description="Height of the piston pin above the swivel axis at b2 (locates the inclined axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.08287" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 127 -->
+    <ScalarVariable name="setting_piston_B.dcs" valueReference="126" description="x of the chain attachment on the swash plate at zero angle (negative: behind the swivel axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.02" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 128 -->
+    <ScalarVariable name="setting_piston_B.Lchain" valueReference="127" description="Chain link length between its pins" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04" min="0.001" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 129 -->
+    <ScalarVariable name="setting_piston_B.l1" valueReference="128" description="x of the setting piston end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 130 -->
+    <ScalarVariable name="setting_piston_B.l2" valueReference="129" description="Setting piston length, pin to rear face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.035" min="0.001" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 131 -->
+    <ScalarVariable name="setting_piston_B.lact" valueReference="130" description="Distance from the swivel axis to the piston axis on the vertical through it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="0.0001" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 132 -->
+    <ScalarVariable name="setting_piston_B.theta" valueReference="131" description="Inclination of the piston axis from the shaft axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
+    </ScalarVariable>
+    <!-- Index 133 -->
+    <ScalarVariable name="setting_piston_B.dface" valueReference="132" description="Signed distance from the swivel axis to the plate face the piston tip runs on" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.01" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 134 -->
+    <ScalarVariable name="setting_piston_B.gamma" valueReference="133" description="Angle of the plate face normal from the shaft axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
+    </ScalarVariable>
+    <!-- Index 135 -->
+    <ScalarVariable name="setting_piston_B.l3" valueReference="134" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
+    <!-- Index 136 -->
+    <ScalarVariable name="setting_piston_B.l4" valueReference="135" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
+    </ScalarVariable>
     <!-- Index 137 -->
-    <ScalarVariable name="servo_spring.l4" valueReference="136" description="Horizontal distance from the swivel axis to the ball joint at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.005" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.l5" valueReference="136" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 138 -->
-    <ScalarVariable name="servo_spring.alpha" valueReference="137" description="Angle of the spring axis to the pump axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295" min="-1.39" max="1.39"/>
+    <ScalarVariable name="setting_piston_B.l6" valueReference="137" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 139 -->
-    <ScalarVariable name="servo_spring.xuncompressed" valueReference="138" description="Free (uncompressed) spring length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.145" min="0.001" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.l6c" valueReference="138" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 140 -->
-    <ScalarVariable name="servo_spring.k1" valueReference="139" description="Spring constant of the inner spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="N/mm" start="25000.0" min="0.0" max="100000000.0"/>
+    <ScalarVariable name="setting_piston_B.a" valueReference="139" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 141 -->
-    <ScalarVariable name="servo_spring.k2" valueReference="140" description="Spring constant of the outer spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="N/mm" start="15000.0" min="0.0" max="100000000.0"/>
+    <ScalarVariable name="setting_piston_B.b" valueReference="140" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 142 -->
-    <ScalarVariable name="servo_spring.l2" valueReference="141" description="Length of the spring pin" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.02" min="0.0001" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.xmin" valueReference="141" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 143 -->
-    <ScalarVariable name="servo_spring.lspring" valueReference="142" description="Depth of the spring axis below the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.055" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.thetas" valueReference="142" description="Inclination of the piston axis from the normal to the shaft axis (0: V14)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.39" max="1.39"/>
     </ScalarVariable>
     <!-- Index 144 -->
-    <ScalarVariable name="pumping_group.Rf" valueReference="143" description="Pitch radius of the piston ball joints in the drive flange" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.044336" min="0.001" max="0.5"/>
+    <ScalarVariable name="setting_piston_B.lpin" valueReference="143" description="Pin length between its joint centres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 145 -->
-    <ScalarVariable name="pumping_group.lp" valueReference="144" description="Piston length, ball centre to head centre" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.055" min="0.001" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.lyoke" valueReference="144" description="Yoke joint of the pin at zero angle, along the barrel axis from the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.115" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 146 -->
-    <ScalarVariable name="pumping_group.cgheight" valueReference="145" description="Centre of gravity from the ball centre along the piston axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.03" min="0.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.hyoke" valueReference="145" description="Yoke joint of the pin at zero angle, off the barrel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 147 -->
-    <ScalarVariable name="pulsation.table" valueReference="146" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="pvplus_360_pulsation.csv"/>
+    <ScalarVariable name="setting_piston_B.branch" valueReference="146" description="Assembly branch of the pin: +1 pulled along the piston axis, -1 pushed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 148 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="147" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="pvplus_360_pulsation.csv"/>
+    <ScalarVariable name="servo_spring.l1" valueReference="147" description="Horizontal distance from the swivel axis to the spring&apos;s fixed end point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 149 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="148" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="servo_spring.l3" valueReference="148" description="Depth of the spring axis below the swivel axis (thesis: lspring)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 150 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="149" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="servo_spring.l4" valueReference="149" description="Horizontal distance from the swivel axis to the ball joint at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.005" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 151 -->
-    <ScalarVariable name="shaft_speed" valueReference="150" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="servo_spring.alpha" valueReference="150" description="Angle of the spring axis to the pump axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.17453292519943295" min="-1.39" max="1.39"/>
     </ScalarVariable>
     <!-- Index 152 -->
-    <ScalarVariable name="p_A" valueReference="151" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="servo_spring.xuncompressed" valueReference="151" description="Free (uncompressed) spring length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.145" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 153 -->
-    <ScalarVariable name="p_B" valueReference="152" description="Pressure at port B (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="servo_spring.k1" valueReference="152" description="Spring constant of the inner spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="25000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- Index 154 -->
-    <ScalarVariable name="p_case" valueReference="153" description="Case drain pressure (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="servo_spring.k2" valueReference="153" description="Spring constant of the outer spring" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="15000.0" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- Index 155 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="154" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="servo_spring.l2" valueReference="154" description="Length of the spring pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.02" min="0.0001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 156 -->
-    <ScalarVariable name="chamber_B.p_measured" valueReference="155" description="Setting chamber B pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="servo_spring.lspring" valueReference="155" description="Depth of the spring axis below the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.055" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 157 -->
-    <ScalarVariable name="valve.area_PA" valueReference="156" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="pumping_group.Rf" valueReference="156" description="Pitch radius of the piston ball joints in the drive flange" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.044336" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 158 -->
-    <ScalarVariable name="valve.area_AT" valueReference="157" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="pumping_group.lp" valueReference="157" description="Piston length, ball centre to head centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.055" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 159 -->
-    <ScalarVariable name="valve.area_PB" valueReference="158" description="Open area of the P-&gt;B metering edge into setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="pumping_group.cgheight" valueReference="158" description="Centre of gravity from the ball centre along the piston axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 160 -->
-    <ScalarVariable name="valve.area_BT" valueReference="159" description="Open area of the B-&gt;T metering edge from setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="pulsation.table" valueReference="159" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="pvplus_360_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 161 -->
-    <ScalarVariable name="valve.p_supply" valueReference="160" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="160" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="pvplus_360_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 162 -->
-    <ScalarVariable name="valve.p_tank" valueReference="161" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 163 -->
-    <ScalarVariable name="swivel_angle" valueReference="162" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- Index 164 -->
-    <ScalarVariable name="swivel_velocity" valueReference="163" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- Index 165 -->
-    <ScalarVariable name="displacement_fraction" valueReference="164" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- Index 166 -->
-    <ScalarVariable name="displacement" valueReference="165" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="machine.displacement_max" valueReference="161" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
+    <!-- Index 163 -->
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="162" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 164 -->
+    <ScalarVariable name="shaft_speed" valueReference="163" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    </ScalarVariable>
+    <!-- Index 165 -->
+    <ScalarVariable name="p_A" valueReference="164" description="Pressure at port A (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 166 -->
+    <ScalarVariable name="p_B" valueReference="165" description="Pressure at port B (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
     <!-- Index 167 -->
-    <ScalarVariable name="Q_A" valueReference="166" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="p_case" valueReference="166" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 168 -->
-    <ScalarVariable name="Q_B" valueReference="167" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_A.p_measured" valueReference="167" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 169 -->
-    <ScalarVariable name="Q_case" valueReference="168" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_B.p_measured" valueReference="168" description="Setting chamber B pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 170 -->
-    <ScalarVariable name="shaft_torque" valueReference="169" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.area_PA" valueReference="169" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 171 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="170" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="valve.area_AT" valueReference="170" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 172 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="171" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="valve.area_PB" valueReference="171" description="Open area of the P-&gt;B metering edge into setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 173 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="172" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="valve.area_BT" valueReference="172" description="Open area of the B-&gt;T metering edge from setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 174 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="173" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.p_supply" valueReference="173" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 175 -->
-    <ScalarVariable name="setting_piston_B.position" valueReference="174" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="valve.p_tank" valueReference="174" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 176 -->
-    <ScalarVariable name="setting_piston_B.velocity" valueReference="175" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="swivel_angle" valueReference="175" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 177 -->
-    <ScalarVariable name="setting_piston_B.force" valueReference="176" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="swivel_velocity" valueReference="176" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 178 -->
-    <ScalarVariable name="setting_piston_B.torque" valueReference="177" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="displacement_fraction" valueReference="177" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 179 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="178" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="displacement" valueReference="178" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 180 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="179" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A" valueReference="179" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 181 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="180" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="Q_B" valueReference="180" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 182 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="181" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="Q_case" valueReference="181" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 183 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="182" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="shaft_torque" valueReference="182" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 184 -->
-    <ScalarVariable name="chamber_B.pressure" valueReference="183" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="setting_piston_A.position" valueReference="183" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 185 -->
-    <ScalarVariable name="chamber_B.Q_leak" valueReference="184" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="184" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- Index 186 -->
-    <ScalarVariable name="chamber_B.volume" valueReference="185" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="setting_piston_A.force" valueReference="185" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 187 -->
-    <ScalarVariable name="chamber_B.void_volume" valueReference="186" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="setting_piston_A.torque" valueReference="186" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 188 -->
-    <ScalarVariable name="chamber_B.oil_mass" valueReference="187" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="setting_piston_B.position" valueReference="187" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 189 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="188" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="setting_piston_B.velocity" valueReference="188" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- Index 190 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="189" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="setting_piston_B.force" valueReference="189" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- Index 191 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="190" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setting_piston_B.torque" valueReference="190" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 192 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="191" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 193 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="192" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 194 -->
-    <ScalarVariable name="torque.pulsation" valueReference="193" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 195 -->
-    <ScalarVariable name="torque.active" valueReference="194" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 196 -->
-    <ScalarVariable name="torque.friction" valueReference="195" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 197 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="196" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 198 -->
-    <ScalarVariable name="torque.resultant" valueReference="197" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 199 -->
-    <ScalarVariable name="torque.Mx" valueReference="198" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 200 -->
-    <ScalarVariable name="torque.Mz" valueReference="199" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 201 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="200" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
-    </ScalarVariable>
-    <!-- Index 202 -->
-    <ScalarVariable name="shaft_angle" valueReference="201" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- Index 203 -->
-    <ScalarVariable name="piston.pressure" valueReference="202" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_A.pressure" valueReference="191" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
-    <!-- Index 204 -->
-    <ScalarVariable name="Q_A_step" valueReference="203" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
+    <!-- Index 193 -->
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="192" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 194 -->
+    <ScalarVariable name="chamber_A.volume" valueReference="193" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
+    </ScalarVariable>
+    <!-- Index 195 -->
+    <ScalarVariable name="chamber_A.void_volume" valueReference="194" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
+    </ScalarVariable>
+    <!-- Index 196 -->
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="195" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- Index 197 -->
+    <ScalarVariable name="chamber_B.pressure" valueReference="196" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 198 -->
+    <ScalarVariable name="chamber_B.Q_leak" valueReference="197" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 199 -->
+    <ScalarVariable name="chamber_B.volume" valueReference="198" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
+    </ScalarVariable>
+    <!-- Index 200 -->
+    <ScalarVariable name="chamber_B.void_volume" valueReference="199" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
+    </ScalarVariable>
+    <!-- Index 201 -->
+    <ScalarVariable name="chamber_B.oil_mass" valueReference="200" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- Index 202 -->
+    <ScalarVariable name="valve.Q_supply" valueReference="201" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 203 -->
+    <ScalarVariable name="valve.Q_tank" valueReference="202" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 204 -->
+    <ScalarVariable name="torque.setting_piston" valueReference="203" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 205 -->
-    <ScalarVariable name="Q_B_step" valueReference="204" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="torque.servo_spring" valueReference="204" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 206 -->
-    <ScalarVariable name="power.loss" valueReference="205" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.pumping_group" valueReference="205" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 207 -->
-    <ScalarVariable name="power.loss_friction" valueReference="206" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.pulsation" valueReference="206" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 208 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="207" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.active" valueReference="207" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 209 -->
-    <ScalarVariable name="power.shaft" valueReference="208" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.friction" valueReference="208" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 210 -->
-    <ScalarVariable name="power.swivel" valueReference="209" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.stop_reaction" valueReference="209" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 211 -->
-    <ScalarVariable name="swivel_state" valueReference="210" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="torque.resultant" valueReference="210" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 212 -->
-    <ScalarVariable name="operating_mode" valueReference="211" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="torque.Mx" valueReference="211" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 213 -->
-    <ScalarVariable name="fmu.input_range" valueReference="212" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="torque.Mz" valueReference="212" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 214 -->
+    <ScalarVariable name="swivel_inertia_effective" valueReference="213" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- Index 215 -->
+    <ScalarVariable name="shaft_angle" valueReference="214" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 216 -->
+    <ScalarVariable name="piston.pressure" valueReference="215" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 217 -->
+    <ScalarVariable name="Q_A_step" valueReference="216" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 218 -->
+    <ScalarVariable name="Q_B_step" valueReference="217" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 219 -->
+    <ScalarVariable name="power.loss" valueReference="218" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 220 -->
+    <ScalarVariable name="power.loss_friction" valueReference="219" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 221 -->
+    <ScalarVariable name="power.loss_leakage" valueReference="220" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 222 -->
+    <ScalarVariable name="power.shaft" valueReference="221" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 223 -->
+    <ScalarVariable name="power.swivel" valueReference="222" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 224 -->
+    <ScalarVariable name="swivel.bearing_load" valueReference="223" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 225 -->
+    <ScalarVariable name="torque.friction_limit" valueReference="224" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 226 -->
+    <ScalarVariable name="power.swivel_friction" valueReference="225" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 227 -->
+    <ScalarVariable name="swivel_state" valueReference="226" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 228 -->
+    <ScalarVariable name="operating_mode" valueReference="227" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 229 -->
+    <ScalarVariable name="fmu.input_range" valueReference="228" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InputRangePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="163" dependencies=""/>
-      <Unknown index="164" dependencies=""/>
-      <Unknown index="165" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
-      <Unknown index="167" dependencies="151 152 153 154"/>
-      <Unknown index="168" dependencies="151 152 153 154"/>
-      <Unknown index="169" dependencies="152 153 154 155 156"/>
-      <Unknown index="170" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies="153 154 155"/>
-      <Unknown index="174" dependencies="153 154 155"/>
-      <Unknown index="175" dependencies=""/>
       <Unknown index="176" dependencies=""/>
-      <Unknown index="177" dependencies="153 154 156"/>
-      <Unknown index="178" dependencies="153 154 156"/>
-      <Unknown index="179" dependencies="155"/>
-      <Unknown index="180" dependencies="154 155"/>
-      <Unknown index="181" dependencies=""/>
-      <Unknown index="182" dependencies=""/>
-      <Unknown index="183" dependencies="155"/>
-      <Unknown index="184" dependencies="156"/>
-      <Unknown index="185" dependencies="154 156"/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies="156"/>
-      <Unknown index="189" dependencies="157 158 159 160 161 162"/>
-      <Unknown index="190" dependencies="157 158 159 160 161 162"/>
-      <Unknown index="191" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies="151"/>
-      <Unknown index="194" dependencies="151 152 153 154"/>
-      <Unknown index="195" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="196" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="197" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="198" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="199" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="200" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies="164 165 166 167"/>
+      <Unknown index="181" dependencies="164 165 166 167"/>
+      <Unknown index="182" dependencies="165 166 167 168 169"/>
+      <Unknown index="183" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies="166 167 168"/>
+      <Unknown index="187" dependencies="166 167 168"/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies="166 167 169"/>
+      <Unknown index="191" dependencies="166 167 169"/>
+      <Unknown index="192" dependencies="168"/>
+      <Unknown index="193" dependencies="167 168"/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies="168"/>
+      <Unknown index="197" dependencies="169"/>
+      <Unknown index="198" dependencies="167 169"/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies="169"/>
+      <Unknown index="202" dependencies="170 171 172 173 174 175"/>
+      <Unknown index="203" dependencies="170 171 172 173 174 175"/>
+      <Unknown index="204" dependencies="164 165 166 167 168 169"/>
       <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies="151 152 153 154"/>
-      <Unknown index="207" dependencies="151 152 153"/>
-      <Unknown index="208" dependencies="151 152 153 154"/>
-      <Unknown index="209" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="210" dependencies="151 152 153 154 155 156"/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies="151 152 153"/>
+      <Unknown index="206" dependencies="164"/>
+      <Unknown index="207" dependencies="164 165 166 167"/>
+      <Unknown index="208" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="209" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="210" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="211" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="212" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="213" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies="164 165 166 167"/>
+      <Unknown index="220" dependencies="164 165 166"/>
+      <Unknown index="221" dependencies="164 165 166 167"/>
+      <Unknown index="222" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="223" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="224" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="225" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="226" dependencies="164 165 166 167 168 169"/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies="164 165 166"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 213"/>
-      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 213"/>
-      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 157 158 159 160 161 162 213"/>
-      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 157 158 159 160 161 162 213"/>
-      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
-      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 151 152 153 154 155 156 213"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 229"/>
+      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 229"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 170 171 172 173 174 175 229"/>
+      <Unknown index="203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 170 171 172 173 174 175 229"/>
+      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="225" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="226" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="227" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
+      <Unknown index="228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 164 165 166 167 168 169 229"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,6 +49,14 @@
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="N.s/mm" factor="0.001"/>
+    </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
       <DisplayUnit name="mm2" factor="1000000.0"/>
@@ -60,10 +68,6 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
       <DisplayUnit name="mm/s" factor="1000.0"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
-      <DisplayUnit name="kN" factor="0.001"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>
@@ -404,314 +408,368 @@
       <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="pulsation.table" valueReference="66" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="v12_080_pulsation.csv"/>
+    <ScalarVariable name="friction.stribeck_speed" valueReference="66" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="67" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="v12_080_pulsation.csv"/>
+    <ScalarVariable name="friction.bearing_radius" valueReference="67" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="68" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="friction.mu_coulomb" valueReference="68" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="69" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="friction.mu_stiction" valueReference="69" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="shaft_speed" valueReference="70" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="friction.bearing_span" valueReference="70" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="p_A" valueReference="71" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="71" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="p_B" valueReference="72" description="Pressure at port B (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="72" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="p_case" valueReference="73" description="Case drain pressure (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="73" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="74" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="74" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="valve.area_PA" valueReference="75" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="pulsation.table" valueReference="75" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="v12_080_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="valve.area_AT" valueReference="76" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="76" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="v12_080_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="valve.p_supply" valueReference="77" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 79 -->
-    <ScalarVariable name="valve.p_tank" valueReference="78" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 80 -->
-    <ScalarVariable name="swivel_angle" valueReference="79" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
-    </ScalarVariable>
-    <!-- Index 81 -->
-    <ScalarVariable name="swivel_velocity" valueReference="80" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- Index 82 -->
-    <ScalarVariable name="displacement_fraction" valueReference="81" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- Index 83 -->
-    <ScalarVariable name="displacement" valueReference="82" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="machine.displacement_max" valueReference="77" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
-    <!-- Index 84 -->
-    <ScalarVariable name="Q_A" valueReference="83" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- Index 85 -->
-    <ScalarVariable name="Q_B" valueReference="84" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- Index 86 -->
-    <ScalarVariable name="Q_case" valueReference="85" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- Index 87 -->
-    <ScalarVariable name="shaft_torque" valueReference="86" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 88 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="87" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+    <!-- Index 79 -->
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="78" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- Index 80 -->
+    <ScalarVariable name="shaft_speed" valueReference="79" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    </ScalarVariable>
+    <!-- Index 81 -->
+    <ScalarVariable name="p_A" valueReference="80" description="Pressure at port A (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 82 -->
+    <ScalarVariable name="p_B" valueReference="81" description="Pressure at port B (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 83 -->
+    <ScalarVariable name="p_case" valueReference="82" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 84 -->
+    <ScalarVariable name="chamber_A.p_measured" valueReference="83" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 85 -->
+    <ScalarVariable name="valve.area_PA" valueReference="84" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <!-- Index 86 -->
+    <ScalarVariable name="valve.area_AT" valueReference="85" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    </ScalarVariable>
+    <!-- Index 87 -->
+    <ScalarVariable name="valve.p_supply" valueReference="86" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 88 -->
+    <ScalarVariable name="valve.p_tank" valueReference="87" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="88" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
+    <ScalarVariable name="swivel_angle" valueReference="88" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="89" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="swivel_velocity" valueReference="89" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="90" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="displacement_fraction" valueReference="90" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="91" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="displacement" valueReference="91" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="92" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A" valueReference="92" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="93" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="Q_B" valueReference="93" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="94" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="Q_case" valueReference="94" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="95" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <!-- Index 97 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="96" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- Index 98 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="97" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- Index 99 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="98" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shaft_torque" valueReference="95" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- Index 97 -->
+    <ScalarVariable name="setting_piston_A.position" valueReference="96" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 98 -->
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="97" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- Index 99 -->
+    <ScalarVariable name="setting_piston_A.force" valueReference="98" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="99" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="setting_piston_A.torque" valueReference="99" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="100" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.pressure" valueReference="100" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="torque.pulsation" valueReference="101" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="101" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 103 -->
-    <ScalarVariable name="torque.active" valueReference="102" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.volume" valueReference="102" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 104 -->
-    <ScalarVariable name="torque.friction" valueReference="103" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.void_volume" valueReference="103" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 105 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="104" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="104" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 106 -->
-    <ScalarVariable name="torque.resultant" valueReference="105" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_supply" valueReference="105" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 107 -->
-    <ScalarVariable name="torque.Mx" valueReference="106" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_tank" valueReference="106" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 108 -->
-    <ScalarVariable name="torque.Mz" valueReference="107" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.setting_piston" valueReference="107" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 109 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="108" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="torque.servo_spring" valueReference="108" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 110 -->
-    <ScalarVariable name="shaft_angle" valueReference="109" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="torque.pumping_group" valueReference="109" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="piston.pressure" valueReference="110" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="torque.pulsation" valueReference="110" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="Q_A_step" valueReference="111" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="torque.active" valueReference="111" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="Q_B_step" valueReference="112" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="torque.friction" valueReference="112" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="power.loss" valueReference="113" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.stop_reaction" valueReference="113" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="power.loss_friction" valueReference="114" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.resultant" valueReference="114" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="115" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.Mx" valueReference="115" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="power.shaft" valueReference="116" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="torque.Mz" valueReference="116" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="power.swivel" valueReference="117" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="swivel_inertia_effective" valueReference="117" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="swivel_state" valueReference="118" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="shaft_angle" valueReference="118" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="operating_mode" valueReference="119" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="piston.pressure" valueReference="119" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 121 -->
-    <ScalarVariable name="fmu.input_range" valueReference="120" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Q_A_step" valueReference="120" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 122 -->
+    <ScalarVariable name="Q_B_step" valueReference="121" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <!-- Index 123 -->
+    <ScalarVariable name="power.loss" valueReference="122" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 124 -->
+    <ScalarVariable name="power.loss_friction" valueReference="123" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 125 -->
+    <ScalarVariable name="power.loss_leakage" valueReference="124" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 126 -->
+    <ScalarVariable name="power.shaft" valueReference="125" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 127 -->
+    <ScalarVariable name="power.swivel" valueReference="126" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 128 -->
+    <ScalarVariable name="swivel.bearing_load" valueReference="127" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 129 -->
+    <ScalarVariable name="torque.friction_limit" valueReference="128" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 130 -->
+    <ScalarVariable name="power.swivel_friction" valueReference="129" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 131 -->
+    <ScalarVariable name="swivel_state" valueReference="130" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 132 -->
+    <ScalarVariable name="operating_mode" valueReference="131" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 133 -->
+    <ScalarVariable name="fmu.input_range" valueReference="132" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InputRangePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies="71 72 73 74"/>
-      <Unknown index="85" dependencies="71 72 73 74"/>
-      <Unknown index="86" dependencies="72 73 74 75"/>
-      <Unknown index="87" dependencies="71 72 73 74 75"/>
-      <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies="73 74 75"/>
-      <Unknown index="91" dependencies="73 74 75"/>
-      <Unknown index="92" dependencies="75"/>
-      <Unknown index="93" dependencies="74 75"/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies="75"/>
-      <Unknown index="97" dependencies="76 77 78 79"/>
-      <Unknown index="98" dependencies="76 77 78 79"/>
-      <Unknown index="99" dependencies="71 72 73 74 75"/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies="71"/>
-      <Unknown index="102" dependencies="71 72 73 74"/>
-      <Unknown index="103" dependencies="71 72 73 74 75"/>
-      <Unknown index="104" dependencies="71 72 73 74 75"/>
-      <Unknown index="105" dependencies="71 72 73 74 75"/>
-      <Unknown index="106" dependencies="71 72 73 74 75"/>
-      <Unknown index="107" dependencies="71 72 73 74 75"/>
-      <Unknown index="108" dependencies="71 72 73 74 75"/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies="80 81 82 83"/>
+      <Unknown index="94" dependencies="80 81 82 83"/>
+      <Unknown index="95" dependencies="81 82 83 84"/>
+      <Unknown index="96" dependencies="80 81 82 83 84"/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies="82 83 84"/>
+      <Unknown index="100" dependencies="82 83 84"/>
+      <Unknown index="101" dependencies="84"/>
+      <Unknown index="102" dependencies="83 84"/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies="84"/>
+      <Unknown index="106" dependencies="85 86 87 88"/>
+      <Unknown index="107" dependencies="85 86 87 88"/>
+      <Unknown index="108" dependencies="80 81 82 83 84"/>
       <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies="71 72 73 74"/>
-      <Unknown index="115" dependencies="71 72 73"/>
-      <Unknown index="116" dependencies="71 72 73 74"/>
-      <Unknown index="117" dependencies="71 72 73 74 75"/>
-      <Unknown index="118" dependencies="71 72 73 74 75"/>
+      <Unknown index="110" dependencies="80"/>
+      <Unknown index="111" dependencies="80 81 82 83"/>
+      <Unknown index="112" dependencies="80 81 82 83 84"/>
+      <Unknown index="113" dependencies="80 81 82 83 84"/>
+      <Unknown index="114" dependencies="80 81 82 83 84"/>
+      <Unknown index="115" dependencies="80 81 82 83 84"/>
+      <Unknown index="116" dependencies="80 81 82 83 84"/>
+      <Unknown index="117" dependencies="80 81 82 83 84"/>
+      <Unknown index="118" dependencies=""/>
       <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies="71 72 73"/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies="80 81 82 83"/>
+      <Unknown index="124" dependencies="80 81 82"/>
+      <Unknown index="125" dependencies="80 81 82 83"/>
+      <Unknown index="126" dependencies="80 81 82 83 84"/>
+      <Unknown index="127" dependencies="80 81 82 83 84"/>
+      <Unknown index="128" dependencies="80 81 82 83 84"/>
+      <Unknown index="129" dependencies="80 81 82 83 84"/>
+      <Unknown index="130" dependencies="80 81 82 83 84"/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies="80 81 82"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 121"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 121"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 76 77 78 79 121"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 76 77 78 79 121"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 71 72 73 74 75 121"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 133"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 133"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 85 86 87 88 133"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 85 86 87 88 133"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 80 81 82 83 84 133"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

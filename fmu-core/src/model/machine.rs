@@ -23,7 +23,7 @@ use crate::model::piston_bank::{PistonBank, PistonSums};
 use crate::model::pulsation::{derived_difference, MadeFor, PulsationMode, PulsationTable};
 use crate::model::pulsation_derive::TableInputs;
 use crate::model::pumping_group::PumpingGroup;
-use crate::model::swivel::Friction;
+use crate::model::swivel::{Friction, FrictionLevels, SealFriction};
 use crate::model::valve_plate::ValvePlate;
 
 /// Pulsation tables for pump and motor operation (the same table when the
@@ -115,6 +115,8 @@ pub struct SettingPiston {
     /// Opposing area under system pressure [m2].
     pub a_bias: f64,
     pub pressure: PistonPressure,
+    /// Friction of the piston's seal and guide.
+    pub seal: SealFriction,
 }
 
 /// A setting chamber's own parameters.
@@ -247,6 +249,12 @@ pub struct Forces {
     /// Sums over the pistons (`pistons` mode; set by the caller, see
     /// [`Machine::forces_with_pistons`]).
     pub bank: PistonSums,
+    /// Servo spring force [N] (compression positive).
+    pub f_spring: f64,
+    /// Load on the swivel bearing [N] ([`Machine::bearing_load`]).
+    pub bearing_load: f64,
+    /// Friction on the swivel at this operating point.
+    pub friction: FrictionLevels,
 }
 
 impl Forces {
@@ -319,6 +327,7 @@ impl Machine {
             let ks = s.mechanism.kinematics(beta);
             let force = self.scale[1] * s.k * (s.free_length - s.length(ks.x)).max(0.0);
             f.t_spring = force * ks.dx;
+            f.f_spring = force;
         }
         let (j_pg, t_pg) = self.group.inertia(beta, dbeta, phi, inp.w, 0.0);
         f.t_group = self.scale[2] * t_pg;
@@ -326,7 +335,44 @@ impl Machine {
         let lever = self.pulsation_lever(inp, beta, phi);
         f.t_pulsation = lever * (inp.pb - inp.pa).abs();
         f.q_swivel = lever * dbeta;
+        let a = self.group.piston_area() * self.group.pistons() as f64 / 2.0;
+        let pumping = a * ((inp.pa - inp.pcase).abs() + (inp.pb - inp.pcase).abs());
+        self.set_friction(inp, &mut f, pumping);
         f
+    }
+
+    /// The swivel bearing's load [N] with the pumping pistons' axial force
+    /// `pumping` [N]: that force, the setting pistons' and the servo
+    /// spring's forces and the side moment `Mx` over the bearing span, as
+    /// magnitudes added (an upper bound: the directions are not resolved).
+    pub fn bearing_load(&self, f: &Forces, pumping: f64) -> f64 {
+        let setting: f64 = f.pistons[..self.pistons.len()]
+            .iter()
+            .map(|p| p.force.abs())
+            .sum();
+        let side = if self.friction.bearing_span > 0.0 {
+            f.mx.abs() / self.friction.bearing_span
+        } else {
+            0.0
+        };
+        pumping.abs() + setting + f.f_spring.abs() + side
+    }
+
+    /// Fill `f.bearing_load` and `f.friction` (bearing and seals) for the
+    /// pumping pistons' axial force `pumping` [N].
+    fn set_friction(&self, inp: &Inputs, f: &mut Forces, pumping: f64) {
+        f.bearing_load = self.bearing_load(f, pumping);
+        let mut seals = [(SealFriction::default(), 0.0, 0.0); 2];
+        for (i, sp) in self.pistons.iter().enumerate() {
+            let p = match sp.pressure {
+                PistonPressure::Chamber(c) => f.p_ch[c],
+                PistonPressure::PortB => inp.pb,
+            };
+            seals[i] = (sp.seal, p - inp.pcase, f.pistons[i].dx);
+        }
+        f.friction = self
+            .friction
+            .levels(f.bearing_load, &seals[..self.pistons.len()]);
     }
 
     /// [`Machine::forces`] in `pistons` mode: the chamber states `zs` (one
@@ -345,6 +391,8 @@ impl Machine {
         if self.bank.is_some() {
             f.bank = self.piston_sums(inp, (beta, dbeta, phi), zs, rates);
             f.t_pulsation = self.scale[3] * f.bank.moment;
+            let axial = f.bank.axial_force;
+            self.set_friction(inp, &mut f, axial);
         }
         f
     }
@@ -520,6 +568,8 @@ mod chamber_tests;
 mod energy_tests;
 #[cfg(test)]
 mod feedthrough_tests;
+#[cfg(test)]
+mod friction_tests;
 #[cfg(test)]
 mod kidney_tests;
 #[cfg(test)]

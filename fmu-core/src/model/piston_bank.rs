@@ -85,6 +85,9 @@ pub struct PistonSums {
     pub moment: f64,
     /// Pressure of piston 0's chamber [Pa].
     pub p0: f64,
+    /// Axial force of the chamber pressures against the case on the
+    /// pistons `A sum (p_i - p_case)` [N] (the swivel bearing's load).
+    pub axial_force: f64,
 }
 
 /// One piston's share: its chamber's flows and its terms of the sums.
@@ -94,6 +97,8 @@ pub struct PistonTerms {
     /// `A (p - p_case) ds/dphi` [N.m] and `-A (p - p_case) ds/dbeta` [N.m].
     pub torque: f64,
     pub moment: f64,
+    /// `A (p - p_case)` [N].
+    pub axial: f64,
 }
 
 impl Machine {
@@ -143,6 +148,7 @@ impl Machine {
             s.leak_power += (t.flows.p - inp.pcase) * t.flows.q_leak;
             s.torque += t.torque;
             s.moment += t.moment;
+            s.axial_force += t.axial;
             if i == 0 {
                 s.p0 = t.flows.p;
             }
@@ -216,6 +222,7 @@ pub fn piston_terms(
         flows,
         torque: fa * k.s_p,
         moment: -fa * k.s_b,
+        axial: fa,
     }
 }
 

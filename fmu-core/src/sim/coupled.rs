@@ -435,20 +435,6 @@ impl<'a> Coupling<'a> {
         *mode = piece.mode;
     }
 
-    /// A piece reached the end of the step: the stick band of each machine.
-    fn piece_done<M: CoupledMachineModel>(
-        &self,
-        machines: &mut [&mut M],
-        y: &mut State<NREF>,
-        t: f64,
-        log: &mut dyn Logger,
-    ) {
-        for k in 0..machines.len() {
-            self.with_piece(machines, k, y, |p, ym| p.stick_band(ym, t, log));
-            self.sync(machines, y);
-        }
-    }
-
     /// Event `e` of the coupled system located at `t`: handled by the machine
     /// it belongs to (by the event counts the pieces had), then any other
     /// machine's event at the same instant.
@@ -544,7 +530,7 @@ impl CoupledSolver {
             let counts = sys.event_counts(&y);
             c.load(machines, &y);
             match adv {
-                Advance::Done => c.piece_done(machines, &mut y, tt, log),
+                Advance::Done => {}
                 Advance::Event(e) => {
                     c.handle_events(machines, &mut y, e, &counts, tt, log);
                     events += 1;

@@ -42,8 +42,13 @@ pub trait Piecewise<const N: usize = NMAX>: OdeSystem<N> {
     /// with the inputs (a held motion may be released by a changed input).
     fn settle(&mut self, _y: &mut State<N>, _t: f64, _log: &mut dyn Logger) {}
 
-    /// After a piece that reached the end of the step without an event.
-    fn piece_done(&mut self, _y: &mut State<N>, _t: f64, _log: &mut dyn Logger) {}
+    /// Largest internal step [s]: events whose function can rise above
+    /// zero and fall back within a step are missed, so a system with fast
+    /// forcing (a pulsation ripple) bounds its steps even where its state
+    /// is at rest.
+    fn max_step(&self) -> f64 {
+        f64::INFINITY
+    }
 
     /// Handle event function `k`, located at `t`: change the state or mode.
     fn event(&mut self, y: &mut State<N>, k: usize, t: f64, log: &mut dyn Logger);
@@ -77,13 +82,12 @@ pub fn communication_step<const N: usize, S: Piecewise<N>>(
     let steps_at_start = integ.steps;
     while tt < t_end && sys.dim() > 0 {
         let mut yy = *y;
-        integ.h_max = h.max(1e-9);
+        integ.h_max = h.min(sys.max_step()).max(1e-9);
         let budget = STEP_BUDGET.saturating_sub(integ.steps - steps_at_start);
         match integ.advance_budget(&*sys, &mut yy, tt, t_end, rtol, budget) {
             Ok((t_reached, Advance::Done)) => {
                 *y = yy;
                 tt = t_reached;
-                sys.piece_done(y, tt, log);
             }
             Ok((t_reached, Advance::Event(k))) => {
                 *y = yy;

@@ -8,6 +8,7 @@ use crate::error::{Category, Logger, Severity};
 use crate::model::fluid::EVENT_NAMES;
 use crate::model::machine::{Forces, Inputs, Machine};
 use crate::model::piston_bank::{operating_point, piston_terms, MAX_PISTONS};
+use crate::model::pulsation::PulsationMode;
 use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
 use crate::sim::driver::Piecewise;
 use crate::sim::{fd_column, Matrix, OdeSystem, State, NEVENT, NMAX};
@@ -145,7 +146,7 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
         dy[IPHI] = self.inp.w;
         match self.mode {
             SwivelMode::Free { .. } => {
-                let (t_fric, _) = reactions(self.mode, f.active(), dbeta, &self.m.friction);
+                let (t_fric, _) = reactions(self.mode, f.active(), dbeta, &f.friction);
                 dy[IB] = dbeta;
                 dy[IV] = (f.active() + t_fric) / f.j_eff;
             }
@@ -233,7 +234,7 @@ pub(crate) fn chamber_volume(m: &Machine, c: usize, f: &Forces) -> f64 {
 /// Number of swivel event functions in `mode` (the chambers' follow).
 pub(crate) fn swivel_event_count(mode: SwivelMode) -> usize {
     match mode {
-        SwivelMode::Free { .. } => 3,
+        SwivelMode::Free { .. } => 4,
         SwivelMode::Stuck => 2,
         SwivelMode::AtMax | SwivelMode::AtMin => 1,
     }
@@ -248,12 +249,16 @@ impl<const N: usize> Piece<'_, N> {
                 g[0] = y[IB] - self.m.beta_max;
                 g[1] = self.m.beta_min - y[IB];
                 g[2] = -dir * y[IV];
-                3
+                // entering the stick band (no band: never)
+                let band = self.m.friction.stick_band;
+                g[3] = if band > 0.0 { band - dir * y[IV] } else { -1.0 };
+                4
             }
             SwivelMode::Stuck => {
-                let t = self.forces_at(y, 0.0).active();
-                g[0] = t - self.m.friction.stiction;
-                g[1] = -t - self.m.friction.stiction;
+                let f = self.forces_at(y, 0.0);
+                let (t, stiction) = (f.active(), f.friction.stiction);
+                g[0] = t - stiction;
+                g[1] = -t - stiction;
                 2
             }
             SwivelMode::AtMax => {
@@ -275,16 +280,17 @@ impl<const N: usize> Piece<'_, N> {
         if matches!(mode, SwivelMode::Free { .. }) {
             return;
         }
-        let ta = self.forces_at(y, 0.0).active();
-        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
+        let f = self.forces_at(y, 0.0);
+        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &f.friction);
         if new != mode {
             log.log(
                 Severity::Info,
                 Category::Events,
                 &format!(
-                    "t = {t:.6} s: swivel released: {} -> {}",
+                    "t = {t:.7} s: swivel released: {} -> {} at {:.4} deg",
                     mode.name(),
-                    new.name()
+                    new.name(),
+                    y[IB].to_degrees()
                 ),
             );
             self.mode = new;
@@ -327,12 +333,14 @@ impl<const N: usize> Piece<'_, N> {
             match k {
                 0 => y[IB] = m.beta_max,
                 1 => y[IB] = m.beta_min,
+                3 => return self.stick_band(y, t, log),
                 _ => {}
             }
         }
         y[IV] = 0.0;
-        let ta = self.forces_at(y, 0.0).active();
-        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &m.friction);
+        let f = self.forces_at(y, 0.0);
+        let ta = f.active();
+        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &f.friction);
         if !matches!(old, SwivelMode::Free { .. }) && new == old {
             // Released exactly at the threshold: move in the torque's direction.
             new = SwivelMode::Free {
@@ -350,7 +358,7 @@ impl<const N: usize> Piece<'_, N> {
             Severity::Info,
             Category::Events,
             &format!(
-                "t = {t:.6} s: swivel {what}: {} -> {} at {:.4} deg",
+                "t = {t:.7} s: swivel {what}: {} -> {} at {:.4} deg",
                 old.name(),
                 new.name(),
                 y[IB].to_degrees()
@@ -365,28 +373,28 @@ impl<const N: usize> Piece<'_, N> {
         }
     }
 
-    /// Karnopp stick band: a decelerating swivel slower than the band sticks.
+    /// Karnopp stick band, at the event of entering it: a decelerating
+    /// swivel whose active torque at rest is within the stiction sticks;
+    /// otherwise it moves on (through zero velocity, an event of its own).
     pub(crate) fn stick_band(&mut self, y: &mut State<N>, t: f64, log: &mut dyn Logger) {
-        let m = self.m;
-        if let SwivelMode::Free { dir } = self.mode {
-            if y[IV].abs() < m.friction.stick_band {
-                let f = self.forces_at(y, y[IV]);
-                let (tf, _) = reactions(self.mode, f.active(), y[IV], &m.friction);
-                let decel = (f.active() + tf) * dir < 0.0;
-                let ta0 = self.forces_at(y, 0.0).active();
-                if decel && ta0.abs() <= m.friction.stiction {
-                    y[IV] = 0.0;
-                    self.mode = SwivelMode::Stuck;
-                    log.log(
-                        Severity::Info,
-                        Category::Events,
-                        &format!(
-                            "t = {t:.6} s: swivel sticks in the stick band at {:.4} deg",
-                            y[IB].to_degrees()
-                        ),
-                    );
-                }
-            }
+        let SwivelMode::Free { dir } = self.mode else {
+            return;
+        };
+        let f = self.forces_at(y, y[IV]);
+        let (tf, _) = reactions(self.mode, f.active(), y[IV], &f.friction);
+        let decel = (f.active() + tf) * dir < 0.0;
+        let at_rest = self.forces_at(y, 0.0);
+        if decel && at_rest.active().abs() <= at_rest.friction.stiction {
+            y[IV] = 0.0;
+            self.mode = SwivelMode::Stuck;
+            log.log(
+                Severity::Info,
+                Category::Events,
+                &format!(
+                    "t = {t:.7} s: swivel sticks in the stick band at {:.4} deg",
+                    y[IB].to_degrees()
+                ),
+            );
         }
     }
 }
@@ -401,8 +409,19 @@ impl<const N: usize> Piecewise<N> for Piece<'_, N> {
         self.settle_mode(y, t, log);
     }
 
-    fn piece_done(&mut self, y: &mut State<N>, t: f64, log: &mut dyn Logger) {
-        self.stick_band(y, t, log);
+    /// With a pulsation ripple, a sixteenth of a piston pitch: a held
+    /// swivel's release (the active torque crossing the stiction or pulling
+    /// off a stop) can last less than a communication step.
+    fn max_step(&self) -> f64 {
+        let ripple = matches!(
+            self.m.pulsation,
+            PulsationMode::Table | PulsationMode::Pistons
+        );
+        if ripple && self.inp.w != 0.0 {
+            std::f64::consts::TAU / (16.0 * self.m.group.pistons() as f64 * self.inp.w.abs())
+        } else {
+            f64::INFINITY
+        }
     }
 
     fn event(&mut self, y: &mut State<N>, k: usize, t: f64, log: &mut dyn Logger) {

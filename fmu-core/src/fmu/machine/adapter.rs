@@ -324,7 +324,7 @@ impl MachineModel {
                 dir: y[IV].signum(),
             }
         } else {
-            at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &m.friction)
+            at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &f.friction)
         };
         self.dynamic.time = self.start_time;
         self.dynamic.y = y;

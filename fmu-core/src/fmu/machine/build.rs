@@ -8,8 +8,8 @@ use std::sync::Arc;
 use crate::description::{BuildError, Description, DescriptionError, DescriptionErrors};
 use crate::fmu::machine::declarations::{
     chamber_prefix, input_specs, output_specs, parameter_specs, piston_prefix, read_choice,
-    union_specs, widest, ChamberParams, Choice, LossParams, OilParams, RatingParams, ScaleParams,
-    SwivelParams, G_OTHER, G_PULS,
+    union_specs, widest, BearingFrictionParams, ChamberParams, Choice, LossParams, OilParams,
+    RatingParams, ScaleParams, SealParams, SwivelParams, G_OTHER, G_PULS,
 };
 use crate::model::losses::LossModel;
 use crate::model::machine::{ChamberData, Machine, PistonPressure, SettingPiston, Tables};
@@ -17,7 +17,7 @@ use crate::model::mechanism;
 use crate::model::modules::{self, Lookup, PistonBiasParams, SettingPistonParams, Spring, SLOTS};
 use crate::model::piston_bank::PistonBank;
 use crate::model::pulsation::{PulsationMode, PulsationTable};
-use crate::model::swivel::Friction;
+use crate::model::swivel::{Friction, SealFriction};
 use crate::model::valve_plate::ValvePlate;
 use crate::params::ParamReader;
 use crate::registry::{Causality, EnumType, Registry, Store, Values, VarSpec, Variability};
@@ -306,6 +306,15 @@ fn pistons_and_chambers(
             a_control: disc(dc),
             a_bias: disc(db),
             pressure,
+            seal: {
+                let q = SealParams::read(lk, &prefix);
+                SealFriction {
+                    coulomb: q.coulomb,
+                    stiction: q.stiction,
+                    viscous: q.viscous,
+                    pressure: q.pressure,
+                }
+            },
         });
     }
     Ok((pistons, chambers))
@@ -391,11 +400,19 @@ impl Machine {
             beta_min,
             beta_max,
             j_swivel: sw.j,
-            friction: Friction {
-                viscous: sw.viscous,
-                coulomb: sw.coulomb,
-                stiction: sw.stiction,
-                stick_band: sw.stick_band,
+            friction: {
+                let b = BearingFrictionParams::read(&lk, "");
+                Friction {
+                    viscous: sw.viscous,
+                    coulomb: sw.coulomb,
+                    stiction: sw.stiction,
+                    stick_band: sw.stick_band,
+                    stribeck_speed: b.stribeck_speed,
+                    bearing_radius: b.bearing_radius,
+                    mu_coulomb: b.mu_coulomb,
+                    mu_stiction: b.mu_stiction,
+                    bearing_span: b.bearing_span,
+                }
             },
             pistons,
             chambers,

@@ -160,6 +160,30 @@ declare_params! {
 }
 
 declare_params! {
+    /// Friction from the operating point: the swivel bearing's load and the
+    /// Stribeck curve (declared after the valve plate, so the parameters
+    /// before them keep their value references).
+    pub struct BearingFrictionParams {
+        stribeck_speed: "friction.stribeck_speed", "rad/s", G_SWIVEL, "Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve".range(0.0, 10.0).display("deg/s").tunable().default(0.0, Provenance::Assumed, "no Stribeck curve (no data)");
+        bearing_radius: "friction.bearing_radius", "m", G_SWIVEL, "Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)".range(1e-3, 1.0).default(0.05, Provenance::Assumed, "order of a cradle or yoke bearing; no manufacturer CAD data");
+        mu_coulomb: "friction.mu_coulomb", "1", G_SWIVEL, "Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)".range(0.0, 1.0).tunable().default(0.0, Provenance::Assumed, "load-independent friction until tuned");
+        mu_stiction: "friction.mu_stiction", "1", G_SWIVEL, "Static friction coefficient of the swivel bearing under its load (added to friction.stiction)".range(0.0, 1.0).tunable().default(0.0, Provenance::Assumed, "load-independent friction until tuned");
+        bearing_span: "friction.bearing_span", "m", G_SWIVEL, "Distance between the two swivel bearings: the setting forces' side moment Mx loads each with |Mx| / span".range(1e-3, 2.0).default(0.1, Provenance::Assumed, "order of the swivel's width; no manufacturer CAD data");
+    }
+}
+
+declare_params! {
+    /// Seal and guide friction of a setting piston (names after
+    /// "setting_piston_X.").
+    pub struct SealParams {
+        coulomb: "seal_coulomb", "N", G_SWIVEL, "Coulomb force of the setting piston's seal and guide".range(0.0, 1e5).tunable().default(0.0, Provenance::Assumed, "no seal friction until measured or tuned");
+        stiction: "seal_stiction", "N", G_SWIVEL, "Stiction (breakaway) force of the setting piston's seal and guide".range(0.0, 1e5).tunable().default(0.0, Provenance::Assumed, "no seal friction until measured or tuned");
+        viscous: "seal_viscous", "N.s/m", G_SWIVEL, "Viscous friction coefficient of the setting piston's seal and guide".range(0.0, 1e6).tunable().default(0.0, Provenance::Assumed, "no seal friction until measured or tuned");
+        pressure: "seal_pressure", "N/Pa", G_SWIVEL, "Growth of the seal's Coulomb and stiction force per pascal it holds (piston pressure minus case)".range(0.0, 1e-3).default(0.0, Provenance::Assumed, "pressure-independent seal friction");
+    }
+}
+
+declare_params! {
     /// A setting chamber's own parameters (names after "chamber_A." or
     /// "chamber_B.").
     pub struct ChamberParams {
@@ -242,6 +266,10 @@ pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
     v.extend(ScaleParams::specs(""));
     // last: the parameters that came after them keep their value references
     v.extend(ValvePlate::specs("", G_PULS));
+    v.extend(BearingFrictionParams::specs(""));
+    for (name, _) in &choice.pistons() {
+        v.extend(SealParams::specs(&piston_prefix(name)));
+    }
     v
 }
 
@@ -351,7 +379,7 @@ impl<'a> OutputCtx<'a> {
             0.0
         };
         let f = forces_at(m, &inp, &y, dbeta);
-        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &m.friction);
+        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &f.friction);
         let ddbeta = if matches!(mode, SwivelMode::Free { .. }) {
             (f.active() + t_fric) / f.j_eff
         } else {
@@ -497,6 +525,9 @@ const MACHINE_LAST: &[Output] = outputs![
     "power.loss_leakage", "W", "Internal and external leakage loss", SPEED_PORTS_CASE => |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external;
     "power.shaft", "W", "Mechanical power into the machine at the shaft", Deps::AllPressures => |c, _| c.pr.torque * c.inp.w;
     "power.swivel", "W", "Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque's work through the swivel flow, the setting pistons' swept volumes, the pumping pistons' inertia, less the setting-chamber leakage leaving at case pressure", Deps::AllPressures => |c, _| c.pr.torque * c.inp.w + c.inp.pa * c.pr.q_a + c.inp.pb * c.pr.q_b + c.inp.pcase * c.pr.q_case - c.pr.loss_total();
+    "swivel.bearing_load", "N", "Load on the swivel bearing: the pumping pistons' axial force, the setting pistons' and servo spring's forces and the side moment over friction.bearing_span, magnitudes added", Deps::AllPressures => |c, _| c.f.bearing_load;
+    "torque.friction_limit", "N.m", "Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals' through their levers)", Deps::AllPressures => |c, _| c.f.friction.stiction;
+    "power.swivel_friction", "W", "Power dissipated by the swivel bearing and the setting pistons' seals (>= 0; part of power.swivel)", Deps::AllPressures => |c, _| -c.t_fric * c.dbeta;
 ];
 
 /// Where an output list stands: once, per setting piston, per chamber.
