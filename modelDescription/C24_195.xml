@@ -128,6 +128,12 @@
         <Item name="pistons" value="4" description="every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="bias_pressure_choice" description="What pressurises the bias faces of the setting pistons">
+      <Enumeration>
+        <Item name="port_B" value="1" description="the bias faces (and a setting piston under system pressure) take port B&apos;s pressure"/>
+        <Item name="higher_port" value="2" description="a shuttle valve gives the bias faces the higher of the two port pressures, smoothly selected (motors fed at either port keep their stroke-back force)"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
       <Enumeration>
         <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
@@ -172,754 +178,758 @@
       <Enumeration declaredType="pulsation_choice" start="3"/>
     </ScalarVariable>
     <!-- Index 8 -->
-    <ScalarVariable name="swivel.beta_max" valueReference="7" description="Maximum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.6981317007977318" min="-0.7853981633974483" max="0.7853981633974483"/>
+    <ScalarVariable name="module.bias_pressure" valueReference="7" description="What pressurises the bias faces of the setting pistons (module choice)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="bias_pressure_choice" start="1"/>
     </ScalarVariable>
     <!-- Index 9 -->
-    <ScalarVariable name="swivel.beta_min" valueReference="8" description="Minimum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.6981317007977318" min="-0.7853981633974483" max="0.7853981633974483"/>
-    </ScalarVariable>
-    <!-- Index 10 -->
-    <ScalarVariable name="swivel.beta_start" valueReference="9" description="Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="swivel.beta_max" valueReference="8" description="Maximum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6981317007977318" min="-0.7853981633974483" max="0.7853981633974483"/>
     </ScalarVariable>
+    <!-- Index 10 -->
+    <ScalarVariable name="swivel.beta_min" valueReference="9" description="Minimum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.6981317007977318" min="-0.7853981633974483" max="0.7853981633974483"/>
+    </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="swivel.velocity_start" valueReference="10" description="Swivel velocity at the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-100.0" max="100.0"/>
+    <ScalarVariable name="swivel.beta_start" valueReference="10" description="Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6981317007977318" min="-0.7853981633974483" max="0.7853981633974483"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="swivel.J" valueReference="11" description="Inertia of the swash plate (or yoke) about the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.06" min="1e-7" max="10.0"/>
+    <ScalarVariable name="swivel.velocity_start" valueReference="11" description="Swivel velocity at the start time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="friction.viscous" valueReference="12" description="Viscous friction coefficient of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="1.0" min="0.0" max="10000.0"/>
+    <ScalarVariable name="swivel.J" valueReference="12" description="Inertia of the swash plate (or yoke) about the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.06" min="1e-7" max="10.0"/>
     </ScalarVariable>
     <!-- Index 14 -->
-    <ScalarVariable name="friction.coulomb" valueReference="13" description="Coulomb friction torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="4.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.viscous" valueReference="13" description="Viscous friction coefficient of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s/rad" start="1.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
-    <ScalarVariable name="friction.stiction" valueReference="14" description="Stiction (breakaway) torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="6.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.coulomb" valueReference="14" description="Coulomb friction torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="4.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
-    <ScalarVariable name="friction.stick_band" valueReference="15" description="Karnopp stick band: below this speed a decelerating swivel sticks" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.008726646259971648" min="0.0" max="1.0"/>
+    <ScalarVariable name="friction.stiction" valueReference="15" description="Stiction (breakaway) torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="6.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
-    <ScalarVariable name="setting_piston_A.l1" valueReference="16" description="Rod length from the housing ball joint centre to the piston head centre" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.09" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.stick_band" valueReference="16" description="Karnopp stick band: below this speed a decelerating swivel sticks" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.008726646259971648" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
-    <ScalarVariable name="setting_piston_A.l3" valueReference="17" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.l1" valueReference="17" description="Rod length from the housing ball joint centre to the piston head centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 19 -->
-    <ScalarVariable name="setting_piston_A.l4" valueReference="18" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.l3" valueReference="18" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 20 -->
-    <ScalarVariable name="setting_piston_A.l5" valueReference="19" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.l4" valueReference="19" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 21 -->
-    <ScalarVariable name="setting_piston_A.l6" valueReference="20" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.l5" valueReference="20" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 22 -->
-    <ScalarVariable name="setting_piston_A.l6c" valueReference="21" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="setting_piston_A.l6" valueReference="21" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 23 -->
-    <ScalarVariable name="setting_piston_A.a" valueReference="22" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 24 -->
-    <ScalarVariable name="setting_piston_A.b" valueReference="23" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 25 -->
-    <ScalarVariable name="setting_piston_A.xmin" valueReference="24" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 26 -->
-    <ScalarVariable name="setting_piston_A.mass" valueReference="25" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.45" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <!-- Index 27 -->
-    <ScalarVariable name="setting_piston_A.d_control" valueReference="26" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.032" min="0.001" max="0.5"/>
-    </ScalarVariable>
-    <!-- Index 28 -->
-    <ScalarVariable name="setting_piston_A.d_bias" valueReference="27" description="Diameter of an opposing face under system pressure (port B); 0: none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <!-- Index 29 -->
-    <ScalarVariable name="setting_piston_B.l1" valueReference="28" description="Rod length from the housing ball joint centre to the piston head centre" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.09" min="0.001" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 30 -->
-    <ScalarVariable name="setting_piston_B.l3" valueReference="29" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 31 -->
-    <ScalarVariable name="setting_piston_B.l4" valueReference="30" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 32 -->
-    <ScalarVariable name="setting_piston_B.l5" valueReference="31" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 33 -->
-    <ScalarVariable name="setting_piston_B.l6" valueReference="32" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="setting_piston_A.l6c" valueReference="22" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
+    <!-- Index 24 -->
+    <ScalarVariable name="setting_piston_A.a" valueReference="23" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 25 -->
+    <ScalarVariable name="setting_piston_A.b" valueReference="24" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 26 -->
+    <ScalarVariable name="setting_piston_A.xmin" valueReference="25" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 27 -->
+    <ScalarVariable name="setting_piston_A.mass" valueReference="26" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.45" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- Index 28 -->
+    <ScalarVariable name="setting_piston_A.d_control" valueReference="27" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.032" min="0.001" max="0.5"/>
+    </ScalarVariable>
+    <!-- Index 29 -->
+    <ScalarVariable name="setting_piston_A.d_bias" valueReference="28" description="Diameter of an opposing face under system pressure (port B); 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <!-- Index 30 -->
+    <ScalarVariable name="setting_piston_B.l1" valueReference="29" description="Rod length from the housing ball joint centre to the piston head centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.09" min="0.001" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 31 -->
+    <ScalarVariable name="setting_piston_B.l3" valueReference="30" description="Horizontal distance from the swivel axis to the chamber axis at the ball height, at zero angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 32 -->
+    <ScalarVariable name="setting_piston_B.l4" valueReference="31" description="Horizontal (shaft-axis) distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 33 -->
+    <ScalarVariable name="setting_piston_B.l5" valueReference="32" description="Vertical distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
     <!-- Index 34 -->
-    <ScalarVariable name="setting_piston_B.l6c" valueReference="33" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="setting_piston_B.l6" valueReference="33" description="Lateral distance from the swivel axis to the housing ball joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 35 -->
-    <ScalarVariable name="setting_piston_B.a" valueReference="34" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.l6c" valueReference="34" description="Lateral distance from the swivel axis to the chamber axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 36 -->
-    <ScalarVariable name="setting_piston_B.b" valueReference="35" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.a" valueReference="35" description="Vertical distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.15" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 37 -->
-    <ScalarVariable name="setting_piston_B.xmin" valueReference="36" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_B.b" valueReference="36" description="Horizontal distance from the swivel axis to the closed end of the chamber at zero angle (yoke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 38 -->
-    <ScalarVariable name="setting_piston_B.mass" valueReference="37" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.45" min="0.0" max="100.0"/>
+    <ScalarVariable name="setting_piston_B.xmin" valueReference="37" description="Setting piston travel at its reference angle (most retracted)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 39 -->
-    <ScalarVariable name="setting_piston_B.d_control" valueReference="38" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.032" min="0.001" max="0.5"/>
+    <ScalarVariable name="setting_piston_B.mass" valueReference="38" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.45" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 40 -->
-    <ScalarVariable name="chamber_A.dead_volume" valueReference="39" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="3e-5" min="1e-8" max="0.01"/>
+    <ScalarVariable name="setting_piston_B.d_control" valueReference="39" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.032" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="chamber_A.leak_conductance" valueReference="40" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="8.152e-14" min="0.0" max="1e-8"/>
-    </ScalarVariable>
-    <!-- Index 42 -->
-    <ScalarVariable name="chamber_A.lubrication_d" valueReference="41" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
-    </ScalarVariable>
-    <!-- Index 43 -->
-    <ScalarVariable name="chamber_A.p_start" valueReference="42" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <!-- Index 44 -->
-    <ScalarVariable name="chamber_B.dead_volume" valueReference="43" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chamber_A.dead_volume" valueReference="40" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" displayUnit="cm3" start="3e-5" min="1e-8" max="0.01"/>
     </ScalarVariable>
-    <!-- Index 45 -->
-    <ScalarVariable name="chamber_B.leak_conductance" valueReference="44" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="5e-14" min="0.0" max="1e-8"/>
+    <!-- Index 42 -->
+    <ScalarVariable name="chamber_A.leak_conductance" valueReference="41" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="8.152e-14" min="0.0" max="1e-8"/>
     </ScalarVariable>
-    <!-- Index 46 -->
-    <ScalarVariable name="chamber_B.lubrication_d" valueReference="45" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 43 -->
+    <ScalarVariable name="chamber_A.lubrication_d" valueReference="42" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
     </ScalarVariable>
-    <!-- Index 47 -->
-    <ScalarVariable name="chamber_B.p_start" valueReference="46" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 44 -->
+    <ScalarVariable name="chamber_A.p_start" valueReference="43" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
     </ScalarVariable>
+    <!-- Index 45 -->
+    <ScalarVariable name="chamber_B.dead_volume" valueReference="44" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="3e-5" min="1e-8" max="0.01"/>
+    </ScalarVariable>
+    <!-- Index 46 -->
+    <ScalarVariable name="chamber_B.leak_conductance" valueReference="45" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="5e-14" min="0.0" max="1e-8"/>
+    </ScalarVariable>
+    <!-- Index 47 -->
+    <ScalarVariable name="chamber_B.lubrication_d" valueReference="46" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
+    </ScalarVariable>
     <!-- Index 48 -->
-    <ScalarVariable name="fluid.K_oil" valueReference="47" description="Bulk modulus of the oil without air (with the wall compliance folded in)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="1599999999.9999998" min="10000000.0" max="10000000000.0"/>
+    <ScalarVariable name="chamber_B.p_start" valueReference="47" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- Index 49 -->
-    <ScalarVariable name="fluid.air_ratio" valueReference="48" description="Volume of free (entrained) air per volume of oil at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.001" min="0.0" max="0.2"/>
+    <ScalarVariable name="fluid.K_oil" valueReference="48" description="Bulk modulus of the oil without air (with the wall compliance folded in)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="1599999999.9999998" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="fluid.p_air_ref" valueReference="49" description="Reference pressure of the free-air ratio (absolute)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="10000.0" max="10000000.0"/>
+    <ScalarVariable name="fluid.air_ratio" valueReference="49" description="Volume of free (entrained) air per volume of oil at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.001" min="0.0" max="0.2"/>
     </ScalarVariable>
     <!-- Index 51 -->
-    <ScalarVariable name="fluid.n_air" valueReference="50" description="Polytropic index of the free air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="1.0" max="1.4"/>
+    <ScalarVariable name="fluid.p_air_ref" valueReference="50" description="Reference pressure of the free-air ratio (absolute)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="10000.0" max="10000000.0"/>
     </ScalarVariable>
     <!-- Index 52 -->
-    <ScalarVariable name="fluid.p_release" valueReference="51" description="Release (cavitation) pressure: below it the chamber holds a void at this pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="10000.0" min="1.0" max="90000.0"/>
+    <ScalarVariable name="fluid.n_air" valueReference="51" description="Polytropic index of the free air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="1.0" max="1.4"/>
     </ScalarVariable>
     <!-- Index 53 -->
-    <ScalarVariable name="fluid.rho" valueReference="52" description="Density of the oil (without air) at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
+    <ScalarVariable name="fluid.p_release" valueReference="52" description="Release (cavitation) pressure: below it the chamber holds a void at this pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="10000.0" min="1.0" max="90000.0"/>
     </ScalarVariable>
     <!-- Index 54 -->
-    <ScalarVariable name="chamber.Cd" valueReference="53" description="Discharge coefficient of the metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.7" min="0.1" max="1.0"/>
+    <ScalarVariable name="fluid.rho" valueReference="53" description="Density of the oil (without air) at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
     </ScalarVariable>
     <!-- Index 55 -->
-    <ScalarVariable name="chamber.dp_transition" valueReference="54" description="Pressure drop of the laminar-turbulent transition of the metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
+    <ScalarVariable name="chamber.Cd" valueReference="54" description="Discharge coefficient of the metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.7" min="0.1" max="1.0"/>
     </ScalarVariable>
     <!-- Index 56 -->
-    <ScalarVariable name="pumping_group.z" valueReference="55" description="Number of pistons" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="9" min="1" max="15"/>
+    <ScalarVariable name="chamber.dp_transition" valueReference="55" description="Pressure drop of the laminar-turbulent transition of the metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 57 -->
-    <ScalarVariable name="pumping_group.Rf" valueReference="56" description="Pitch radius of the piston ball joints in the drive flange" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.044336" min="0.001" max="0.5"/>
+    <ScalarVariable name="pumping_group.z" valueReference="56" description="Number of pistons" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="9" min="1" max="15"/>
     </ScalarVariable>
     <!-- Index 58 -->
-    <ScalarVariable name="pumping_group.Rb" valueReference="57" description="Pitch radius of the piston bores in the cylinder barrel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.03915" min="0.001" max="0.5"/>
+    <ScalarVariable name="pumping_group.Rf" valueReference="57" description="Pitch radius of the piston ball joints in the drive flange" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.044336" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 59 -->
-    <ScalarVariable name="pumping_group.d_piston" valueReference="58" description="Piston diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.022" min="0.001" max="0.2"/>
+    <ScalarVariable name="pumping_group.Rb" valueReference="58" description="Pitch radius of the piston bores in the cylinder barrel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03915" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 60 -->
-    <ScalarVariable name="pumping_group.mp" valueReference="59" description="Mass of one piston" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.14" min="0.0" max="10.0"/>
+    <ScalarVariable name="pumping_group.d_piston" valueReference="59" description="Piston diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.022" min="0.001" max="0.2"/>
     </ScalarVariable>
     <!-- Index 61 -->
-    <ScalarVariable name="pumping_group.lp" valueReference="60" description="Piston length, ball centre to head centre" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.055" min="0.001" max="1.0"/>
+    <ScalarVariable name="pumping_group.mp" valueReference="60" description="Mass of one piston" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.14" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 62 -->
-    <ScalarVariable name="pumping_group.cgheight" valueReference="61" description="Centre of gravity from the ball centre along the piston axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.03" min="0.0" max="1.0"/>
+    <ScalarVariable name="pumping_group.lp" valueReference="61" description="Piston length, ball centre to head centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.055" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 63 -->
-    <ScalarVariable name="machine.displacement_catalogue" valueReference="62" description="Catalogue maximum displacement per revolution" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="0.000195" min="1e-7" max="0.01"/>
+    <ScalarVariable name="pumping_group.cgheight" valueReference="62" description="Centre of gravity from the ball centre along the piston axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.03" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 64 -->
-    <ScalarVariable name="machine.pressure_rated" valueReference="63" description="Rated (continuous) pressure; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="35000000.0" min="100000.0" max="1000000000.0"/>
+    <ScalarVariable name="machine.displacement_catalogue" valueReference="63" description="Catalogue maximum displacement per revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="0.000195" min="1e-7" max="0.01"/>
     </ScalarVariable>
     <!-- Index 65 -->
-    <ScalarVariable name="machine.speed_rated" valueReference="64" description="Rated maximum shaft speed; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="261.79938779914943" min="1.0" max="2000.0"/>
+    <ScalarVariable name="machine.pressure_rated" valueReference="64" description="Rated (continuous) pressure; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="35000000.0" min="100000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 66 -->
-    <ScalarVariable name="machine.speed_min" valueReference="65" description="Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="-261.79938779914943" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="machine.speed_rated" valueReference="65" description="Rated maximum shaft speed; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="261.79938779914943" min="1.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="losses.leak_internal" valueReference="66" description="Cross-port laminar leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="3.587e-12" min="0.0" max="1e-9"/>
+    <ScalarVariable name="machine.speed_min" valueReference="66" description="Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="-261.79938779914943" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="losses.leak_external" valueReference="67" description="Leakage coefficient of each port to the case drain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1.793e-12" min="0.0" max="1e-9"/>
+    <ScalarVariable name="losses.leak_internal" valueReference="67" description="Cross-port laminar leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="3.587e-12" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="losses.compression_volume" valueReference="68" description="Dead volume compressed per revolution (compressibility flow loss)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="5.4170000000000005e-5" min="0.0" max="0.01"/>
+    <ScalarVariable name="losses.leak_external" valueReference="68" description="Leakage coefficient of each port to the case drain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1.793e-12" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="losses.friction_viscous" valueReference="69" description="Viscous shaft friction coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.02708" min="0.0" max="100.0"/>
+    <ScalarVariable name="losses.compression_volume" valueReference="69" description="Dead volume compressed per revolution (compressibility flow loss)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="5.4170000000000005e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="losses.friction_coulomb" valueReference="70" description="Constant Coulomb shaft friction torque" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="2.708" min="0.0" max="10000.0"/>
+    <ScalarVariable name="losses.friction_viscous" valueReference="70" description="Viscous shaft friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.02708" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="losses.friction_pressure" valueReference="71" description="Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.01" min="0.0" max="0.5"/>
+    <ScalarVariable name="losses.friction_coulomb" valueReference="71" description="Constant Coulomb shaft friction torque" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="2.708" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="losses.speed_smoothing" valueReference="72" description="Speed over which the Coulomb shaft friction fades in around standstill" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="1.0" min="0.001" max="100.0"/>
+    <ScalarVariable name="losses.friction_pressure" valueReference="72" description="Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.01" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="scale.setting_piston" valueReference="73" description="Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1.0" min="0.5" max="1.5"/>
+    <ScalarVariable name="losses.speed_smoothing" valueReference="73" description="Speed over which the Coulomb shaft friction fades in around standstill" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="1.0" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="scale.servo_spring" valueReference="74" description="Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.setting_piston" valueReference="74" description="Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="scale.pumping_group" valueReference="75" description="Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.servo_spring" valueReference="75" description="Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="scale.pulsation" valueReference="76" description="Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.pumping_group" valueReference="76" description="Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="valve_plate.port_width" valueReference="77" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
+    <ScalarVariable name="scale.pulsation" valueReference="77" description="Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="valve_plate.land" valueReference="78" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
+    <ScalarVariable name="valve_plate.port_width" valueReference="78" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="valve_plate.index" valueReference="79" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.3490658503988659" max="0.3490658503988659"/>
+    <ScalarVariable name="valve_plate.land" valueReference="79" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="valve_plate.groove_length" valueReference="80" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
+    <ScalarVariable name="valve_plate.index" valueReference="80" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.3490658503988659" max="0.3490658503988659"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="81" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
+    <ScalarVariable name="valve_plate.groove_length" valueReference="81" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="82" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
+    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="82" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="friction.stribeck_speed" valueReference="83" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="83" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="friction.bearing_radius" valueReference="84" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.stribeck_speed" valueReference="84" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="friction.mu_coulomb" valueReference="85" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="friction.bearing_radius" valueReference="85" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="friction.mu_stiction" valueReference="86" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="friction.mu_coulomb" valueReference="86" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="friction.bearing_span" valueReference="87" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
+    <ScalarVariable name="friction.mu_stiction" valueReference="87" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="88" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.bearing_span" valueReference="88" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="89" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="89" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="90" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
-    </ScalarVariable>
-    <!-- Index 92 -->
-    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="91" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
-    </ScalarVariable>
-    <!-- Index 93 -->
-    <ScalarVariable name="setting_piston_B.seal_coulomb" valueReference="92" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="90" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
+    <!-- Index 92 -->
+    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="91" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- Index 93 -->
+    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="92" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
+    </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="setting_piston_B.seal_stiction" valueReference="93" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="setting_piston_B.seal_coulomb" valueReference="93" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="setting_piston_B.seal_viscous" valueReference="94" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+    <ScalarVariable name="setting_piston_B.seal_stiction" valueReference="94" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="setting_piston_B.seal_pressure" valueReference="95" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
+    <ScalarVariable name="setting_piston_B.seal_viscous" valueReference="95" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="pulsation.table" valueReference="96" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="c24_195_pulsation.csv"/>
+    <ScalarVariable name="setting_piston_B.seal_pressure" valueReference="96" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="97" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="c24_195_pulsation_motor.csv"/>
+    <ScalarVariable name="pulsation.table" valueReference="97" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="c24_195_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 99 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="98" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="98" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="c24_195_pulsation_motor.csv"/>
     </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="99" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="machine.displacement_max" valueReference="99" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="shaft_speed" valueReference="100" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="100" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="p_A" valueReference="101" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="shaft_speed" valueReference="101" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 103 -->
-    <ScalarVariable name="p_B" valueReference="102" description="Pressure at port B (absolute)" causality="input" variability="continuous">
+    <ScalarVariable name="p_A" valueReference="102" description="Pressure at port A (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 104 -->
-    <ScalarVariable name="p_case" valueReference="103" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+    <ScalarVariable name="p_B" valueReference="103" description="Pressure at port B (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 105 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="104" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+    <ScalarVariable name="p_case" valueReference="104" description="Case drain pressure (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 106 -->
-    <ScalarVariable name="chamber_B.p_measured" valueReference="105" description="Setting chamber B pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+    <ScalarVariable name="chamber_A.p_measured" valueReference="105" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 107 -->
-    <ScalarVariable name="valve.area_PA" valueReference="106" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="chamber_B.p_measured" valueReference="106" description="Setting chamber B pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 108 -->
-    <ScalarVariable name="valve.area_AT" valueReference="107" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.area_PA" valueReference="107" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 109 -->
-    <ScalarVariable name="valve.area_PB" valueReference="108" description="Open area of the P-&gt;B metering edge into setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.area_AT" valueReference="108" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 110 -->
-    <ScalarVariable name="valve.area_BT" valueReference="109" description="Open area of the B-&gt;T metering edge from setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.area_PB" valueReference="109" description="Open area of the P-&gt;B metering edge into setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="valve.p_supply" valueReference="110" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="valve.area_BT" valueReference="110" description="Open area of the B-&gt;T metering edge from setting chamber B, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="valve.p_tank" valueReference="111" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.p_supply" valueReference="111" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="swivel_angle" valueReference="112" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="valve.p_tank" valueReference="112" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="swivel_velocity" valueReference="113" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="swivel_angle" valueReference="113" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="displacement_fraction" valueReference="114" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="swivel_velocity" valueReference="114" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="displacement" valueReference="115" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="displacement_fraction" valueReference="115" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="Q_A" valueReference="116" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="displacement" valueReference="116" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="Q_B" valueReference="117" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A" valueReference="117" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="Q_case" valueReference="118" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_B" valueReference="118" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="shaft_torque" valueReference="119" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 121 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="120" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- Index 122 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="121" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
-    </ScalarVariable>
-    <!-- Index 123 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="122" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 124 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="123" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 125 -->
-    <ScalarVariable name="setting_piston_B.position" valueReference="124" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- Index 126 -->
-    <ScalarVariable name="setting_piston_B.velocity" valueReference="125" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
-    </ScalarVariable>
-    <!-- Index 127 -->
-    <ScalarVariable name="setting_piston_B.force" valueReference="126" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 128 -->
-    <ScalarVariable name="setting_piston_B.torque" valueReference="127" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 129 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="128" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- Index 130 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="129" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_case" valueReference="119" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
+    <!-- Index 121 -->
+    <ScalarVariable name="shaft_torque" valueReference="120" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 122 -->
+    <ScalarVariable name="setting_piston_A.position" valueReference="121" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 123 -->
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="122" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- Index 124 -->
+    <ScalarVariable name="setting_piston_A.force" valueReference="123" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 125 -->
+    <ScalarVariable name="setting_piston_A.torque" valueReference="124" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 126 -->
+    <ScalarVariable name="setting_piston_B.position" valueReference="125" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 127 -->
+    <ScalarVariable name="setting_piston_B.velocity" valueReference="126" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- Index 128 -->
+    <ScalarVariable name="setting_piston_B.force" valueReference="127" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 129 -->
+    <ScalarVariable name="setting_piston_B.torque" valueReference="128" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 130 -->
+    <ScalarVariable name="chamber_A.pressure" valueReference="129" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
     <!-- Index 131 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="130" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="130" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 132 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="131" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_A.volume" valueReference="131" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 133 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="132" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
-    </ScalarVariable>
-    <!-- Index 134 -->
-    <ScalarVariable name="chamber_B.pressure" valueReference="133" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- Index 135 -->
-    <ScalarVariable name="chamber_B.Q_leak" valueReference="134" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
-    </ScalarVariable>
-    <!-- Index 136 -->
-    <ScalarVariable name="chamber_B.volume" valueReference="135" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_A.void_volume" valueReference="132" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
+    <!-- Index 134 -->
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="133" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- Index 135 -->
+    <ScalarVariable name="chamber_B.pressure" valueReference="134" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 136 -->
+    <ScalarVariable name="chamber_B.Q_leak" valueReference="135" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
     <!-- Index 137 -->
-    <ScalarVariable name="chamber_B.void_volume" valueReference="136" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_B.volume" valueReference="136" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 138 -->
-    <ScalarVariable name="chamber_B.oil_mass" valueReference="137" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="chamber_B.void_volume" valueReference="137" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 139 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="138" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_B.oil_mass" valueReference="138" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 140 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="139" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="valve.Q_supply" valueReference="139" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 141 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="140" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_tank" valueReference="140" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 142 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="141" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.setting_piston" valueReference="141" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 143 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="142" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.servo_spring" valueReference="142" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 144 -->
-    <ScalarVariable name="torque.pulsation" valueReference="143" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pumping_group" valueReference="143" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 145 -->
-    <ScalarVariable name="torque.active" valueReference="144" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pulsation" valueReference="144" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 146 -->
-    <ScalarVariable name="torque.friction" valueReference="145" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.active" valueReference="145" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 147 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="146" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.friction" valueReference="146" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 148 -->
-    <ScalarVariable name="torque.resultant" valueReference="147" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.stop_reaction" valueReference="147" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 149 -->
-    <ScalarVariable name="torque.Mx" valueReference="148" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.resultant" valueReference="148" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 150 -->
-    <ScalarVariable name="torque.Mz" valueReference="149" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.Mx" valueReference="149" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 151 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="150" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="torque.Mz" valueReference="150" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 152 -->
-    <ScalarVariable name="shaft_angle" valueReference="151" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="swivel_inertia_effective" valueReference="151" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- Index 153 -->
-    <ScalarVariable name="piston.pressure" valueReference="152" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="shaft_angle" valueReference="152" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 154 -->
-    <ScalarVariable name="Q_A_step" valueReference="153" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="piston.pressure" valueReference="153" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 155 -->
-    <ScalarVariable name="Q_B_step" valueReference="154" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A_step" valueReference="154" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 156 -->
-    <ScalarVariable name="power.loss" valueReference="155" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_B_step" valueReference="155" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 157 -->
-    <ScalarVariable name="power.loss_friction" valueReference="156" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="156" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 158 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="157" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_friction" valueReference="157" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 159 -->
-    <ScalarVariable name="power.shaft" valueReference="158" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_leakage" valueReference="158" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 160 -->
-    <ScalarVariable name="power.swivel" valueReference="159" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.shaft" valueReference="159" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 161 -->
-    <ScalarVariable name="swivel.bearing_load" valueReference="160" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 162 -->
-    <ScalarVariable name="torque.friction_limit" valueReference="161" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 163 -->
-    <ScalarVariable name="power.swivel_friction" valueReference="162" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.swivel" valueReference="160" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <!-- Index 162 -->
+    <ScalarVariable name="swivel.bearing_load" valueReference="161" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 163 -->
+    <ScalarVariable name="torque.friction_limit" valueReference="162" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- Index 164 -->
-    <ScalarVariable name="swivel_state" valueReference="163" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="power.swivel_friction" valueReference="163" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 165 -->
-    <ScalarVariable name="operating_mode" valueReference="164" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="swivel_state" valueReference="164" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- Index 166 -->
-    <ScalarVariable name="fmu.input_range" valueReference="165" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="operating_mode" valueReference="165" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 167 -->
+    <ScalarVariable name="fmu.input_range" valueReference="166" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InputRangePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="113" dependencies=""/>
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies="101 102 103 104"/>
-      <Unknown index="118" dependencies="101 102 103 104"/>
-      <Unknown index="119" dependencies="102 103 104 105 106"/>
-      <Unknown index="120" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="121" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies="102 103 104 105"/>
+      <Unknown index="119" dependencies="102 103 104 105"/>
+      <Unknown index="120" dependencies="103 104 105 106 107"/>
+      <Unknown index="121" dependencies="102 103 104 105 106 107"/>
       <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies="103 104 105"/>
-      <Unknown index="124" dependencies="103 104 105"/>
-      <Unknown index="125" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies="103 104 105 106"/>
+      <Unknown index="125" dependencies="103 104 105 106"/>
       <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies="103 104 106"/>
-      <Unknown index="128" dependencies="103 104 106"/>
-      <Unknown index="129" dependencies="105"/>
-      <Unknown index="130" dependencies="104 105"/>
-      <Unknown index="131" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies="103 104 105 107"/>
+      <Unknown index="129" dependencies="103 104 105 107"/>
+      <Unknown index="130" dependencies="106"/>
+      <Unknown index="131" dependencies="105 106"/>
       <Unknown index="132" dependencies=""/>
-      <Unknown index="133" dependencies="105"/>
+      <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies="106"/>
-      <Unknown index="135" dependencies="104 106"/>
-      <Unknown index="136" dependencies=""/>
+      <Unknown index="135" dependencies="107"/>
+      <Unknown index="136" dependencies="105 107"/>
       <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies="106"/>
-      <Unknown index="139" dependencies="107 108 109 110 111 112"/>
-      <Unknown index="140" dependencies="107 108 109 110 111 112"/>
-      <Unknown index="141" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies="101"/>
-      <Unknown index="144" dependencies="101 102 103 104"/>
-      <Unknown index="145" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="146" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="147" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="148" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="149" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="150" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="151" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies="107"/>
+      <Unknown index="140" dependencies="108 109 110 111 112 113"/>
+      <Unknown index="141" dependencies="108 109 110 111 112 113"/>
+      <Unknown index="142" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies="102"/>
+      <Unknown index="145" dependencies="102 103 104 105"/>
+      <Unknown index="146" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="147" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="148" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="149" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="150" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="151" dependencies="102 103 104 105 106 107"/>
       <Unknown index="152" dependencies=""/>
       <Unknown index="153" dependencies=""/>
       <Unknown index="154" dependencies=""/>
       <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies="101 102 103 104"/>
-      <Unknown index="157" dependencies="101 102 103"/>
-      <Unknown index="158" dependencies="101 102 103 104"/>
-      <Unknown index="159" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="160" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="161" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="162" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="163" dependencies="101 102 103 104 105 106"/>
-      <Unknown index="164" dependencies=""/>
-      <Unknown index="165" dependencies="101 102 103"/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies="102 103 104 105"/>
+      <Unknown index="158" dependencies="102 103 104"/>
+      <Unknown index="159" dependencies="102 103 104 105"/>
+      <Unknown index="160" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="161" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="162" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="163" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="164" dependencies="102 103 104 105 106 107"/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies="102 103 104"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 166"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 166"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 107 108 109 110 111 112 166"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 107 108 109 110 111 112 166"/>
-      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
-      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 101 102 103 104 105 106 166"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 167"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 167"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 108 109 110 111 112 113 167"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 108 109 110 111 112 113 167"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 102 103 104 105 106 107 167"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -132,6 +132,12 @@
         <Item name="pistons" value="4" description="every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="bias_pressure_choice" description="What pressurises the bias faces of the setting pistons">
+      <Enumeration>
+        <Item name="port_B" value="1" description="the bias faces (and a setting piston under system pressure) take port B&apos;s pressure"/>
+        <Item name="higher_port" value="2" description="a shuttle valve gives the bias faces the higher of the two port pressures, smoothly selected (motors fed at either port keep their stroke-back force)"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
       <Enumeration>
         <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
@@ -176,640 +182,644 @@
       <Enumeration declaredType="pulsation_choice" start="3"/>
     </ScalarVariable>
     <!-- Index 8 -->
-    <ScalarVariable name="swivel.beta_max" valueReference="7" description="Maximum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.7853981633974483" max="0.7853981633974483"/>
+    <ScalarVariable name="module.bias_pressure" valueReference="7" description="What pressurises the bias faces of the setting pistons (module choice)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="bias_pressure_choice" start="1"/>
     </ScalarVariable>
     <!-- Index 9 -->
-    <ScalarVariable name="swivel.beta_min" valueReference="8" description="Minimum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.7853981633974483" max="0.7853981633974483"/>
-    </ScalarVariable>
-    <!-- Index 10 -->
-    <ScalarVariable name="swivel.beta_start" valueReference="9" description="Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="swivel.beta_max" valueReference="8" description="Maximum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.7853981633974483" max="0.7853981633974483"/>
     </ScalarVariable>
+    <!-- Index 10 -->
+    <ScalarVariable name="swivel.beta_min" valueReference="9" description="Minimum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.7853981633974483" max="0.7853981633974483"/>
+    </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="swivel.velocity_start" valueReference="10" description="Swivel velocity at the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-100.0" max="100.0"/>
+    <ScalarVariable name="swivel.beta_start" valueReference="10" description="Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.7853981633974483" max="0.7853981633974483"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="swivel.J" valueReference="11" description="Inertia of the swash plate (or yoke) about the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.00658971" min="1e-7" max="10.0"/>
+    <ScalarVariable name="swivel.velocity_start" valueReference="11" description="Swivel velocity at the start time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="friction.viscous" valueReference="12" description="Viscous friction coefficient of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="0.80551" min="0.0" max="10000.0"/>
+    <ScalarVariable name="swivel.J" valueReference="12" description="Inertia of the swash plate (or yoke) about the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.00658971" min="1e-7" max="10.0"/>
     </ScalarVariable>
     <!-- Index 14 -->
-    <ScalarVariable name="friction.coulomb" valueReference="13" description="Coulomb friction torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="6.04167" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.viscous" valueReference="13" description="Viscous friction coefficient of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s/rad" start="0.80551" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
-    <ScalarVariable name="friction.stiction" valueReference="14" description="Stiction (breakaway) torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="10.0699" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.coulomb" valueReference="14" description="Coulomb friction torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="6.04167" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
-    <ScalarVariable name="friction.stick_band" valueReference="15" description="Karnopp stick band: below this speed a decelerating swivel sticks" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.008726646259971648" min="0.0" max="1.0"/>
+    <ScalarVariable name="friction.stiction" valueReference="15" description="Stiction (breakaway) torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="10.0699" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
-    <ScalarVariable name="setting_piston_A.b1" valueReference="16" description="Swivel angle where Lact1 is measured (min angle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.8" max="0.8"/>
+    <ScalarVariable name="friction.stick_band" valueReference="16" description="Karnopp stick band: below this speed a decelerating swivel sticks" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.008726646259971648" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
-    <ScalarVariable name="setting_piston_A.b2" valueReference="17" description="Swivel angle where Lact2 is measured (max angle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.8" max="0.8"/>
+    <ScalarVariable name="setting_piston_A.b1" valueReference="17" description="Swivel angle where Lact1 is measured (min angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.8" max="0.8"/>
     </ScalarVariable>
     <!-- Index 19 -->
-    <ScalarVariable name="setting_piston_A.Lact1" valueReference="18" description="Height of the piston pin above the swivel axis at b1 (the thesis&apos;s linear fit only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08444370000000001" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.b2" valueReference="18" description="Swivel angle where Lact2 is measured (max angle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.3141592653589793" min="-0.8" max="0.8"/>
     </ScalarVariable>
     <!-- Index 20 -->
-    <ScalarVariable name="setting_piston_A.Lact2" valueReference="19" description="Height of the piston pin above the swivel axis at b2 (locates the inclined axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0922834" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.Lact1" valueReference="19" description="Height of the piston pin above the swivel axis at b1 (the thesis&apos;s linear fit only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08444370000000001" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 21 -->
-    <ScalarVariable name="setting_piston_A.dl2s" valueReference="20" description="Height of the chain attachment on the swash plate above the swivel axis at zero angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07795149999999999" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.Lact2" valueReference="20" description="Height of the piston pin above the swivel axis at b2 (locates the inclined axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0922834" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 22 -->
-    <ScalarVariable name="setting_piston_A.dcs" valueReference="21" description="x of the chain attachment on the swash plate at zero angle (negative: behind the swivel axis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.022271799999999998" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.dl2s" valueReference="21" description="Height of the chain attachment on the swash plate above the swivel axis at zero angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07795149999999999" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 23 -->
-    <ScalarVariable name="setting_piston_A.Rswash" valueReference="22" description="Swash plate cradle radius (drawing only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0812922" min="0.001" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.dcs" valueReference="22" description="x of the chain attachment on the swash plate at zero angle (negative: behind the swivel axis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.022271799999999998" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 24 -->
-    <ScalarVariable name="setting_piston_A.Lchain" valueReference="23" description="Chain link length between its pins" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0445437" min="0.001" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.Rswash" valueReference="23" description="Swash plate cradle radius (drawing only)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0812922" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
-    <ScalarVariable name="setting_piston_A.l1" valueReference="24" description="x of the setting piston end stop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0830851" min="-1.0" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.Lchain" valueReference="24" description="Chain link length between its pins" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0445437" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 26 -->
-    <ScalarVariable name="setting_piston_A.l2" valueReference="25" description="Setting piston length, pin to rear face" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0389757" min="0.001" max="1.0"/>
+    <ScalarVariable name="setting_piston_A.l1" valueReference="25" description="x of the setting piston end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0830851" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 27 -->
-    <ScalarVariable name="setting_piston_A.alpha" valueReference="26" description="Inclination of the setting piston axis to the shaft axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.31328660073298215" min="-1.39" max="1.39"/>
+    <ScalarVariable name="setting_piston_A.l2" valueReference="26" description="Setting piston length, pin to rear face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0389757" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 28 -->
-    <ScalarVariable name="setting_piston_A.mass" valueReference="27" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.483333" min="0.0" max="100.0"/>
+    <ScalarVariable name="setting_piston_A.alpha" valueReference="27" description="Inclination of the setting piston axis to the shaft axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.31328660073298215" min="-1.39" max="1.39"/>
     </ScalarVariable>
     <!-- Index 29 -->
-    <ScalarVariable name="setting_piston_A.d_control" valueReference="28" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0295102" min="0.001" max="0.5"/>
+    <ScalarVariable name="setting_piston_A.mass" valueReference="28" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.483333" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 30 -->
-    <ScalarVariable name="setting_piston_A.d_bias" valueReference="29" description="Diameter of an opposing face under system pressure (port B); 0: none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.016258400000000003" min="0.0" max="0.5"/>
+    <ScalarVariable name="setting_piston_A.d_control" valueReference="29" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0295102" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 31 -->
-    <ScalarVariable name="chamber_A.dead_volume" valueReference="30" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="2.0134299999999998e-5" min="1e-8" max="0.01"/>
+    <ScalarVariable name="setting_piston_A.d_bias" valueReference="30" description="Diameter of an opposing face under system pressure (port B); 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.016258400000000003" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 32 -->
-    <ScalarVariable name="chamber_A.leak_conductance" valueReference="31" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="7.38534e-14" min="0.0" max="1e-8"/>
+    <ScalarVariable name="chamber_A.dead_volume" valueReference="31" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="2.0134299999999998e-5" min="1e-8" max="0.01"/>
     </ScalarVariable>
     <!-- Index 33 -->
-    <ScalarVariable name="chamber_A.lubrication_d" valueReference="32" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
+    <ScalarVariable name="chamber_A.leak_conductance" valueReference="32" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="7.38534e-14" min="0.0" max="1e-8"/>
     </ScalarVariable>
     <!-- Index 34 -->
-    <ScalarVariable name="chamber_A.p_start" valueReference="33" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
+    <ScalarVariable name="chamber_A.lubrication_d" valueReference="33" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
     </ScalarVariable>
     <!-- Index 35 -->
-    <ScalarVariable name="fluid.K_oil" valueReference="34" description="Bulk modulus of the oil without air (with the wall compliance folded in)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="1599999999.9999998" min="10000000.0" max="10000000000.0"/>
+    <ScalarVariable name="chamber_A.p_start" valueReference="34" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- Index 36 -->
-    <ScalarVariable name="fluid.air_ratio" valueReference="35" description="Volume of free (entrained) air per volume of oil at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.001" min="0.0" max="0.2"/>
+    <ScalarVariable name="fluid.K_oil" valueReference="35" description="Bulk modulus of the oil without air (with the wall compliance folded in)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="1599999999.9999998" min="10000000.0" max="10000000000.0"/>
     </ScalarVariable>
     <!-- Index 37 -->
-    <ScalarVariable name="fluid.p_air_ref" valueReference="36" description="Reference pressure of the free-air ratio (absolute)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="10000.0" max="10000000.0"/>
+    <ScalarVariable name="fluid.air_ratio" valueReference="36" description="Volume of free (entrained) air per volume of oil at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.001" min="0.0" max="0.2"/>
     </ScalarVariable>
     <!-- Index 38 -->
-    <ScalarVariable name="fluid.n_air" valueReference="37" description="Polytropic index of the free air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="1.0" max="1.4"/>
+    <ScalarVariable name="fluid.p_air_ref" valueReference="37" description="Reference pressure of the free-air ratio (absolute)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="10000.0" max="10000000.0"/>
     </ScalarVariable>
     <!-- Index 39 -->
-    <ScalarVariable name="fluid.p_release" valueReference="38" description="Release (cavitation) pressure: below it the chamber holds a void at this pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="10000.0" min="1.0" max="90000.0"/>
+    <ScalarVariable name="fluid.n_air" valueReference="38" description="Polytropic index of the free air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="1.0" max="1.4"/>
     </ScalarVariable>
     <!-- Index 40 -->
-    <ScalarVariable name="fluid.rho" valueReference="39" description="Density of the oil (without air) at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
+    <ScalarVariable name="fluid.p_release" valueReference="39" description="Release (cavitation) pressure: below it the chamber holds a void at this pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="10000.0" min="1.0" max="90000.0"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="chamber.Cd" valueReference="40" description="Discharge coefficient of the metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.7" min="0.1" max="1.0"/>
+    <ScalarVariable name="fluid.rho" valueReference="40" description="Density of the oil (without air) at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="chamber.dp_transition" valueReference="41" description="Pressure drop of the laminar-turbulent transition of the metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
+    <ScalarVariable name="chamber.Cd" valueReference="41" description="Discharge coefficient of the metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.7" min="0.1" max="1.0"/>
     </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="servo_spring.k" valueReference="42" description="Spring constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="N/mm" start="44543.7" min="0.0" max="100000000.0"/>
+    <ScalarVariable name="chamber.dp_transition" valueReference="42" description="Pressure drop of the laminar-turbulent transition of the metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="servo_spring.l1" valueReference="43" description="Horizontal distance from the swivel axis to the spring&apos;s fixed end point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.111359" min="-1.0" max="1.0"/>
+    <ScalarVariable name="servo_spring.k" valueReference="43" description="Spring constant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="44543.7" min="0.0" max="100000000.0"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="servo_spring.l3" valueReference="44" description="Depth of the spring axis below the swivel axis (thesis: lspring)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0668155" min="-1.0" max="1.0"/>
+    <ScalarVariable name="servo_spring.l1" valueReference="44" description="Horizontal distance from the swivel axis to the spring&apos;s fixed end point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.111359" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 46 -->
-    <ScalarVariable name="servo_spring.l4" valueReference="45" description="Horizontal distance from the swivel axis to the ball joint at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.00556796" min="-1.0" max="1.0"/>
+    <ScalarVariable name="servo_spring.l3" valueReference="45" description="Depth of the spring axis below the swivel axis (thesis: lspring)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0668155" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="servo_spring.alpha" valueReference="46" description="Angle of the spring axis to the pump axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295" min="-1.39" max="1.39"/>
+    <ScalarVariable name="servo_spring.l4" valueReference="46" description="Horizontal distance from the swivel axis to the ball joint at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.00556796" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 48 -->
-    <ScalarVariable name="servo_spring.xuncompressed" valueReference="47" description="Free (uncompressed) spring length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.161471" min="0.001" max="1.0"/>
+    <ScalarVariable name="servo_spring.alpha" valueReference="47" description="Angle of the spring axis to the pump axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.17453292519943295" min="-1.39" max="1.39"/>
     </ScalarVariable>
     <!-- Index 49 -->
-    <ScalarVariable name="pumping_group.z" valueReference="48" description="Number of pistons" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="9" min="1" max="15"/>
+    <ScalarVariable name="servo_spring.xuncompressed" valueReference="48" description="Free (uncompressed) spring length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.161471" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="pumping_group.Rb" valueReference="49" description="Pitch radius of the piston bores (barrel radius)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0501117" min="0.001" max="0.5"/>
+    <ScalarVariable name="pumping_group.z" valueReference="49" description="Number of pistons" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="9" min="1" max="15"/>
     </ScalarVariable>
     <!-- Index 51 -->
-    <ScalarVariable name="pumping_group.d_piston" valueReference="50" description="Piston diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.025098099999999998" min="0.001" max="0.2"/>
+    <ScalarVariable name="pumping_group.Rb" valueReference="50" description="Pitch radius of the piston bores (barrel radius)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0501117" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 52 -->
-    <ScalarVariable name="pumping_group.mp" valueReference="51" description="Mass of one piston with its slipper" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.100699" min="0.0" max="10.0"/>
+    <ScalarVariable name="pumping_group.d_piston" valueReference="51" description="Piston diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.025098099999999998" min="0.001" max="0.2"/>
     </ScalarVariable>
     <!-- Index 53 -->
-    <ScalarVariable name="pumping_group.offset_axial" valueReference="52" description="Swivel axis distance from the slipper plane along the shaft (0: ideal)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-0.2" max="0.2"/>
+    <ScalarVariable name="pumping_group.mp" valueReference="52" description="Mass of one piston with its slipper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.100699" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 54 -->
-    <ScalarVariable name="pumping_group.offset_radial" valueReference="53" description="Swivel axis distance from the shaft axis (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pumping_group.offset_axial" valueReference="53" description="Swivel axis distance from the slipper plane along the shaft (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0" min="-0.2" max="0.2"/>
     </ScalarVariable>
     <!-- Index 55 -->
-    <ScalarVariable name="machine.displacement_catalogue" valueReference="54" description="Catalogue maximum displacement per revolution" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="0.000145" min="1e-7" max="0.01"/>
+    <ScalarVariable name="pumping_group.offset_radial" valueReference="54" description="Swivel axis distance from the shaft axis (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-0.2" max="0.2"/>
     </ScalarVariable>
     <!-- Index 56 -->
-    <ScalarVariable name="machine.pressure_rated" valueReference="55" description="Rated (continuous) pressure; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="31999999.999999996" min="100000.0" max="1000000000.0"/>
+    <ScalarVariable name="machine.displacement_catalogue" valueReference="55" description="Catalogue maximum displacement per revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="0.000145" min="1e-7" max="0.01"/>
     </ScalarVariable>
     <!-- Index 57 -->
-    <ScalarVariable name="machine.speed_rated" valueReference="56" description="Rated maximum shaft speed; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="261.79938779914943" min="1.0" max="2000.0"/>
+    <ScalarVariable name="machine.pressure_rated" valueReference="56" description="Rated (continuous) pressure; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="31999999.999999996" min="100000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 58 -->
-    <ScalarVariable name="machine.speed_min" valueReference="57" description="Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="machine.speed_rated" valueReference="57" description="Rated maximum shaft speed; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="261.79938779914943" min="1.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 59 -->
-    <ScalarVariable name="losses.leak_internal" valueReference="58" description="Cross-port laminar leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="3.24946e-12" min="0.0" max="1e-9"/>
+    <ScalarVariable name="machine.speed_min" valueReference="58" description="Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 60 -->
-    <ScalarVariable name="losses.leak_external" valueReference="59" description="Leakage coefficient of each port to the case drain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1.62473e-12" min="0.0" max="1e-9"/>
+    <ScalarVariable name="losses.leak_internal" valueReference="59" description="Cross-port laminar leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="3.24946e-12" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 61 -->
-    <ScalarVariable name="losses.compression_volume" valueReference="60" description="Dead volume compressed per revolution (compressibility flow loss)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="4.0282400000000006e-5" min="0.0" max="0.01"/>
+    <ScalarVariable name="losses.leak_external" valueReference="60" description="Leakage coefficient of each port to the case drain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1.62473e-12" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 62 -->
-    <ScalarVariable name="losses.friction_viscous" valueReference="61" description="Viscous shaft friction coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.0201343" min="0.0" max="100.0"/>
+    <ScalarVariable name="losses.compression_volume" valueReference="61" description="Dead volume compressed per revolution (compressibility flow loss)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="4.0282400000000006e-5" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 63 -->
-    <ScalarVariable name="losses.friction_coulomb" valueReference="62" description="Constant Coulomb shaft friction torque" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="2.01343" min="0.0" max="10000.0"/>
+    <ScalarVariable name="losses.friction_viscous" valueReference="62" description="Viscous shaft friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.0201343" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 64 -->
-    <ScalarVariable name="losses.friction_pressure" valueReference="63" description="Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.01" min="0.0" max="0.5"/>
+    <ScalarVariable name="losses.friction_coulomb" valueReference="63" description="Constant Coulomb shaft friction torque" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="2.01343" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 65 -->
-    <ScalarVariable name="losses.speed_smoothing" valueReference="64" description="Speed over which the Coulomb shaft friction fades in around standstill" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="1.0" min="0.001" max="100.0"/>
+    <ScalarVariable name="losses.friction_pressure" valueReference="64" description="Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.01" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 66 -->
-    <ScalarVariable name="scale.setting_piston" valueReference="65" description="Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1.0" min="0.5" max="1.5"/>
+    <ScalarVariable name="losses.speed_smoothing" valueReference="65" description="Speed over which the Coulomb shaft friction fades in around standstill" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="1.0" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="scale.servo_spring" valueReference="66" description="Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.setting_piston" valueReference="66" description="Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="scale.pumping_group" valueReference="67" description="Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.servo_spring" valueReference="67" description="Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="scale.pulsation" valueReference="68" description="Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.pumping_group" valueReference="68" description="Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="valve_plate.port_width" valueReference="69" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
+    <ScalarVariable name="scale.pulsation" valueReference="69" description="Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="valve_plate.land" valueReference="70" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
+    <ScalarVariable name="valve_plate.port_width" valueReference="70" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="valve_plate.index" valueReference="71" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.03490658503988659" min="-0.3490658503988659" max="0.3490658503988659"/>
+    <ScalarVariable name="valve_plate.land" valueReference="71" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="valve_plate.groove_length" valueReference="72" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
+    <ScalarVariable name="valve_plate.index" valueReference="72" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.03490658503988659" min="-0.3490658503988659" max="0.3490658503988659"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="73" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
+    <ScalarVariable name="valve_plate.groove_length" valueReference="73" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="74" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
+    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="74" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="friction.stribeck_speed" valueReference="75" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="75" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="friction.bearing_radius" valueReference="76" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.stribeck_speed" valueReference="76" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="friction.mu_coulomb" valueReference="77" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="friction.bearing_radius" valueReference="77" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="friction.mu_stiction" valueReference="78" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="friction.mu_coulomb" valueReference="78" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="friction.bearing_span" valueReference="79" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
+    <ScalarVariable name="friction.mu_stiction" valueReference="79" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="80" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.bearing_span" valueReference="80" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="81" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="81" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="82" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="82" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="83" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
+    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="83" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="pulsation.table" valueReference="84" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="p2_145_pulsation.csv"/>
+    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="84" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="85" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pulsation.table" valueReference="85" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="p2_145_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="86" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="86" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="p2_145_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="87" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="machine.displacement_max" valueReference="87" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="shaft_speed" valueReference="88" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="88" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="p_A" valueReference="89" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="shaft_speed" valueReference="89" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="p_B" valueReference="90" description="Pressure at port B (absolute)" causality="input" variability="continuous">
+    <ScalarVariable name="p_A" valueReference="90" description="Pressure at port A (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="p_case" valueReference="91" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+    <ScalarVariable name="p_B" valueReference="91" description="Pressure at port B (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="92" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+    <ScalarVariable name="p_case" valueReference="92" description="Case drain pressure (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="valve.area_PA" valueReference="93" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="chamber_A.p_measured" valueReference="93" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="valve.area_AT" valueReference="94" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.area_PA" valueReference="94" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="valve.p_supply" valueReference="95" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="valve.area_AT" valueReference="95" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="valve.p_tank" valueReference="96" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.p_supply" valueReference="96" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="swivel_angle" valueReference="97" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="valve.p_tank" valueReference="97" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 99 -->
-    <ScalarVariable name="swivel_velocity" valueReference="98" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="swivel_angle" valueReference="98" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="displacement_fraction" valueReference="99" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="swivel_velocity" valueReference="99" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="displacement" valueReference="100" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="displacement_fraction" valueReference="100" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="Q_A" valueReference="101" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="displacement" valueReference="101" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 103 -->
-    <ScalarVariable name="Q_B" valueReference="102" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A" valueReference="102" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 104 -->
-    <ScalarVariable name="Q_case" valueReference="103" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_B" valueReference="103" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 105 -->
-    <ScalarVariable name="shaft_torque" valueReference="104" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 106 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="105" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- Index 107 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="106" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
-    </ScalarVariable>
-    <!-- Index 108 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="107" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 109 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="108" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 110 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="109" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- Index 111 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="110" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_case" valueReference="104" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
+    <!-- Index 106 -->
+    <ScalarVariable name="shaft_torque" valueReference="105" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 107 -->
+    <ScalarVariable name="setting_piston_A.position" valueReference="106" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 108 -->
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="107" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- Index 109 -->
+    <ScalarVariable name="setting_piston_A.force" valueReference="108" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 110 -->
+    <ScalarVariable name="setting_piston_A.torque" valueReference="109" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 111 -->
+    <ScalarVariable name="chamber_A.pressure" valueReference="110" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="111" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="111" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="112" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_A.volume" valueReference="112" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="113" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="chamber_A.void_volume" valueReference="113" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="114" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="114" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="115" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="valve.Q_supply" valueReference="115" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="116" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_tank" valueReference="116" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="117" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.setting_piston" valueReference="117" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="118" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.servo_spring" valueReference="118" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="torque.pulsation" valueReference="119" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pumping_group" valueReference="119" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 121 -->
-    <ScalarVariable name="torque.active" valueReference="120" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pulsation" valueReference="120" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 122 -->
-    <ScalarVariable name="torque.friction" valueReference="121" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.active" valueReference="121" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 123 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="122" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.friction" valueReference="122" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 124 -->
-    <ScalarVariable name="torque.resultant" valueReference="123" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.stop_reaction" valueReference="123" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 125 -->
-    <ScalarVariable name="torque.Mx" valueReference="124" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.resultant" valueReference="124" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 126 -->
-    <ScalarVariable name="torque.Mz" valueReference="125" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.Mx" valueReference="125" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 127 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="126" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="torque.Mz" valueReference="126" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 128 -->
-    <ScalarVariable name="shaft_angle" valueReference="127" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="swivel_inertia_effective" valueReference="127" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- Index 129 -->
-    <ScalarVariable name="piston.pressure" valueReference="128" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="shaft_angle" valueReference="128" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 130 -->
-    <ScalarVariable name="Q_A_step" valueReference="129" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="piston.pressure" valueReference="129" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 131 -->
-    <ScalarVariable name="Q_B_step" valueReference="130" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A_step" valueReference="130" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 132 -->
-    <ScalarVariable name="power.loss" valueReference="131" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_B_step" valueReference="131" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 133 -->
-    <ScalarVariable name="power.loss_friction" valueReference="132" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="132" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 134 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="133" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_friction" valueReference="133" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 135 -->
-    <ScalarVariable name="power.shaft" valueReference="134" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_leakage" valueReference="134" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 136 -->
-    <ScalarVariable name="power.swivel" valueReference="135" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.shaft" valueReference="135" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 137 -->
-    <ScalarVariable name="swivel.bearing_load" valueReference="136" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 138 -->
-    <ScalarVariable name="torque.friction_limit" valueReference="137" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 139 -->
-    <ScalarVariable name="power.swivel_friction" valueReference="138" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.swivel" valueReference="136" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <!-- Index 138 -->
+    <ScalarVariable name="swivel.bearing_load" valueReference="137" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 139 -->
+    <ScalarVariable name="torque.friction_limit" valueReference="138" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- Index 140 -->
-    <ScalarVariable name="swivel_state" valueReference="139" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="power.swivel_friction" valueReference="139" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 141 -->
-    <ScalarVariable name="operating_mode" valueReference="140" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="swivel_state" valueReference="140" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- Index 142 -->
-    <ScalarVariable name="fmu.input_range" valueReference="141" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="operating_mode" valueReference="141" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 143 -->
+    <ScalarVariable name="fmu.input_range" valueReference="142" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InputRangePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies="89 90 91 92"/>
-      <Unknown index="103" dependencies="89 90 91 92"/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies="90 91 92 93"/>
       <Unknown index="104" dependencies="90 91 92 93"/>
-      <Unknown index="105" dependencies="89 90 91 92 93"/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="105" dependencies="91 92 93 94"/>
+      <Unknown index="106" dependencies="90 91 92 93 94"/>
       <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies="91 92 93"/>
-      <Unknown index="109" dependencies="91 92 93"/>
-      <Unknown index="110" dependencies="93"/>
-      <Unknown index="111" dependencies="92 93"/>
-      <Unknown index="112" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies="91 92 93 94"/>
+      <Unknown index="110" dependencies="91 92 93 94"/>
+      <Unknown index="111" dependencies="94"/>
+      <Unknown index="112" dependencies="93 94"/>
       <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies="93"/>
-      <Unknown index="115" dependencies="94 95 96 97"/>
-      <Unknown index="116" dependencies="94 95 96 97"/>
-      <Unknown index="117" dependencies="89 90 91 92 93"/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies="89"/>
-      <Unknown index="120" dependencies="89 90 91 92"/>
-      <Unknown index="121" dependencies="89 90 91 92 93"/>
-      <Unknown index="122" dependencies="89 90 91 92 93"/>
-      <Unknown index="123" dependencies="89 90 91 92 93"/>
-      <Unknown index="124" dependencies="89 90 91 92 93"/>
-      <Unknown index="125" dependencies="89 90 91 92 93"/>
-      <Unknown index="126" dependencies="89 90 91 92 93"/>
-      <Unknown index="127" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies="94"/>
+      <Unknown index="116" dependencies="95 96 97 98"/>
+      <Unknown index="117" dependencies="95 96 97 98"/>
+      <Unknown index="118" dependencies="90 91 92 93 94"/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies="90"/>
+      <Unknown index="121" dependencies="90 91 92 93"/>
+      <Unknown index="122" dependencies="90 91 92 93 94"/>
+      <Unknown index="123" dependencies="90 91 92 93 94"/>
+      <Unknown index="124" dependencies="90 91 92 93 94"/>
+      <Unknown index="125" dependencies="90 91 92 93 94"/>
+      <Unknown index="126" dependencies="90 91 92 93 94"/>
+      <Unknown index="127" dependencies="90 91 92 93 94"/>
       <Unknown index="128" dependencies=""/>
       <Unknown index="129" dependencies=""/>
       <Unknown index="130" dependencies=""/>
       <Unknown index="131" dependencies=""/>
-      <Unknown index="132" dependencies="89 90 91 92"/>
-      <Unknown index="133" dependencies="89 90 91"/>
-      <Unknown index="134" dependencies="89 90 91 92"/>
-      <Unknown index="135" dependencies="89 90 91 92 93"/>
-      <Unknown index="136" dependencies="89 90 91 92 93"/>
-      <Unknown index="137" dependencies="89 90 91 92 93"/>
-      <Unknown index="138" dependencies="89 90 91 92 93"/>
-      <Unknown index="139" dependencies="89 90 91 92 93"/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies="89 90 91"/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies="90 91 92 93"/>
+      <Unknown index="134" dependencies="90 91 92"/>
+      <Unknown index="135" dependencies="90 91 92 93"/>
+      <Unknown index="136" dependencies="90 91 92 93 94"/>
+      <Unknown index="137" dependencies="90 91 92 93 94"/>
+      <Unknown index="138" dependencies="90 91 92 93 94"/>
+      <Unknown index="139" dependencies="90 91 92 93 94"/>
+      <Unknown index="140" dependencies="90 91 92 93 94"/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies="90 91 92"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 142"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 142"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 94 95 96 97 142"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 94 95 96 97 142"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
-      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 89 90 91 92 93 142"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 143"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 143"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 95 96 97 98 143"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 95 96 97 98 143"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 90 91 92 93 94 143"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -132,6 +132,12 @@
         <Item name="pistons" value="4" description="every displacement chamber resolved (one pressure state per piston, valve-plate openings): port flow, shaft torque and swivel moment with their ripple"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="bias_pressure_choice" description="What pressurises the bias faces of the setting pistons">
+      <Enumeration>
+        <Item name="port_B" value="1" description="the bias faces (and a setting piston under system pressure) take port B&apos;s pressure"/>
+        <Item name="higher_port" value="2" description="a shuttle valve gives the bias faces the higher of the two port pressures, smoothly selected (motors fed at either port keep their stroke-back force)"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="InputRangePolicy" description="What an input set outside its declared min/max does">
       <Enumeration>
         <Item name="error" value="1" description="the set call fails with fmi2Error (the master&apos;s co-simulation stops)"/>
@@ -176,628 +182,632 @@
       <Enumeration declaredType="pulsation_choice" start="3"/>
     </ScalarVariable>
     <!-- Index 8 -->
-    <ScalarVariable name="swivel.beta_max" valueReference="7" description="Maximum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.2664855968407542" min="-0.7853981633974483" max="0.7853981633974483"/>
+    <ScalarVariable name="module.bias_pressure" valueReference="7" description="What pressurises the bias faces of the setting pistons (module choice)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="bias_pressure_choice" start="1"/>
     </ScalarVariable>
     <!-- Index 9 -->
-    <ScalarVariable name="swivel.beta_min" valueReference="8" description="Minimum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.7853981633974483" max="0.7853981633974483"/>
-    </ScalarVariable>
-    <!-- Index 10 -->
-    <ScalarVariable name="swivel.beta_start" valueReference="9" description="Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="swivel.beta_max" valueReference="8" description="Maximum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.2664855968407542" min="-0.7853981633974483" max="0.7853981633974483"/>
     </ScalarVariable>
+    <!-- Index 10 -->
+    <ScalarVariable name="swivel.beta_min" valueReference="9" description="Minimum swivel angle (end stop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-0.7853981633974483" max="0.7853981633974483"/>
+    </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="swivel.velocity_start" valueReference="10" description="Swivel velocity at the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-100.0" max="100.0"/>
+    <ScalarVariable name="swivel.beta_start" valueReference="10" description="Swivel angle at the start time; must lie between swivel.beta_min and swivel.beta_max (the end stops)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.2664855968407542" min="-0.7853981633974483" max="0.7853981633974483"/>
     </ScalarVariable>
     <!-- Index 12 -->
-    <ScalarVariable name="swivel.J" valueReference="11" description="Inertia of the swash plate (or yoke) about the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.03" min="1e-7" max="10.0"/>
+    <ScalarVariable name="swivel.velocity_start" valueReference="11" description="Swivel velocity at the start time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="friction.viscous" valueReference="12" description="Viscous friction coefficient of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m.s/rad" start="2.0" min="0.0" max="10000.0"/>
+    <ScalarVariable name="swivel.J" valueReference="12" description="Inertia of the swash plate (or yoke) about the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.03" min="1e-7" max="10.0"/>
     </ScalarVariable>
     <!-- Index 14 -->
-    <ScalarVariable name="friction.coulomb" valueReference="13" description="Coulomb friction torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="15.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.viscous" valueReference="13" description="Viscous friction coefficient of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m.s/rad" start="2.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
-    <ScalarVariable name="friction.stiction" valueReference="14" description="Stiction (breakaway) torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.m" start="25.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.coulomb" valueReference="14" description="Coulomb friction torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="15.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
-    <ScalarVariable name="friction.stick_band" valueReference="15" description="Karnopp stick band: below this speed a decelerating swivel sticks" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.008726646259971648" min="0.0" max="1.0"/>
+    <ScalarVariable name="friction.stiction" valueReference="15" description="Stiction (breakaway) torque of the swivel bearing" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" start="25.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
-    <ScalarVariable name="setting_piston_A.Rswash" valueReference="16" description="Radius of the swash plate&apos;s circular cradle face about the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.11" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.stick_band" valueReference="16" description="Karnopp stick band: below this speed a decelerating swivel sticks" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.008726646259971648" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
-    <ScalarVariable name="setting_piston_A.dess" valueReference="17" description="Horizontal distance from the cradle face end point to the chain attachment point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 19 -->
-    <ScalarVariable name="setting_piston_A.dl2s" valueReference="18" description="Height of the chain attachment point above the swivel axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.12" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 20 -->
-    <ScalarVariable name="setting_piston_A.Lact" valueReference="19" description="Height of the setting piston axis above the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.135" min="-1.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 21 -->
-    <ScalarVariable name="setting_piston_A.lchain" valueReference="20" description="Length of the chain link between its pins" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.06" min="0.001" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 22 -->
-    <ScalarVariable name="setting_piston_A.alpha" valueReference="21" description="Inclination of the setting piston axis to the shaft axis (0: horizontal)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.0471975511965976" max="1.0471975511965976"/>
-    </ScalarVariable>
-    <!-- Index 23 -->
-    <ScalarVariable name="setting_piston_A.mass" valueReference="22" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1.2" min="0.0" max="100.0"/>
-    </ScalarVariable>
-    <!-- Index 24 -->
-    <ScalarVariable name="setting_piston_A.d_control" valueReference="23" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.04" min="0.001" max="0.5"/>
-    </ScalarVariable>
-    <!-- Index 25 -->
-    <ScalarVariable name="setting_piston_A.d_bias" valueReference="24" description="Diameter of an opposing face under system pressure (port B); 0: none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.022" min="0.0" max="0.5"/>
-    </ScalarVariable>
-    <!-- Index 26 -->
-    <ScalarVariable name="chamber_A.dead_volume" valueReference="25" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="5e-5" min="1e-8" max="0.01"/>
-    </ScalarVariable>
-    <!-- Index 27 -->
-    <ScalarVariable name="chamber_A.leak_conductance" valueReference="26" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1e-13" min="0.0" max="1e-8"/>
-    </ScalarVariable>
-    <!-- Index 28 -->
-    <ScalarVariable name="chamber_A.lubrication_d" valueReference="27" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
-    </ScalarVariable>
-    <!-- Index 29 -->
-    <ScalarVariable name="chamber_A.p_start" valueReference="28" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <!-- Index 30 -->
-    <ScalarVariable name="fluid.K_oil" valueReference="29" description="Bulk modulus of the oil without air (with the wall compliance folded in)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="1599999999.9999998" min="10000000.0" max="10000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 31 -->
-    <ScalarVariable name="fluid.air_ratio" valueReference="30" description="Volume of free (entrained) air per volume of oil at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.001" min="0.0" max="0.2"/>
-    </ScalarVariable>
-    <!-- Index 32 -->
-    <ScalarVariable name="fluid.p_air_ref" valueReference="31" description="Reference pressure of the free-air ratio (absolute)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="10000.0" max="10000000.0"/>
-    </ScalarVariable>
-    <!-- Index 33 -->
-    <ScalarVariable name="fluid.n_air" valueReference="32" description="Polytropic index of the free air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="1.0" max="1.4"/>
-    </ScalarVariable>
-    <!-- Index 34 -->
-    <ScalarVariable name="fluid.p_release" valueReference="33" description="Release (cavitation) pressure: below it the chamber holds a void at this pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="10000.0" min="1.0" max="90000.0"/>
-    </ScalarVariable>
-    <!-- Index 35 -->
-    <ScalarVariable name="fluid.rho" valueReference="34" description="Density of the oil (without air) at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
-    </ScalarVariable>
-    <!-- Index 36 -->
-    <ScalarVariable name="chamber.Cd" valueReference="35" description="Discharge coefficient of the metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.7" min="0.1" max="1.0"/>
-    </ScalarVariable>
-    <!-- Index 37 -->
-    <ScalarVariable name="chamber.dp_transition" valueReference="36" description="Pressure drop of the laminar-turbulent transition of the metering edges" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
-    </ScalarVariable>
-    <!-- Index 38 -->
-    <ScalarVariable name="servo_spring.k" valueReference="37" description="Spring constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" displayUnit="N/mm" start="60000.0" min="0.0" max="100000000.0"/>
-    </ScalarVariable>
-    <!-- Index 39 -->
-    <ScalarVariable name="servo_spring.d1" valueReference="38" description="Radius of the swash plate (circular edge) for the spring pin" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="setting_piston_A.Rswash" valueReference="17" description="Radius of the swash plate&apos;s circular cradle face about the swivel axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.11" min="0.001" max="1.0"/>
     </ScalarVariable>
+    <!-- Index 19 -->
+    <ScalarVariable name="setting_piston_A.dess" valueReference="18" description="Horizontal distance from the cradle face end point to the chain attachment point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 20 -->
+    <ScalarVariable name="setting_piston_A.dl2s" valueReference="19" description="Height of the chain attachment point above the swivel axis at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.12" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 21 -->
+    <ScalarVariable name="setting_piston_A.Lact" valueReference="20" description="Height of the setting piston axis above the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.135" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 22 -->
+    <ScalarVariable name="setting_piston_A.lchain" valueReference="21" description="Length of the chain link between its pins" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.06" min="0.001" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 23 -->
+    <ScalarVariable name="setting_piston_A.alpha" valueReference="22" description="Inclination of the setting piston axis to the shaft axis (0: horizontal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-1.0471975511965976" max="1.0471975511965976"/>
+    </ScalarVariable>
+    <!-- Index 24 -->
+    <ScalarVariable name="setting_piston_A.mass" valueReference="23" description="Mass of the setting piston and its link (lumped on the piston)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1.2" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- Index 25 -->
+    <ScalarVariable name="setting_piston_A.d_control" valueReference="24" description="Diameter of the piston face under its pressure (setting chamber or system pressure)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.04" min="0.001" max="0.5"/>
+    </ScalarVariable>
+    <!-- Index 26 -->
+    <ScalarVariable name="setting_piston_A.d_bias" valueReference="25" description="Diameter of an opposing face under system pressure (port B); 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.022" min="0.0" max="0.5"/>
+    </ScalarVariable>
+    <!-- Index 27 -->
+    <ScalarVariable name="chamber_A.dead_volume" valueReference="26" description="Setting chamber volume at zero piston travel" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="5e-5" min="1e-8" max="0.01"/>
+    </ScalarVariable>
+    <!-- Index 28 -->
+    <ScalarVariable name="chamber_A.leak_conductance" valueReference="27" description="Laminar clearance leakage from the chamber to the case" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="1e-13" min="0.0" max="1e-8"/>
+    </ScalarVariable>
+    <!-- Index 29 -->
+    <ScalarVariable name="chamber_A.lubrication_d" valueReference="28" description="Diameter of a lubrication orifice from the chamber to the case (sharp-edged, the metering edges&apos; Cd; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="0.0" max="0.005"/>
+    </ScalarVariable>
+    <!-- Index 30 -->
+    <ScalarVariable name="chamber_A.p_start" valueReference="29" description="Chamber pressure at the start time (valve mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="99999.99999999999" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
+    <!-- Index 31 -->
+    <ScalarVariable name="fluid.K_oil" valueReference="30" description="Bulk modulus of the oil without air (with the wall compliance folded in)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="1599999999.9999998" min="10000000.0" max="10000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 32 -->
+    <ScalarVariable name="fluid.air_ratio" valueReference="31" description="Volume of free (entrained) air per volume of oil at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.001" min="0.0" max="0.2"/>
+    </ScalarVariable>
+    <!-- Index 33 -->
+    <ScalarVariable name="fluid.p_air_ref" valueReference="32" description="Reference pressure of the free-air ratio (absolute)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="10000.0" max="10000000.0"/>
+    </ScalarVariable>
+    <!-- Index 34 -->
+    <ScalarVariable name="fluid.n_air" valueReference="33" description="Polytropic index of the free air (1 isothermal, 1.4 adiabatic)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="1.0" max="1.4"/>
+    </ScalarVariable>
+    <!-- Index 35 -->
+    <ScalarVariable name="fluid.p_release" valueReference="34" description="Release (cavitation) pressure: below it the chamber holds a void at this pressure (absolute)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="10000.0" min="1.0" max="90000.0"/>
+    </ScalarVariable>
+    <!-- Index 36 -->
+    <ScalarVariable name="fluid.rho" valueReference="35" description="Density of the oil (without air) at the reference pressure fluid.p_air_ref" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="870.0" min="500.0" max="1500.0"/>
+    </ScalarVariable>
+    <!-- Index 37 -->
+    <ScalarVariable name="chamber.Cd" valueReference="36" description="Discharge coefficient of the metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.7" min="0.1" max="1.0"/>
+    </ScalarVariable>
+    <!-- Index 38 -->
+    <ScalarVariable name="chamber.dp_transition" valueReference="37" description="Pressure drop of the laminar-turbulent transition of the metering edges" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="20000.0" min="1.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- Index 39 -->
+    <ScalarVariable name="servo_spring.k" valueReference="38" description="Spring constant" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" displayUnit="N/mm" start="60000.0" min="0.0" max="100000000.0"/>
+    </ScalarVariable>
     <!-- Index 40 -->
-    <ScalarVariable name="servo_spring.d3" valueReference="39" description="Horizontal distance from the swash plate circular edge to the pin attachment point" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.085" min="-1.0" max="1.0"/>
+    <ScalarVariable name="servo_spring.d1" valueReference="39" description="Radius of the swash plate (circular edge) for the spring pin" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.11" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="servo_spring.dsspring" valueReference="40" description="Depth of the pin attachment point below the swivel axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.1" min="-1.0" max="1.0"/>
+    <ScalarVariable name="servo_spring.d3" valueReference="40" description="Horizontal distance from the swash plate circular edge to the pin attachment point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.085" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="servo_spring.lpinspring" valueReference="41" description="Pin length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
+    <ScalarVariable name="servo_spring.dsspring" valueReference="41" description="Depth of the pin attachment point below the swivel axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="servo_spring.x0primespring" valueReference="42" description="Horizontal distance from the swivel axis to the spring seat at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.024" min="-1.0" max="1.0"/>
+    <ScalarVariable name="servo_spring.lpinspring" valueReference="42" description="Pin length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="servo_spring.x0prime" valueReference="43" description="Spring length at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.08" min="0.001" max="1.0"/>
+    <ScalarVariable name="servo_spring.x0primespring" valueReference="43" description="Horizontal distance from the swivel axis to the spring seat at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.024" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="servo_spring.x0uncompressed" valueReference="44" description="Free (uncompressed) spring length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.14" min="0.001" max="1.0"/>
+    <ScalarVariable name="servo_spring.x0prime" valueReference="44" description="Spring length at zero swivel angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.08" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 46 -->
-    <ScalarVariable name="pumping_group.z" valueReference="45" description="Number of pistons" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="9" min="1" max="15"/>
+    <ScalarVariable name="servo_spring.x0uncompressed" valueReference="45" description="Free (uncompressed) spring length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.14" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="pumping_group.Rb" valueReference="46" description="Pitch radius of the piston bores (barrel radius)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.07" min="0.001" max="0.5"/>
+    <ScalarVariable name="pumping_group.z" valueReference="46" description="Number of pistons" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="9" min="1" max="15"/>
     </ScalarVariable>
     <!-- Index 48 -->
-    <ScalarVariable name="pumping_group.d_piston" valueReference="47" description="Piston diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.031615" min="0.001" max="0.2"/>
+    <ScalarVariable name="pumping_group.Rb" valueReference="47" description="Pitch radius of the piston bores (barrel radius)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.07" min="0.001" max="0.5"/>
     </ScalarVariable>
     <!-- Index 49 -->
-    <ScalarVariable name="pumping_group.mp" valueReference="48" description="Mass of one piston with its slipper" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.25" min="0.0" max="10.0"/>
+    <ScalarVariable name="pumping_group.d_piston" valueReference="48" description="Piston diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.031615" min="0.001" max="0.2"/>
     </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="pumping_group.offset_axial" valueReference="49" description="Swivel axis distance from the slipper plane along the shaft (0: ideal)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.0" min="-0.2" max="0.2"/>
+    <ScalarVariable name="pumping_group.mp" valueReference="49" description="Mass of one piston with its slipper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.25" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 51 -->
-    <ScalarVariable name="pumping_group.offset_radial" valueReference="50" description="Swivel axis distance from the shaft axis (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pumping_group.offset_axial" valueReference="50" description="Swivel axis distance from the slipper plane along the shaft (0: ideal)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.0" min="-0.2" max="0.2"/>
     </ScalarVariable>
     <!-- Index 52 -->
-    <ScalarVariable name="machine.displacement_catalogue" valueReference="51" description="Catalogue maximum displacement per revolution" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="0.00027" min="1e-7" max="0.01"/>
+    <ScalarVariable name="pumping_group.offset_radial" valueReference="51" description="Swivel axis distance from the shaft axis (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0" min="-0.2" max="0.2"/>
     </ScalarVariable>
     <!-- Index 53 -->
-    <ScalarVariable name="machine.pressure_rated" valueReference="52" description="Rated (continuous) pressure; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" start="35000000.0" min="100000.0" max="1000000000.0"/>
+    <ScalarVariable name="machine.displacement_catalogue" valueReference="52" description="Catalogue maximum displacement per revolution" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="0.00027" min="1e-7" max="0.01"/>
     </ScalarVariable>
     <!-- Index 54 -->
-    <ScalarVariable name="machine.speed_rated" valueReference="53" description="Rated maximum shaft speed; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="188.49555921538757" min="1.0" max="2000.0"/>
+    <ScalarVariable name="machine.pressure_rated" valueReference="53" description="Rated (continuous) pressure; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" start="35000000.0" min="100000.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 55 -->
-    <ScalarVariable name="machine.speed_min" valueReference="54" description="Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="machine.speed_rated" valueReference="54" description="Rated maximum shaft speed; above it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="188.49555921538757" min="1.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 56 -->
-    <ScalarVariable name="losses.leak_internal" valueReference="55" description="Cross-port laminar leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="4.4e-12" min="0.0" max="1e-9"/>
+    <ScalarVariable name="machine.speed_min" valueReference="55" description="Rated minimum shaft speed (negative: reverse rotation is rated); below it a warning is logged" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 57 -->
-    <ScalarVariable name="losses.leak_external" valueReference="56" description="Leakage coefficient of each port to the case drain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="2.2e-12" min="0.0" max="1e-9"/>
+    <ScalarVariable name="losses.leak_internal" valueReference="56" description="Cross-port laminar leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="4.4e-12" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 58 -->
-    <ScalarVariable name="losses.compression_volume" valueReference="57" description="Dead volume compressed per revolution (compressibility flow loss)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="cm3" start="0.0001" min="0.0" max="0.01"/>
+    <ScalarVariable name="losses.leak_external" valueReference="57" description="Leakage coefficient of each port to the case drain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" displayUnit="(L/min)/bar" start="2.2e-12" min="0.0" max="1e-9"/>
     </ScalarVariable>
     <!-- Index 59 -->
-    <ScalarVariable name="losses.friction_viscous" valueReference="58" description="Viscous shaft friction coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s/rad" start="0.05" min="0.0" max="100.0"/>
+    <ScalarVariable name="losses.compression_volume" valueReference="58" description="Dead volume compressed per revolution (compressibility flow loss)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="cm3" start="0.0001" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 60 -->
-    <ScalarVariable name="losses.friction_coulomb" valueReference="59" description="Constant Coulomb shaft friction torque" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="5.0" min="0.0" max="10000.0"/>
+    <ScalarVariable name="losses.friction_viscous" valueReference="59" description="Viscous shaft friction coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="0.05" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 61 -->
-    <ScalarVariable name="losses.friction_pressure" valueReference="60" description="Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.01" min="0.0" max="0.5"/>
+    <ScalarVariable name="losses.friction_coulomb" valueReference="60" description="Constant Coulomb shaft friction torque" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="5.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 62 -->
-    <ScalarVariable name="losses.speed_smoothing" valueReference="61" description="Speed over which the Coulomb shaft friction fades in around standstill" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" start="1.0" min="0.001" max="100.0"/>
+    <ScalarVariable name="losses.friction_pressure" valueReference="61" description="Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.01" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 63 -->
-    <ScalarVariable name="scale.setting_piston" valueReference="62" description="Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="1.0" min="0.5" max="1.5"/>
+    <ScalarVariable name="losses.speed_smoothing" valueReference="62" description="Speed over which the Coulomb shaft friction fades in around standstill" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" start="1.0" min="0.001" max="100.0"/>
     </ScalarVariable>
     <!-- Index 64 -->
-    <ScalarVariable name="scale.servo_spring" valueReference="63" description="Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.setting_piston" valueReference="63" description="Scaling factor of the setting piston forces (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 65 -->
-    <ScalarVariable name="scale.pumping_group" valueReference="64" description="Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.servo_spring" valueReference="64" description="Scaling factor of the servo spring force (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 66 -->
-    <ScalarVariable name="scale.pulsation" valueReference="65" description="Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="scale.pumping_group" valueReference="65" description="Scaling factor of the pumping-group inertial torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="valve_plate.port_width" valueReference="66" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
+    <ScalarVariable name="scale.pulsation" valueReference="66" description="Scaling factor of the pressure-pulsation torque (tuning; the thesis allows +/-3 %)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1.0" min="0.5" max="1.5"/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="valve_plate.land" valueReference="67" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
+    <ScalarVariable name="valve_plate.port_width" valueReference="67" description="Angular width of the cylinder port on the valve-plate face" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4188790204786391" min="0.017453292519943295" max="1.0471975511965976"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="valve_plate.index" valueReference="68" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.03490658503988659" min="-0.3490658503988659" max="0.3490658503988659"/>
+    <ScalarVariable name="valve_plate.land" valueReference="68" description="Angular width of the land between the kidneys at each dead centre (wider than the port: positive overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.4886921905584123" min="0.017453292519943295" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="valve_plate.groove_length" valueReference="69" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
+    <ScalarVariable name="valve_plate.index" valueReference="69" description="Rotation of both kidneys in the direction of rotation (positive: pre-compression of a pump at positive speed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.03490658503988659" min="-0.3490658503988659" max="0.3490658503988659"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="70" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
+    <ScalarVariable name="valve_plate.groove_length" valueReference="70" description="Angular length of the V relief groove ahead of each kidney&apos;s leading edge" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.13962634015954636" min="0.0" max="0.5235987755982988"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="71" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
+    <ScalarVariable name="valve_plate.groove_area_ratio" valueReference="71" description="Flow area of a relief groove at the kidney edge over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.005" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="friction.stribeck_speed" valueReference="72" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="valve_plate.port_area_ratio" valueReference="72" description="Flow area of a fully open cylinder port over the piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.4" min="0.01" max="2.0"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="friction.bearing_radius" valueReference="73" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
+    <ScalarVariable name="friction.stribeck_speed" valueReference="73" description="Stribeck speed: moving, the dry friction falls from stiction to Coulomb as exp(-(v/v_s)^2); 0: no Stribeck curve" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="friction.mu_coulomb" valueReference="74" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="friction.bearing_radius" valueReference="74" description="Friction radius of the swivel bearing (the load-dependent friction torque is mu * radius * load)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.05" min="0.001" max="1.0"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="friction.mu_stiction" valueReference="75" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="friction.mu_coulomb" valueReference="75" description="Coulomb friction coefficient of the swivel bearing under its load (added to friction.coulomb)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="friction.bearing_span" valueReference="76" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
+    <ScalarVariable name="friction.mu_stiction" valueReference="76" description="Static friction coefficient of the swivel bearing under its load (added to friction.stiction)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="77" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="friction.bearing_span" valueReference="77" description="Distance between the two swivel bearings: the setting forces&apos; side moment Mx loads each with |Mx| / span" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.1" min="0.001" max="2.0"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="78" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="setting_piston_A.seal_coulomb" valueReference="78" description="Coulomb force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="79" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+    <ScalarVariable name="setting_piston_A.seal_stiction" valueReference="79" description="Stiction (breakaway) force of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="80" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
+    <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="80" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="pulsation.table" valueReference="81" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="pvplus_270_pulsation.csv"/>
+    <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="81" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="0.001"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="pulsation.table_motor" valueReference="82" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pulsation.table" valueReference="82" description="Pulsation table file (pump operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start="pvplus_270_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="machine.displacement_max" valueReference="83" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="pulsation.table_motor" valueReference="83" description="Pulsation table file (motor operation) in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start="pvplus_270_pulsation.csv"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="setting_piston_A.stroke" valueReference="84" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="machine.displacement_max" valueReference="84" description="Geometric displacement at the max swivel angle" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="shaft_speed" valueReference="85" description="Shaft speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
+    <ScalarVariable name="setting_piston_A.stroke" valueReference="85" description="Setting piston A travel between the max and min swivel angles" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="p_A" valueReference="86" description="Pressure at port A (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="shaft_speed" valueReference="86" description="Shaft speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="157.07963267948966" min="-2000.0" max="2000.0"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="p_B" valueReference="87" description="Pressure at port B (absolute)" causality="input" variability="continuous">
+    <ScalarVariable name="p_A" valueReference="87" description="Pressure at port A (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="p_case" valueReference="88" description="Case drain pressure (absolute)" causality="input" variability="continuous">
+    <ScalarVariable name="p_B" valueReference="88" description="Pressure at port B (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="chamber_A.p_measured" valueReference="89" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+    <ScalarVariable name="p_case" valueReference="89" description="Case drain pressure (absolute)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="valve.area_PA" valueReference="90" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
+    <ScalarVariable name="chamber_A.p_measured" valueReference="90" description="Setting chamber A pressure (absolute), used in control_mode = measured_pressure" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="valve.area_AT" valueReference="91" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.area_PA" valueReference="91" description="Open area of the P-&gt;A metering edge into setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 93 -->
-    <ScalarVariable name="valve.p_supply" valueReference="92" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    <ScalarVariable name="valve.area_AT" valueReference="92" description="Open area of the A-&gt;T metering edge from setting chamber A, used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="m2" displayUnit="mm2" start="0.0" min="0.0" max="0.01"/>
     </ScalarVariable>
     <!-- Index 94 -->
-    <ScalarVariable name="valve.p_tank" valueReference="93" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+    <ScalarVariable name="valve.p_supply" valueReference="93" description="Control supply pressure at the P edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 95 -->
-    <ScalarVariable name="swivel_angle" valueReference="94" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="valve.p_tank" valueReference="94" description="Tank pressure at the T edges (absolute), used in control_mode = valve" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 96 -->
-    <ScalarVariable name="swivel_velocity" valueReference="95" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="swivel_angle" valueReference="95" description="Swivel angle (swash plate or yoke)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 97 -->
-    <ScalarVariable name="displacement_fraction" valueReference="96" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="swivel_velocity" valueReference="96" description="Swivel angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 98 -->
-    <ScalarVariable name="displacement" valueReference="97" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="displacement_fraction" valueReference="97" description="Displacement over maximum displacement (negative over centre)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 99 -->
-    <ScalarVariable name="Q_A" valueReference="98" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="displacement" valueReference="98" description="Geometric displacement per revolution at the current swivel angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 100 -->
-    <ScalarVariable name="Q_B" valueReference="99" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A" valueReference="99" description="Flow into the machine at port A" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 101 -->
-    <ScalarVariable name="Q_case" valueReference="100" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_B" valueReference="100" description="Flow into the machine at port B" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 102 -->
-    <ScalarVariable name="shaft_torque" valueReference="101" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 103 -->
-    <ScalarVariable name="setting_piston_A.position" valueReference="102" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- Index 104 -->
-    <ScalarVariable name="setting_piston_A.velocity" valueReference="103" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
-    </ScalarVariable>
-    <!-- Index 105 -->
-    <ScalarVariable name="setting_piston_A.force" valueReference="104" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 106 -->
-    <ScalarVariable name="setting_piston_A.torque" valueReference="105" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 107 -->
-    <ScalarVariable name="chamber_A.pressure" valueReference="106" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
-    </ScalarVariable>
-    <!-- Index 108 -->
-    <ScalarVariable name="chamber_A.Q_leak" valueReference="107" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_case" valueReference="101" description="Flow into the machine at the case drain (negative: leakage out, setting-chamber leakage included)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
+    <!-- Index 103 -->
+    <ScalarVariable name="shaft_torque" valueReference="102" description="Torque applied by the shaft to the machine (positive: pump input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 104 -->
+    <ScalarVariable name="setting_piston_A.position" valueReference="103" description="Setting piston travel from its position at the max swivel angle (LVDT signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- Index 105 -->
+    <ScalarVariable name="setting_piston_A.velocity" valueReference="104" description="Setting piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <!-- Index 106 -->
+    <ScalarVariable name="setting_piston_A.force" valueReference="105" description="Net pressure force on the setting piston (scaled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 107 -->
+    <ScalarVariable name="setting_piston_A.torque" valueReference="106" description="Torque of the setting piston on the swivel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 108 -->
+    <ScalarVariable name="chamber_A.pressure" valueReference="107" description="Setting chamber pressure (absolute)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
     <!-- Index 109 -->
-    <ScalarVariable name="chamber_A.volume" valueReference="108" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3" displayUnit="cm3"/>
+    <ScalarVariable name="chamber_A.Q_leak" valueReference="108" description="Leakage from the setting chamber to the case (clearance leakage plus the lubrication orifice)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 110 -->
-    <ScalarVariable name="chamber_A.void_volume" valueReference="109" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chamber_A.volume" valueReference="109" description="Setting chamber volume (dead volume plus the piston&apos;s swept volume)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 111 -->
-    <ScalarVariable name="chamber_A.oil_mass" valueReference="110" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="chamber_A.void_volume" valueReference="110" description="Volume of the void (released air and vapour) in the chamber below fluid.p_release (valve mode; 0 while filled)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3" displayUnit="cm3"/>
     </ScalarVariable>
     <!-- Index 112 -->
-    <ScalarVariable name="valve.Q_supply" valueReference="111" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="chamber_A.oil_mass" valueReference="111" description="Oil mass in the setting chamber: rho(p) (volume - void_volume) (conserved but for the flows in and out)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 113 -->
-    <ScalarVariable name="valve.Q_tank" valueReference="112" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="valve.Q_supply" valueReference="112" description="Flow drawn from the control supply through the P edges (valve mode)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 114 -->
-    <ScalarVariable name="torque.setting_piston" valueReference="113" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="valve.Q_tank" valueReference="113" description="Flow returned to tank through the T edges (valve mode)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 115 -->
-    <ScalarVariable name="torque.servo_spring" valueReference="114" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.setting_piston" valueReference="114" description="Torque of the setting pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 116 -->
-    <ScalarVariable name="torque.pumping_group" valueReference="115" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.servo_spring" valueReference="115" description="Torque of the servo spring on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 117 -->
-    <ScalarVariable name="torque.pulsation" valueReference="116" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pumping_group" valueReference="116" description="Inertial torque of the pumping pistons on the swivel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 118 -->
-    <ScalarVariable name="torque.active" valueReference="117" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.pulsation" valueReference="117" description="Pressure-pulsation torque of the pumping pistons on the swivel (the table read at the speed; in pistons mode the chamber pressures against the case)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 119 -->
-    <ScalarVariable name="torque.friction" valueReference="118" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.active" valueReference="118" description="Sum of the active torques (setting pistons, spring, pumping group, pulsation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 120 -->
-    <ScalarVariable name="torque.stop_reaction" valueReference="119" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.friction" valueReference="119" description="Friction torque of the swivel bearing (stick reaction while stuck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 121 -->
-    <ScalarVariable name="torque.resultant" valueReference="120" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.stop_reaction" valueReference="120" description="Reaction torque of the end stops" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 122 -->
-    <ScalarVariable name="torque.Mx" valueReference="121" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.resultant" valueReference="121" description="Resultant torque on the swivel (active + friction + stop)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 123 -->
-    <ScalarVariable name="torque.Mz" valueReference="122" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="torque.Mx" valueReference="122" description="Moment of the setting piston forces about the x axis (loads the swivel bearing; information)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 124 -->
-    <ScalarVariable name="swivel_inertia_effective" valueReference="123" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="torque.Mz" valueReference="123" description="Moment of the setting piston forces about the z axis (information)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 125 -->
-    <ScalarVariable name="shaft_angle" valueReference="124" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="swivel_inertia_effective" valueReference="124" description="Swivel inertia with the reflected piston masses" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- Index 126 -->
-    <ScalarVariable name="piston.pressure" valueReference="125" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="shaft_angle" valueReference="125" description="Shaft angle of piston 1 from its bottom dead centre, in [0, 2 pi)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 127 -->
-    <ScalarVariable name="Q_A_step" valueReference="126" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/min"/>
+    <ScalarVariable name="piston.pressure" valueReference="126" description="Pressure in the displacement chamber of piston 1 (at shaft_angle; absolute; pulsation = pistons, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 128 -->
-    <ScalarVariable name="Q_B_step" valueReference="127" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Q_A_step" valueReference="127" description="Volume delivered into the machine at port A over the last communication step divided by the step (pulsation = pistons; in the other modes Q_A at the end of the last step; at the start the instantaneous Q_A); it does not follow inputs set between steps: connect this one, not Q_A, to a volume for exact volume accounting" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 129 -->
-    <ScalarVariable name="power.loss" valueReference="128" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="Q_B_step" valueReference="128" description="Volume delivered into the machine at port B over the last communication step divided by the step (as Q_A_step)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <!-- Index 130 -->
-    <ScalarVariable name="power.loss_friction" valueReference="129" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss" valueReference="129" description="Power lost in the machine: friction and leakage (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 131 -->
-    <ScalarVariable name="power.loss_leakage" valueReference="130" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_friction" valueReference="130" description="Shaft friction loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 132 -->
-    <ScalarVariable name="power.shaft" valueReference="131" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.loss_leakage" valueReference="131" description="Internal and external leakage loss" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 133 -->
-    <ScalarVariable name="power.swivel" valueReference="132" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.shaft" valueReference="132" description="Mechanical power into the machine at the shaft" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 134 -->
-    <ScalarVariable name="swivel.bearing_load" valueReference="133" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- Index 135 -->
-    <ScalarVariable name="torque.friction_limit" valueReference="134" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- Index 136 -->
-    <ScalarVariable name="power.swivel_friction" valueReference="135" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="power.swivel" valueReference="133" description="Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque&apos;s work through the swivel flow, the setting pistons&apos; swept volumes, the pumping pistons&apos; inertia, less the setting-chamber leakage leaving at case pressure" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
+    <!-- Index 135 -->
+    <ScalarVariable name="swivel.bearing_load" valueReference="134" description="Load on the swivel bearing: the pumping pistons&apos; axial force, the setting pistons&apos; and servo spring&apos;s forces and the side moment over friction.bearing_span, magnitudes added" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 136 -->
+    <ScalarVariable name="torque.friction_limit" valueReference="135" description="Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals&apos; through their levers)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- Index 137 -->
-    <ScalarVariable name="swivel_state" valueReference="136" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="power.swivel_friction" valueReference="136" description="Power dissipated by the swivel bearing and the setting pistons&apos; seals (&gt;= 0; part of power.swivel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
     <!-- Index 138 -->
-    <ScalarVariable name="operating_mode" valueReference="137" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="swivel_state" valueReference="137" description="Swivel mode: 0 moving, 1 stuck (stiction), 2 at min stop, 3 at max stop" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- Index 139 -->
-    <ScalarVariable name="fmu.input_range" valueReference="138" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="operating_mode" valueReference="138" description="1: pump (delivers into the higher-pressure port), -1: motor, 0: no flow" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 140 -->
+    <ScalarVariable name="fmu.input_range" valueReference="139" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InputRangePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies="86 87 88 89"/>
-      <Unknown index="100" dependencies="86 87 88 89"/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="87 88 89 90"/>
       <Unknown index="101" dependencies="87 88 89 90"/>
-      <Unknown index="102" dependencies="86 87 88 89 90"/>
-      <Unknown index="103" dependencies=""/>
+      <Unknown index="102" dependencies="88 89 90 91"/>
+      <Unknown index="103" dependencies="87 88 89 90 91"/>
       <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies="88 89 90"/>
-      <Unknown index="106" dependencies="88 89 90"/>
-      <Unknown index="107" dependencies="90"/>
-      <Unknown index="108" dependencies="89 90"/>
-      <Unknown index="109" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies="88 89 90 91"/>
+      <Unknown index="107" dependencies="88 89 90 91"/>
+      <Unknown index="108" dependencies="91"/>
+      <Unknown index="109" dependencies="90 91"/>
       <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies="90"/>
-      <Unknown index="112" dependencies="91 92 93 94"/>
-      <Unknown index="113" dependencies="91 92 93 94"/>
-      <Unknown index="114" dependencies="86 87 88 89 90"/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies="86"/>
-      <Unknown index="117" dependencies="86 87 88 89"/>
-      <Unknown index="118" dependencies="86 87 88 89 90"/>
-      <Unknown index="119" dependencies="86 87 88 89 90"/>
-      <Unknown index="120" dependencies="86 87 88 89 90"/>
-      <Unknown index="121" dependencies="86 87 88 89 90"/>
-      <Unknown index="122" dependencies="86 87 88 89 90"/>
-      <Unknown index="123" dependencies="86 87 88 89 90"/>
-      <Unknown index="124" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies="91"/>
+      <Unknown index="113" dependencies="92 93 94 95"/>
+      <Unknown index="114" dependencies="92 93 94 95"/>
+      <Unknown index="115" dependencies="87 88 89 90 91"/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies="87"/>
+      <Unknown index="118" dependencies="87 88 89 90"/>
+      <Unknown index="119" dependencies="87 88 89 90 91"/>
+      <Unknown index="120" dependencies="87 88 89 90 91"/>
+      <Unknown index="121" dependencies="87 88 89 90 91"/>
+      <Unknown index="122" dependencies="87 88 89 90 91"/>
+      <Unknown index="123" dependencies="87 88 89 90 91"/>
+      <Unknown index="124" dependencies="87 88 89 90 91"/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
       <Unknown index="127" dependencies=""/>
       <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies="86 87 88 89"/>
-      <Unknown index="130" dependencies="86 87 88"/>
-      <Unknown index="131" dependencies="86 87 88 89"/>
-      <Unknown index="132" dependencies="86 87 88 89 90"/>
-      <Unknown index="133" dependencies="86 87 88 89 90"/>
-      <Unknown index="134" dependencies="86 87 88 89 90"/>
-      <Unknown index="135" dependencies="86 87 88 89 90"/>
-      <Unknown index="136" dependencies="86 87 88 89 90"/>
-      <Unknown index="137" dependencies=""/>
-      <Unknown index="138" dependencies="86 87 88"/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies="87 88 89 90"/>
+      <Unknown index="131" dependencies="87 88 89"/>
+      <Unknown index="132" dependencies="87 88 89 90"/>
+      <Unknown index="133" dependencies="87 88 89 90 91"/>
+      <Unknown index="134" dependencies="87 88 89 90 91"/>
+      <Unknown index="135" dependencies="87 88 89 90 91"/>
+      <Unknown index="136" dependencies="87 88 89 90 91"/>
+      <Unknown index="137" dependencies="87 88 89 90 91"/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies="87 88 89"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 139"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 139"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 91 92 93 94 139"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 91 92 93 94 139"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 86 87 88 89 90 139"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 140"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 140"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 92 93 94 95 140"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 92 93 94 95 140"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
+      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 87 88 89 90 91 140"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -42,6 +42,7 @@ from .validation.sensitivity import sensitivity_at
 from .validation.simulate import Evaluator, compare
 from .validation.tuning import (
     FRICTION,
+    OPERATING_FRICTION,
     SCALES,
     GASettings,
     ParamSpec,
@@ -123,7 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     g.add_argument(
         "--params",
         default="friction.viscous,friction.coulomb,friction.stiction",
-        help="comma-separated parameters to tune (default: the three friction coefficients); "
+        help="comma-separated parameters to tune (default: the three friction coefficients; also "
+        "tunable: the bearing's load coefficients friction.mu_coulomb, friction.mu_stiction, "
+        "friction.stribeck_speed and the seal's setting_piston_A.seal_coulomb, seal_stiction, seal_viscous); "
         "a parameter marked unidentifiable may be left out, it keeps the FMU value or --set",
     )
     g.add_argument(
@@ -258,7 +261,7 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError:
             raise SystemExit(f"error: --start '{it}': '{v}' is not a number (SI units)") from None
     names = [n.strip() for n in a.params.split(",") if n.strip()]
-    known = {s.name: s for s in FRICTION + SCALES}
+    known = {s.name: s for s in FRICTION + OPERATING_FRICTION + SCALES}
     for n in names:
         if n not in known:
             raise SystemExit(

@@ -103,6 +103,30 @@ pub enum PistonPressure {
     PortB,
 }
 
+/// Where the bias faces' pressure comes from (and that of a setting piston
+/// under system pressure).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BiasPressure {
+    /// Port B.
+    PortB,
+    /// The higher port through a shuttle valve, selected smoothly over
+    /// about `dp` [Pa]: `(p_A + p_B)/2 + sqrt((p_A - p_B)^2 + dp^2)/2`, so
+    /// that `p_A ~ p_B` (over centre, deadhead) gives no chatter; above the
+    /// higher port by at most `dp/2`.
+    HigherPort { dp: f64 },
+}
+
+impl BiasPressure {
+    /// The bias pressure [Pa] at port pressures `pa`, `pb`.
+    #[inline]
+    pub fn at(self, pa: f64, pb: f64) -> f64 {
+        match self {
+            BiasPressure::PortB => pb,
+            BiasPressure::HigherPort { dp } => 0.5 * (pa + pb) + 0.5 * (pa - pb).hypot(dp),
+        }
+    }
+}
+
 /// One setting piston.
 #[derive(Debug, Clone)]
 pub struct SettingPiston {
@@ -142,6 +166,8 @@ pub struct Machine {
     pub pistons: Vec<SettingPiston>,
     pub chambers: Vec<ChamberData>,
     pub spring: Option<Spring>,
+    /// What pressurises the bias faces.
+    pub bias: BiasPressure,
     pub group: Arc<dyn PumpingGroup>,
     pub pulsation: PulsationMode,
     pub tables: Tables,
@@ -301,14 +327,15 @@ impl Machine {
             }
         }
         let mut j_sp = 0.0;
+        let p_bias = self.bias.at(inp.pa, inp.pb);
         for (i, sp) in self.pistons.iter().enumerate() {
             let k = sp.mechanism.kinematics(beta);
             let p = match sp.pressure {
                 PistonPressure::Chamber(c) => f.p_ch[c],
-                PistonPressure::PortB => inp.pb,
+                PistonPressure::PortB => p_bias,
             };
             let force =
-                self.scale[0] * ((p - inp.pcase) * sp.a_control - (inp.pb - inp.pcase) * sp.a_bias);
+                self.scale[0] * ((p - inp.pcase) * sp.a_control - (p_bias - inp.pcase) * sp.a_bias);
             let torque = force * k.dx - sp.mass * k.dx * k.ddx * dbeta * dbeta;
             j_sp += sp.mass * k.dx * k.dx;
             f.t_setting += torque;
@@ -366,7 +393,7 @@ impl Machine {
         for (i, sp) in self.pistons.iter().enumerate() {
             let p = match sp.pressure {
                 PistonPressure::Chamber(c) => f.p_ch[c],
-                PistonPressure::PortB => inp.pb,
+                PistonPressure::PortB => self.bias.at(inp.pa, inp.pb),
             };
             seals[i] = (sp.seal, p - inp.pcase, f.pistons[i].dx);
         }
@@ -544,8 +571,9 @@ impl Machine {
 }
 
 impl Machine {
-    /// Rate [m3/s] at which the setting pistons' faces under port-B
-    /// pressure (a bias face, a piston fed from port B) draw oil, at swivel
+    /// Rate [m3/s] at which the setting pistons' faces under the bias
+    /// pressure ([`BiasPressure`]: a bias face, a piston under system
+    /// pressure) draw oil, at swivel
     /// rate `dbeta` with the forces `f` (see [`Machine::ports`]).
     pub fn system_face_rate(&self, f: &Forces, dbeta: f64) -> f64 {
         self.pistons
@@ -574,6 +602,8 @@ mod friction_tests;
 mod kidney_tests;
 #[cfg(test)]
 mod piston_tests;
+#[cfg(test)]
+mod shuttle_tests;
 #[cfg(test)]
 mod table_tests;
 #[cfg(test)]

@@ -163,6 +163,21 @@ pub const SLOTS: &[Slot] = &[
         description: "Pressure-pulsation torque",
         default: None,
     },
+    Slot {
+        key: "bias_pressure",
+        choices: &[
+            (
+                "port_B",
+                "the bias faces (and a setting piston under system pressure) take port B's pressure",
+            ),
+            (
+                "higher_port",
+                "a shuttle valve gives the bias faces the higher of the two port pressures, smoothly selected (motors fed at either port keep their stroke-back force)",
+            ),
+        ],
+        description: "What pressurises the bias faces of the setting pistons",
+        default: Some("port_B"),
+    },
 ];
 
 /// Index of a slot in [`SLOTS`].

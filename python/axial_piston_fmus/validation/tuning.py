@@ -77,6 +77,17 @@ FRICTION = [
     ParamSpec("friction.coulomb", 0.0, 60.0, "N.m"),
     ParamSpec("friction.stiction", 0.0, 90.0, "N.m"),
 ]
+# Friction from the operating point and the setting piston's seal (assumed 0
+# in the library until measured or tuned; bounds assumed, of the PVplus 360's
+# order: a bearing load of some 50 kN on a 0.05 m radius)
+OPERATING_FRICTION = [
+    ParamSpec("friction.mu_coulomb", 0.0, 0.05, "1"),
+    ParamSpec("friction.mu_stiction", 0.0, 0.05, "1"),
+    ParamSpec("friction.stribeck_speed", 0.0, 0.5, "rad/s"),
+    ParamSpec("setting_piston_A.seal_coulomb", 0.0, 500.0, "N"),
+    ParamSpec("setting_piston_A.seal_stiction", 0.0, 800.0, "N"),
+    ParamSpec("setting_piston_A.seal_viscous", 0.0, 5000.0, "N.s/m"),
+]
 SCALES = [
     ParamSpec(f"scale.{n}", 0.97, 1.03, "1") for n in ("setting_piston", "servo_spring", "pumping_group", "pulsation")
 ]

@@ -9,10 +9,12 @@ use crate::description::{BuildError, Description, DescriptionError, DescriptionE
 use crate::fmu::machine::declarations::{
     chamber_prefix, input_specs, output_specs, parameter_specs, piston_prefix, read_choice,
     union_specs, widest, BearingFrictionParams, ChamberParams, Choice, LossParams, OilParams,
-    RatingParams, ScaleParams, SealParams, SwivelParams, G_OTHER, G_PULS,
+    RatingParams, ScaleParams, SealParams, ShuttleParams, SwivelParams, G_OTHER, G_PULS,
 };
 use crate::model::losses::LossModel;
-use crate::model::machine::{ChamberData, Machine, PistonPressure, SettingPiston, Tables};
+use crate::model::machine::{
+    BiasPressure, ChamberData, Machine, PistonPressure, SettingPiston, Tables,
+};
 use crate::model::mechanism;
 use crate::model::modules::{self, Lookup, PistonBiasParams, SettingPistonParams, Spring, SLOTS};
 use crate::model::piston_bank::PistonBank;
@@ -417,6 +419,12 @@ impl Machine {
             pistons,
             chambers,
             spring,
+            bias: match lk.choice("bias_pressure")? {
+                "higher_port" => BiasPressure::HigherPort {
+                    dp: ShuttleParams::read(&lk, "").dp_smooth,
+                },
+                _ => BiasPressure::PortB,
+            },
             group,
             pulsation,
             tables: tables.clone(),

@@ -173,6 +173,13 @@ declare_params! {
 }
 
 declare_params! {
+    /// The shuttle valve of `bias_pressure = higher_port`.
+    pub struct ShuttleParams {
+        dp_smooth: "shuttle.dp_smooth", "Pa", G_OTHER, "Pressure difference over which the shuttle valve's selection of the higher port is smoothed (the bias pressure lies at most half of it above the higher port)".range(1.0, 1e7).default(1e5, Provenance::Assumed, "smooth selection over about 1 bar; no valve data");
+    }
+}
+
+declare_params! {
     /// Seal and guide friction of a setting piston (names after
     /// "setting_piston_X.").
     pub struct SealParams {
@@ -267,6 +274,9 @@ pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
     // last: the parameters that came after them keep their value references
     v.extend(ValvePlate::specs("", G_PULS));
     v.extend(BearingFrictionParams::specs(""));
+    if choice.of("bias_pressure") == "higher_port" {
+        v.extend(ShuttleParams::specs(""));
+    }
     for (name, _) in &choice.pistons() {
         v.extend(SealParams::specs(&piston_prefix(name)));
     }
@@ -415,7 +425,7 @@ enum Deps {
     /// Port and case pressures and the measured pressure of each chamber
     /// present (the case drain takes the chambers' leakage).
     Case,
-    /// p_B, p_case and the measured pressure of the piston's own chamber.
+    /// p_A, p_B, p_case and the measured pressure of the piston's own chamber.
     Piston,
     /// The chamber's measured pressure (and p_case with `true`).
     Chamber(bool),
@@ -603,7 +613,9 @@ fn output_deps(choice: &Choice, per: Per, i: usize, deps: Deps) -> Vec<String> {
         }
         Deps::Piston => {
             let name = choice.pistons()[i].0;
-            let mut v = names(&["p_B", "p_case"]);
+            // p_A: the bias faces may take the higher port (`bias_pressure`,
+            // a parameter of the Generic machine)
+            let mut v = names(&["p_A", "p_B", "p_case"]);
             if name == "A" || choice.chambers() == 2 {
                 v.push(measured(name));
             }

@@ -24,8 +24,17 @@ pub fn documentation_html(
           A positive swivel torque strokes the machine up (towards the max angle).</p>";
     s += "<h2>Swivel dynamics</h2><p><code>J_eff(&beta;) &beta;&#776; = T_setting + T_spring + T_pumping + T_pulsation + T_friction + T_stop</code>, \
           <code>J_eff = J + &Sigma; m_sp (dx/d&beta;)&sup2; + &Sigma; m_p s_&beta;&sup2;</code>. \
-          Karnopp friction: moving, <code>T_friction = -c_v &beta;&#775; - T_c sign(&beta;&#775;)</code>; stuck (velocity zero, or inside the stick band while decelerating, \
-          and <code>|T_active| &le; T_stiction</code>), <code>T_friction = -T_active</code>. At an end stop (inelastic contact) <code>T_stop = -T_active</code> \
+          Karnopp friction of the swivel bearing and the setting pistons' seals (one body, one stick-slip mode): moving, \
+          <code>T_friction = -c &beta;&#775; - sign(&beta;&#775;) [T_c + (T_s - T_c) exp(-(&beta;&#775;/v_s)&sup2;)]</code> (Stribeck; \
+          <code>friction.stribeck_speed</code> <code>v_s</code> = 0: <code>T_c</code> at once); stuck (velocity zero, or entering the stick band while \
+          decelerating, both located events, and <code>|T_active| &le; T_s</code>), <code>T_friction = -T_active</code>. \
+          From the operating point: <code>c = c_v + &Sigma; c_seal (dx/d&beta;)&sup2;</code>, \
+          <code>T_c = T_c0 + &mu;_c r_b F_bearing + &Sigma; (F_c,seal + k_p |p - p_case|) |dx/d&beta;|</code>, \
+          <code>T_s</code> likewise with <code>T_s0</code>, <code>&mu;_s</code> and <code>F_s,seal</code> (never below <code>T_c</code>); \
+          the bearing load <code>F_bearing</code> (output <code>swivel.bearing_load</code>) adds the magnitudes of the pumping pistons' axial force \
+          (<code>z/2 A (|p_A - p_case| + |p_B - p_case|)</code>, in <code>pistons</code> mode <code>A &Sigma; (p_i - p_case)</code>), \
+          the setting pistons' and the servo spring's forces and <code>|Mx| / friction.bearing_span</code> (an upper bound: directions are not resolved). \
+          With a pulsation ripple the internal step stays below a sixteenth of a piston pitch, so a short release is not stepped over. At an end stop (inelastic contact) <code>T_stop = -T_active</code> \
           while the active torque pushes into the stop; the angle never passes a stop by more than 1e-9 rad. Events are located in time to 1e-11 s.</p>";
     s += "<h2>Setting pistons and chambers</h2><p>Force along a piston's travel <code>x</code>: <code>F = s_sp [(p - p_case) A_control - (p_B - p_case) A_bias]</code>, \
           <code>p</code> the piston's chamber pressure (or system pressure). In <code>control_mode = measured_pressure</code> a chamber pressure is the input \

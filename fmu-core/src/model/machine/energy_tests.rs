@@ -101,7 +101,7 @@ fn evaluate(m: &Machine, inp: &Inputs, y: &State) -> (State, Powers) {
     let mut p = Powers {
         shaft: r.torque * inp.w,
         ports: inp.pa * r.q_a + inp.pb * r.q_b + inp.pcase * r.q_case,
-        system_faces: inp.pb * m.system_face_rate(&f, dbeta),
+        system_faces: m.bias.at(inp.pa, inp.pb) * m.system_face_rate(&f, dbeta),
         control_edges: inp.p_sup * f.q_sup - inp.p_tank * f.q_tank,
         port_losses: r.loss_total(),
         swivel_friction: -t_fric * dbeta,
