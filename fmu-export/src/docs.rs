@@ -25,8 +25,15 @@ code{font-size:.9em}.note{background:#fff6e0;border-left:4px solid #e0a000;paddi
 ///
 /// `model_html` is the model's own fragment (equations, sign conventions,
 /// SVG diagrams, from `axial_piston_fmu::models::documentation_html`); it is
-/// included verbatim in the "Model" section.
-pub fn documentation_html(desc: &Description, registry: &Registry, model_html: &str) -> String {
+/// included verbatim in the "Model" section. `datasheet` is the machine's
+/// datasheet section (`crate::datasheet::section`), placed after the
+/// module choices.
+pub fn documentation_html(
+    desc: &Description,
+    registry: &Registry,
+    model_html: &str,
+    datasheet: Option<&str>,
+) -> String {
     let title = if desc.title.trim().is_empty() {
         desc.model_identifier.as_str()
     } else {
@@ -35,7 +42,11 @@ pub fn documentation_html(desc: &Description, registry: &Registry, model_html: &
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     let _ = writeln!(h, "<title>{}</title>", esc(title));
-    let _ = writeln!(h, "<style>{STYLE}</style>\n</head>\n<body>");
+    let _ = writeln!(
+        h,
+        "<style>{STYLE}{}</style>\n</head>\n<body>",
+        crate::datasheet::html::STYLE
+    );
     let _ = writeln!(h, "<h1>{}</h1>", esc(title));
     if !desc.description.trim().is_empty() {
         let _ = writeln!(h, "<p>{}</p>", esc(&desc.description));
@@ -65,6 +76,9 @@ pub fn documentation_html(desc: &Description, registry: &Registry, model_html: &
         h.push_str("</table>\n");
     }
 
+    if let Some(ds) = datasheet {
+        h.push_str(ds);
+    }
     inputs_table(&mut h, registry);
     outputs_table(&mut h, registry);
     parameter_tables(&mut h, registry, &params);

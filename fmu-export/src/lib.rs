@@ -13,6 +13,8 @@
 //! - [`model_description_for_file`]: the XML of a description file, and
 //!   [`snapshots`] for the committed copies in `modelDescription/`.
 
+pub mod binaries;
+pub mod datasheet;
 pub mod docs;
 pub mod fmt;
 pub mod pack;
@@ -22,8 +24,8 @@ pub mod xml;
 
 pub use docs::documentation_html;
 pub use pack::{
-    build_fmu, fmu_bytes, model_description_for_file, prepare, read_library, write_atomically,
-    write_fmu, Prepared,
+    add_datasheets, build_fmu, fmu_bytes, fmu_bytes_with, model_description_for_file, prepare,
+    read_library, write_atomically, write_fmu, write_fmu_with, Prepared,
 };
 pub use xml::model_description_xml;
 

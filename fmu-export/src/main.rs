@@ -12,7 +12,7 @@ const HELP: &str = "\
 fmu-export: pack description files (machines/*.json) into FMI 2.0 Co-Simulation FMUs
 
 USAGE:
-    fmu-export build --lib <LIB.so> --out <DIR> <DESC.json>...
+    fmu-export build --lib <LIB.so> --out <DIR> [--binary <PLATFORM>=<FILE>]... <DESC.json>...
     fmu-export xml <DESC.json>
     fmu-export list [--machines <DIR>]
     fmu-export show <MACHINE> [--group <G>] [--units file|display|si]
@@ -20,6 +20,7 @@ USAGE:
     fmu-export transform <MACHINE> --modules <SLOT>=<CHOICE>[,...] --out <FILE> [--id <ID>]
     fmu-export pulsation-table <MACHINE>... | --all [--check]
     fmu-export build-ssp <STUDY.json>... [--fmu-dir <DIR>] [--out <DIR>]
+    fmu-export datasheet <MACHINE> [--out <FILE.html>] [--cache <DIR>]
     fmu-export <COMMAND> --help
     fmu-export --help
 
@@ -36,6 +37,8 @@ as PVplus_360 or the path of a description file; the library folder is
     pulsation-table
                 Derive a machine's pulsation tables from its piston model and write
                 them into the library (provenance 'derived').
+    datasheet   Write a machine FMU's documentation page with its datasheet
+                (efficiencies, rated point, response times, flow ripple), simulated.
     Run `fmu-export <COMMAND> --help` for every option of a command.
 
 PACKING:
@@ -51,6 +54,11 @@ OPTIONS (build):
                      (target/release/libaxial_piston_fmu.so); copied into each FMU as
                      binaries/linux64/<modelIdentifier>.so.
     --out <DIR>      Folder the FMUs are written to; created if missing.
+    --binary <PLATFORM>=<FILE>
+                     A prebuilt fmu-core library of another platform, packed into each
+                     FMU as binaries/<PLATFORM>/<modelIdentifier>.<ext>: win64=<x.dll>
+                     (a PE file), darwin64=<x.dylib> (Mach-O). Repeat per platform.
+                     See the README, section Other platforms.
     <DESC.json>...   One or more description files. Extra resources a file lists are
                      taken from the folder 'resources/' beside it.
     -h, --help       Print this help.
@@ -68,6 +76,7 @@ enum Cmd {
     Build {
         lib: PathBuf,
         out: PathBuf,
+        binaries: Vec<String>,
         files: Vec<PathBuf>,
     },
     Xml {
@@ -87,12 +96,17 @@ fn parse_args(args: &[String]) -> Result<Cmd, String> {
         },
         "build" => {
             let (mut lib, mut out, mut files) = (None, None, Vec::new());
+            let mut binaries = Vec::new();
             let mut it = args[1..].iter();
             while let Some(a) = it.next() {
                 match a.as_str() {
                     "-h" | "--help" => return Ok(Cmd::Help),
                     "--lib" => lib = Some(it.next().ok_or("--lib needs a path")?.into()),
                     "--out" => out = Some(it.next().ok_or("--out needs a folder")?.into()),
+                    "--binary" => {
+                        binaries.push(it.next().ok_or("--binary needs PLATFORM=FILE")?.to_string())
+                    }
+                    s if s.starts_with("--binary=") => binaries.push(s["--binary=".len()..].into()),
                     s if s.starts_with("--lib=") => lib = Some(s["--lib=".len()..].into()),
                     s if s.starts_with("--out=") => out = Some(s["--out=".len()..].into()),
                     s if s.starts_with('-') && s != "-" => {
@@ -106,7 +120,12 @@ fn parse_args(args: &[String]) -> Result<Cmd, String> {
             if files.is_empty() {
                 return Err("build needs at least one description file".into());
             }
-            Ok(Cmd::Build { lib, out, files })
+            Ok(Cmd::Build {
+                lib,
+                out,
+                binaries,
+                files,
+            })
         }
         "xml" => match &args[1..] {
             [h] if h == "-h" || h == "--help" => Ok(Cmd::Help),
@@ -127,8 +146,16 @@ fn size_of(path: &Path) -> String {
 }
 
 /// Build every file; returns the number of failures.
-fn build_all(lib: &Path, out: &Path, files: &[PathBuf]) -> usize {
+fn build_all(lib: &Path, out: &Path, binaries: &[String], files: &[PathBuf]) -> usize {
     let mut failed = 0;
+    let specs: Vec<&str> = binaries.iter().map(String::as_str).collect();
+    let extra = match fmu_export::binaries::parse_binary_args(&specs) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return files.len();
+        }
+    };
     let lib_bytes = match fmu_export::read_library(lib) {
         Ok(b) => b,
         Err(e) => {
@@ -139,7 +166,10 @@ fn build_all(lib: &Path, out: &Path, files: &[PathBuf]) -> usize {
     // Two files with the same model identifier would overwrite each other.
     let mut owner: HashMap<String, PathBuf> = HashMap::new();
     for f in files {
-        let prepared = match fmu_export::prepare(f) {
+        let prepared = match fmu_export::prepare(f).and_then(|mut p| {
+            p.add_datasheet(None)?;
+            Ok(p)
+        }) {
             Ok(p) => p,
             Err(e) => {
                 eprintln!("error: {e}");
@@ -158,7 +188,7 @@ fn build_all(lib: &Path, out: &Path, files: &[PathBuf]) -> usize {
             continue;
         }
         owner.insert(id, f.clone());
-        match fmu_export::write_fmu(&prepared, &lib_bytes, out) {
+        match fmu_export::write_fmu_with(&prepared, &lib_bytes, &extra, out) {
             Ok(p) => println!("packed {} ({})", p.display(), size_of(&p)),
             Err(e) => {
                 eprintln!("error: {e}");
@@ -292,8 +322,13 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Cmd::Build { lib, out, files } => {
-            let failed = build_all(&lib, &out, &files);
+        Cmd::Build {
+            lib,
+            out,
+            binaries,
+            files,
+        } => {
+            let failed = build_all(&lib, &out, &binaries, &files);
             if failed > 0 {
                 eprintln!(
                     "{failed} of {} description file(s) failed; their FMUs were not written",

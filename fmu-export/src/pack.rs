@@ -11,6 +11,7 @@ use axial_piston_fmu::registry::Registry;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, System, ZipWriter};
 
+use crate::binaries::PlatformBinary;
 use crate::docs::documentation_html;
 use crate::xml::model_description_xml;
 
@@ -31,11 +32,32 @@ pub struct Prepared {
     pub xml: String,
     /// `documentation/index.html`.
     pub html: String,
+    /// The model's documentation fragment (equations), kept to re-render
+    /// `html` with a datasheet.
+    pub model_html: String,
+    /// The datasheet section in `html`, once [`Prepared::add_datasheet`]
+    /// has computed it.
+    pub datasheet: Option<String>,
     /// Extra resources: (name inside `resources/`, source path).
     pub resources: Vec<(String, PathBuf)>,
 }
 
 impl Prepared {
+    /// Compute the datasheet section of a machine FMU (from `cache_dir`
+    /// when it holds it) and put it into `html`; other kinds are left as
+    /// they are. The error names the description file.
+    pub fn add_datasheet(&mut self, cache_dir: Option<&Path>) -> Result<(), String> {
+        let res_dir = resources_dir_of(&self.desc_path);
+        let ds = crate::datasheet::section(&self.desc, &self.bytes, &res_dir, cache_dir)
+            .map_err(|e| in_file(&self.desc_path, &format!("datasheet: {e}")))?;
+        if ds.is_some() {
+            self.html =
+                documentation_html(&self.desc, &self.registry, &self.model_html, ds.as_deref());
+            self.datasheet = ds;
+        }
+        Ok(())
+    }
+
     /// File name of the FMU: `<modelIdentifier>.fmu`.
     pub fn fmu_file_name(&self) -> String {
         format!("{}.fmu", self.desc.model_identifier)
@@ -98,7 +120,7 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
     let xml = model_description_xml(&desc, &registry, &guid).map_err(|e| in_file(desc_path, &e))?;
     let model_html = axial_piston_fmu::models::documentation_html(&desc, Some(&res_dir))
         .map_err(|e| in_file(desc_path, &e))?;
-    let html = documentation_html(&desc, &registry, &model_html);
+    let html = documentation_html(&desc, &registry, &model_html, None);
     let mut resources = Vec::new();
     let mut problems = Vec::new();
     for name in &desc.resources {
@@ -127,6 +149,8 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
         guid,
         xml,
         html,
+        model_html,
+        datasheet: None,
         resources,
     })
 }
@@ -144,6 +168,17 @@ pub fn model_description_for_file(desc_path: &Path) -> Result<(String, String), 
 /// Unix permissions 0o644 (0o755 for the binary), deflate level 6, forward
 /// slashes; the same inputs give byte-identical output.
 pub fn fmu_bytes(p: &Prepared, lib_bytes: &[u8]) -> Result<Vec<u8>, String> {
+    fmu_bytes_with(p, lib_bytes, &[])
+}
+
+/// [`fmu_bytes`] with prebuilt binaries of other platforms, packed as
+/// `binaries/<platform>/<modelIdentifier>.<ext>` (the same library under
+/// each FMU's identifier, as for linux64).
+pub fn fmu_bytes_with(
+    p: &Prepared,
+    lib_bytes: &[u8],
+    extra: &[PlatformBinary],
+) -> Result<Vec<u8>, String> {
     let id = &p.desc.model_identifier;
     let mut entries: BTreeMap<String, (Vec<u8>, u32)> = BTreeMap::new();
     entries.insert(
@@ -154,6 +189,10 @@ pub fn fmu_bytes(p: &Prepared, lib_bytes: &[u8]) -> Result<Vec<u8>, String> {
         format!("binaries/linux64/{id}.so"),
         (lib_bytes.to_vec(), 0o755),
     );
+    for b in extra {
+        let name = format!("binaries/{}/{id}.{}", b.platform.name(), b.platform.ext());
+        entries.insert(name, (b.bytes.clone(), 0o755));
+    }
     entries.insert("resources/model.json".into(), (p.bytes.clone(), 0o644));
     entries.insert(
         "documentation/index.html".into(),
@@ -217,11 +256,13 @@ pub fn write_atomically(dest: &Path, data: &[u8]) -> Result<(), String> {
 /// The FMU contains `modelDescription.xml`, `binaries/linux64/<id>.so` (a
 /// copy of `lib_so`), `resources/model.json` (the description file's exact
 /// bytes, so the library recomputes the same GUID), the description's extra
-/// resources and `documentation/index.html`. Nothing is written unless the
+/// resources and `documentation/index.html` (with the datasheet of a
+/// machine, computed without a cache). Nothing is written unless the
 /// whole FMU could be built; an FMU already in `out_dir` is replaced only by
 /// a complete new one.
 pub fn build_fmu(desc_path: &Path, lib_so: &Path, out_dir: &Path) -> Result<PathBuf, String> {
-    let p = prepare(desc_path)?;
+    let mut p = prepare(desc_path)?;
+    p.add_datasheet(None)?;
     let lib = read_library(lib_so)?;
     write_fmu(&p, &lib, out_dir)
 }
@@ -295,10 +336,55 @@ fn strip(lib_so: &Path) -> Result<PathBuf, String> {
 /// Pack prepared contents with the library bytes and write
 /// `out_dir/<modelIdentifier>.fmu` atomically (see [`build_fmu`]).
 pub fn write_fmu(p: &Prepared, lib_bytes: &[u8], out_dir: &Path) -> Result<PathBuf, String> {
-    let data = fmu_bytes(p, lib_bytes)?;
+    write_fmu_with(p, lib_bytes, &[], out_dir)
+}
+
+/// [`write_fmu`] with prebuilt binaries of other platforms
+/// ([`fmu_bytes_with`]).
+pub fn write_fmu_with(
+    p: &Prepared,
+    lib_bytes: &[u8],
+    extra: &[PlatformBinary],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
+    let data = fmu_bytes_with(p, lib_bytes, extra)?;
     fs::create_dir_all(out_dir)
         .map_err(|e| format!("{}: cannot create output folder: {e}", out_dir.display()))?;
     let dest = out_dir.join(p.fmu_file_name());
     write_atomically(&dest, &data)?;
     Ok(dest)
+}
+
+/// [`Prepared::add_datasheet`] for many FMUs on `jobs` threads; the
+/// errors, in the order of `preps`. Each FMU's section depends only on its
+/// own description, so the result does not depend on the scheduling.
+pub fn add_datasheets(
+    preps: &mut [Prepared],
+    cache_dir: Option<&Path>,
+    jobs: usize,
+) -> Vec<String> {
+    let next = AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<&mut Prepared>> =
+        preps.iter_mut().map(std::sync::Mutex::new).collect();
+    let errors: std::sync::Mutex<Vec<(usize, String)>> = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|s| {
+        for _ in 0..jobs.clamp(1, slots.len().max(1)) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(slot) = slots.get(i) else { break };
+                let mut p = match slot.lock() {
+                    Ok(g) => g,
+                    Err(poisoned) => poisoned.into_inner(),
+                };
+                if let Err(e) = p.add_datasheet(cache_dir) {
+                    if let Ok(mut v) = errors.lock() {
+                        v.push((i, e));
+                    }
+                }
+            });
+        }
+    });
+    let mut errors = errors.into_inner().unwrap_or_else(|p| p.into_inner());
+    errors.sort();
+    errors.into_iter().map(|(_, e)| e).collect()
 }

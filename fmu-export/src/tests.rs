@@ -672,7 +672,7 @@ fn documentation_lists_parameters_with_provenance() {
         r#"{"kind":"x","model_identifier":"Rich","modules":{"setting":"chain_link"}}"#,
     )
     .unwrap();
-    let h = crate::documentation_html(&d, &r, "<svg></svg>");
+    let h = crate::documentation_html(&d, &r, "<svg></svg>", None);
     assert!(h.contains("&lt;&amp;&gt;"), "descriptions escaped");
     assert!(
         h.contains("<td class=\"num\">20</td><td>deg</td>"),

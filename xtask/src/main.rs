@@ -13,7 +13,7 @@ USAGE:
     cargo xtask <COMMAND> [OPTIONS]
 
 COMMANDS:
-    build-fmus [--native | --debug]
+    build-fmus [--native | --debug] [--binaries <DIR>]
         Build the shared library (cargo build --release -p fmu-core), then pack every
         machines/*.json into build/fmus/<modelIdentifier>.fmu (and the system
         studies studies/*.json into build/ssp/<name>.ssp) and write the interface
@@ -31,6 +31,15 @@ COMMANDS:
         information stays beside it as <library>.debug.
         --native  pack the host-built release library (faster while developing).
         --debug   build and pack the debug library (target/debug) instead of release.
+        --binaries <DIR>
+                  also pack prebuilt libraries of other platforms, built by a
+                  maintainer with those toolchains (README, section Other platforms):
+                  <DIR>/win64/axial_piston_fmu.dll and
+                  <DIR>/darwin64/libaxial_piston_fmu.dylib, whichever exist, go
+                  into every FMU as binaries/win64/<id>.dll and
+                  binaries/darwin64/<id>.dylib (checked: PE / Mach-O magic).
+        Every machine FMU's documentation gets a datasheet simulated at build
+        time (fmu-export datasheet --help), cached in target/datasheet-cache.
 
     check-snapshots
         Regenerate every modelDescription.xml in memory and compare it with the
@@ -186,8 +195,28 @@ fn build_baseline_library(root: &Path) -> Result<Option<PathBuf>, String> {
     Ok(Some(lib))
 }
 
-fn build_fmus(debug: bool, native: bool) -> Result<(), String> {
+/// Add the datasheet to every machine FMU's documentation, on all cores,
+/// cached in `target/datasheet-cache`; prints the time taken.
+fn datasheets(root: &Path, preps: &mut [fmu_export::Prepared]) -> Vec<String> {
+    let cache = target_dir(root).join("datasheet-cache");
+    let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let t0 = std::time::Instant::now();
+    let errors = fmu_export::add_datasheets(preps, Some(&cache), jobs);
+    let n = preps.iter().filter(|p| p.datasheet.is_some()).count();
+    println!(
+        "datasheets of {n} machine FMU(s) in {:.1} s ({jobs} thread(s), cache {})",
+        t0.elapsed().as_secs_f64(),
+        rel(root, &cache)
+    );
+    errors
+}
+
+fn build_fmus(debug: bool, native: bool, binaries: Option<&str>) -> Result<(), String> {
     let root = workspace_root();
+    let extra = match binaries {
+        Some(d) => fmu_export::binaries::binaries_in(Path::new(d))?,
+        None => Vec::new(),
+    };
     let machines = root.join("machines");
     let snap_dir = root.join("modelDescription");
     let out_dir = root.join("build").join("fmus");
@@ -213,15 +242,22 @@ fn build_fmus(debug: bool, native: bool) -> Result<(), String> {
     let mut owner: BTreeMap<String, PathBuf> = BTreeMap::new();
     let mut registries = BTreeMap::new();
     let mut all_read = true;
+    let mut paths = Vec::new();
+    let mut preps = Vec::new();
     for f in &files {
-        let p = match fmu_export::prepare(f) {
-            Ok(p) => p,
+        match fmu_export::prepare(f) {
+            Ok(p) => {
+                paths.push(f);
+                preps.push(p);
+            }
             Err(e) => {
                 all_read = false;
                 failures.push(e);
-                continue;
             }
-        };
+        }
+    }
+    failures.extend(datasheets(&root, &mut preps));
+    for (f, p) in paths.into_iter().zip(preps) {
         let id = p.desc.model_identifier.clone();
         if let Some(first) = owner.get(&id) {
             failures.push(format!(
@@ -233,7 +269,7 @@ fn build_fmus(debug: bool, native: bool) -> Result<(), String> {
         }
         owner.insert(id.clone(), f.clone());
         registries.insert(id.clone(), p.registry.clone());
-        let fmu = match fmu_export::write_fmu(&p, &lib_bytes, &out_dir) {
+        let fmu = match fmu_export::write_fmu_with(&p, &lib_bytes, &extra, &out_dir) {
             Ok(fmu) => fmu,
             Err(e) => {
                 failures.push(e);
@@ -320,6 +356,25 @@ fn check() -> Result<(), String> {
     ))
 }
 
+/// `build-fmus` options: (debug, native, binaries folder).
+fn build_options<'a>(args: &[&'a str]) -> Result<(bool, bool, Option<&'a str>), String> {
+    let (mut debug, mut native, mut bins) = (false, false, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match *a {
+            "--native" => native = true,
+            "--debug" => {
+                debug = true;
+                native = true;
+            }
+            "--binaries" => bins = Some(*it.next().ok_or("--binaries needs a folder")?),
+            s if s.starts_with("--binaries=") => bins = Some(&s["--binaries=".len()..]),
+            other => return Err(format!("unknown option for build-fmus: {other}")),
+        }
+    }
+    Ok((debug, native, bins))
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args
@@ -336,9 +391,13 @@ fn main() -> ExitCode {
                 ExitCode::SUCCESS
             };
         }
-        ["build-fmus"] => build_fmus(false, false),
-        ["build-fmus", "--native"] => build_fmus(false, true),
-        ["build-fmus", "--debug"] => build_fmus(true, true),
+        ["build-fmus", rest @ ..] => match build_options(rest) {
+            Ok((debug, native, bins)) => build_fmus(debug, native, bins),
+            Err(e) => {
+                eprintln!("error: {e}\n\nRun `cargo xtask --help` for usage.");
+                return ExitCode::from(2);
+            }
+        },
         ["check-snapshots"] => check(),
         other => {
             eprintln!(

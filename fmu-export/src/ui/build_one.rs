@@ -38,10 +38,12 @@ pub(super) fn cmd_build_one(o: &Opts) -> R<()> {
         ));
     }
 
+    let extra = fmu_export::binaries::parse_binary_args(&o.all("--binary")).or_else(failed)?;
+
     let src_id = m.desc.model_identifier.clone();
     let id = explicit_id.map_or_else(|| format!("{src_id}_custom"), str::to_string);
     let (desc, changes) = custom_description(&m, &sets, &id)?;
-    let dest = pack_copy(&m, &desc, &lib, &out)?;
+    let dest = pack_copy(&m, &desc, (&lib, &extra), &out)?;
 
     say!("{src_id} -> {id}");
     if changes.is_empty() {
@@ -119,7 +121,14 @@ fn custom_description(m: &Loaded, sets: &[SetArg], id: &str) -> R<(Description, 
 
 /// Pack `desc` into `out` from the "current model" sheet: a copy of the
 /// description with its resources in a temporary folder. Returns the FMU.
-fn pack_copy(m: &Loaded, desc: &Description, lib: &Path, out: &Path) -> R<PathBuf> {
+/// `libs`: the linux64 library and the prebuilt binaries of other platforms.
+fn pack_copy(
+    m: &Loaded,
+    desc: &Description,
+    libs: (&Path, &[fmu_export::binaries::PlatformBinary]),
+    out: &Path,
+) -> R<PathBuf> {
+    let (lib, extra) = libs;
     let src_id = &m.desc.model_identifier;
     let (mo, po) = registry_order(&m.registry);
     let text = description_json(desc, &m.raw, &mo, &po);
@@ -143,12 +152,16 @@ fn pack_copy(m: &Loaded, desc: &Description, lib: &Path, out: &Path) -> R<PathBu
     fs::write(&tmp_desc, &text)
         .map_err(|e| UiError::Failed(format!("cannot write {}: {e}", tmp_desc.display())))?;
     let tmp_prefix = format!("{}: ", tmp_desc.display());
-    let prepared = fmu_export::prepare(&tmp_desc).map_err(|e| {
+    let prepared = fmu_export::prepare(&tmp_desc).and_then(|mut p| {
+        p.add_datasheet(None)?;
+        Ok(p)
+    });
+    let prepared = prepared.map_err(|e| {
         UiError::Failed(format!(
             "{src_id} with the changes does not build:\n{}",
             indent(&e.replace(&tmp_prefix, ""))
         ))
     })?;
     let lib_bytes = fmu_export::read_library(lib).map_err(UiError::Failed)?;
-    fmu_export::write_fmu(&prepared, &lib_bytes, out).map_err(UiError::Failed)
+    fmu_export::write_fmu_with(&prepared, &lib_bytes, extra, out).map_err(UiError::Failed)
 }

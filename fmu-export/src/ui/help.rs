@@ -50,7 +50,7 @@ fmu-export build-one: build an FMU of a library machine with changed parameters
 
 USAGE:
     fmu-export build-one <MACHINE> --out <DIR> [--set <NAME>=<VALUE>[UNIT]]...
-                         [--id <IDENTIFIER>] [--lib <LIB.so>] [--machines <DIR>]
+                         [--id <IDENTIFIER>] [--lib <LIB.so>] [--binary <PLATFORM>=<FILE>]... [--machines <DIR>]
 
 Copies the machine's description with your changes into a temporary folder (the
 thesis's 'current model' sheet) and packs it into <DIR>/<IDENTIFIER>.fmu. The
@@ -81,6 +81,10 @@ OPTIONS:
     --lib <LIB.so>     The shared library built from fmu-core (default:
                        <workspace>/target/release/libaxial_piston_fmu.so; build it with
                        cargo build --release -p fmu-core).
+    --binary <PLATFORM>=<FILE>
+                       A prebuilt library of another platform to pack as well:
+                       win64=<x.dll> or darwin64=<x.dylib> (see the README, \"Other
+                       platforms\"); repeat per platform.
     --machines <DIR>   The library folder (default: <workspace>/machines).
     -h, --help         Print this help.
 ";
@@ -164,5 +168,32 @@ OPTIONS:
                        pistons, the table's moment; units in the header).
     --motor            With --cycle: the motor cycle (port A pressurised).
     --machines <DIR>   The library folder (default: <workspace>/machines).
+    -h, --help         Print this help.
+";
+
+pub const DATASHEET_HELP: &str = "\
+fmu-export datasheet: write a machine FMU's documentation page with its datasheet
+
+USAGE:
+    fmu-export datasheet <MACHINE> [--out <FILE.html>] [--cache <DIR>] [--machines <DIR>]
+
+Simulates the machine's FMU model (the code the FMU's binary runs) and writes the
+page the FMU carries as documentation/index.html, byte for byte: volumetric,
+hydromechanical and overall efficiency over pressure at three speeds and over
+swivel angle, torque and power at the rated point, stroke and destroke times of
+the setting system (10-90 %), and the flow-ripple spectrum of the piston-resolved
+model, each as an SVG chart with its numbers in a table. Takes a few seconds.
+
+ARGUMENTS:
+    <MACHINE>          A model identifier (e.g. PVplus_360) or a description file
+                       of kind 'machine'.
+
+OPTIONS:
+    --out <FILE.html>  File to write (default: <modelIdentifier>_datasheet.html in the
+                       current folder); its folder must exist.
+    --cache <DIR>      Reuse and store finished datasheets in DIR, keyed by a hash of
+                       the description file, its resources and this program's build
+                       (`cargo xtask build-fmus` uses target/datasheet-cache).
+    --machines <DIR>   The machine library folder (default: <workspace>/machines).
     -h, --help         Print this help.
 ";

@@ -31,6 +31,7 @@ macro_rules! say_raw {
 
 mod args;
 mod build_one;
+mod datasheet;
 mod help;
 mod library;
 mod list;
@@ -44,7 +45,9 @@ mod values;
 mod write;
 
 use args::{parse_opts, Opts};
-use help::{BUILD_ONE_HELP, LIST_HELP, PULSATION_TABLE_HELP, SHOW_HELP, TRANSFORM_HELP};
+use help::{
+    BUILD_ONE_HELP, DATASHEET_HELP, LIST_HELP, PULSATION_TABLE_HELP, SHOW_HELP, TRANSFORM_HELP,
+};
 
 fn emit(s: &str) {
     use std::io::Write;
@@ -63,7 +66,7 @@ struct Command {
 }
 
 /// The subcommands this module handles.
-const COMMANDS: [Command; 5] = [
+const COMMANDS: [Command; 6] = [
     Command {
         name: "list",
         with_value: &["--machines"],
@@ -80,7 +83,7 @@ const COMMANDS: [Command; 5] = [
     },
     Command {
         name: "build-one",
-        with_value: &["--machines", "--out", "--lib", "--set", "--id"],
+        with_value: &["--machines", "--out", "--lib", "--set", "--id", "--binary"],
         flags: &[],
         help: BUILD_ONE_HELP,
         run: build_one::cmd_build_one,
@@ -106,6 +109,13 @@ const COMMANDS: [Command; 5] = [
         flags: &["--all", "--check", "--motor"],
         help: PULSATION_TABLE_HELP,
         run: pulsation_table::cmd_pulsation_table,
+    },
+    Command {
+        name: "datasheet",
+        with_value: &["--machines", "--out", "--cache"],
+        flags: &[],
+        help: DATASHEET_HELP,
+        run: datasheet::cmd_datasheet,
     },
 ];
 
