@@ -176,7 +176,7 @@ fn crossings_match_closed_forms() {
 /// amplitude (closed form); other orders are zero.
 #[test]
 fn spectrum_amplitudes_of_known_signal() {
-    let n = 9 * 16 * 3; // 3 revolutions, 144 samples per revolution
+    let n = 144 * 3; // 3 revolutions, 144 samples per revolution
     let x: Vec<f64> = (0..n)
         .map(|i| {
             let rev = i as f64 / 144.0;

@@ -253,7 +253,7 @@ fn over_angle(h: &mut String, ds: &Datasheet) {
     };
     h.push_str(&line_chart(&axes, &series));
     h.push_str("\n<table>\n<tr><th>&beta; [deg]</th><th>&eta;<sub>v</sub> [%]</th><th>&eta;<sub>hm</sub> [%]</th>\
-        <th>&eta;<sub>t</sub> [%]</th><th>flow [L/min]</th><th>torque [N.m]</th></tr>\n");
+        <th>&eta;<sub>t</sub> [%]</th><th>flow [L/min]</th><th>shaft torque [N.m]</th></tr>\n");
     for p in pts {
         let _ = writeln!(
             h,
@@ -297,11 +297,23 @@ fn responses(h: &mut String, ds: &Datasheet) {
     };
     h.push_str("<div class=\"ds-row\">");
     let label = |t: &Transition| t.kind();
+    // up to twice the slower 90 % time: the motion, not the rest after it
+    let t_end = tr
+        .iter()
+        .filter_map(|t| t.t90)
+        .fold(0.0, f64::max)
+        .max(1e-3)
+        * 2.0;
     let series: Vec<Series> = tr
         .iter()
         .map(|t| Series {
             label: label(t),
-            points: t.trace.iter().map(|(s, b)| (s * 1e3, deg(*b))).collect(),
+            points: t
+                .trace
+                .iter()
+                .filter(|(s, _)| *s <= t_end)
+                .map(|(s, b)| (s * 1e3, deg(*b)))
+                .collect(),
         })
         .collect();
     let axes = Axes {
@@ -356,12 +368,15 @@ fn ripple_part(h: &mut String, ds: &Datasheet) {
 
 fn flow_trace(h: &mut String, op: Operation, r: &Ripple) {
     h.push_str("<div class=\"ds-row\">");
+    // the last sampled revolution, over the shaft angle
+    let last = (ripple::REVS - 1) as f64;
     let series = [Series {
         label: "",
         points: r
             .trace
             .iter()
-            .map(|(rev, q)| (rev * 360.0, lpm(*q)))
+            .filter(|(rev, _)| *rev >= last)
+            .map(|(rev, q)| ((rev - last) * 360.0, lpm(*q)))
             .collect(),
     }];
     let axes = Axes {
@@ -369,25 +384,26 @@ fn flow_trace(h: &mut String, op: Operation, r: &Ripple) {
             Operation::Pump => "Flow delivered at port B",
             Operation::Motor => "Flow taken in at port A",
         },
-        x_label: "shaft angle since sampling began [deg]",
+        x_label: "shaft angle in the last sampled revolution [deg]",
         y_label: "flow [L/min]",
         y_range: None,
     };
     h.push_str(&line_chart(&axes, &series));
     let f_piston = r.z as f64 * r.speed / TAU;
-    let rows: [(&str, String, &str); 5] = [
+    let rows: [(&str, String, &str); 6] = [
         ("Mean flow", sig3(lpm(r.mean)), "L/min"),
-        ("Peak-to-peak ripple", sig3(lpm(r.peak_to_peak)), "L/min"),
+        (
+            "Peak-to-peak of the samples",
+            sig3(lpm(r.peak_to_peak)),
+            "L/min",
+        ),
         (
             "Peak-to-peak / mean",
             fx(100.0 * r.peak_to_peak / r.mean.abs(), 1),
             "%",
         ),
-        (
-            "Pistons z, piston frequency z n",
-            format!("{}, {}", r.z, fx(f_piston, 0)),
-            "Hz",
-        ),
+        ("Pistons z", r.z.to_string(), ""),
+        ("Piston frequency z n", fx(f_piston, 0), "Hz"),
         ("Communication step", sig3(r.h * 1e6), "&micro;s"),
     ];
     h.push_str("\n<table>\n<tr><th>Quantity</th><th>Value</th><th>Unit</th></tr>\n");

@@ -20,7 +20,7 @@ pub const WARM_REVS: usize = 2;
 /// Revolutions sampled.
 pub const REVS: usize = 3;
 /// Samples per piston period (z of them per revolution).
-pub const SAMPLES_PER_PISTON: usize = 16;
+pub const SAMPLES_PER_PISTON: usize = 32;
 /// Highest shaft order in the spectrum, in multiples of z.
 pub const ORDERS_PER_Z: usize = 4;
 

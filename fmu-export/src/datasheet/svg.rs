@@ -8,13 +8,13 @@ use std::fmt::Write as _;
 use crate::fmt::html_escape as esc;
 
 /// Chart size [px].
-const W: f64 = 520.0;
+const W: f64 = 480.0;
 const HGT: f64 = 320.0;
 /// Plot area margins [px]: left, right, top, bottom.
 const ML: f64 = 62.0;
 const MR: f64 = 14.0;
 const MT: f64 = 28.0;
-const MB: f64 = 46.0;
+const MB: f64 = 62.0;
 /// Series colours (colour-blind safe).
 const COLOURS: [&str; 4] = ["#0072b2", "#d55e00", "#009e73", "#cc79a7"];
 /// Series dash patterns, so the curves differ in print too.
@@ -148,7 +148,7 @@ fn axes_and_grid(s: &mut String, f: &Frame, xs: f64, ys: f64, axes: &Axes) {
         W - ML - MR,
         HGT - MT - MB,
         ML + (W - ML - MR) / 2.0,
-        HGT - 10.0,
+        HGT - MB + 30.0,
         esc(axes.x_label),
         MT + (HGT - MT - MB) / 2.0,
         esc(axes.y_label)
@@ -192,8 +192,9 @@ pub fn line_chart(axes: &Axes, series: &[Series]) -> String {
             }
         }
         if series.len() > 1 {
-            let ly = MT + 14.0 + 15.0 * i as f64;
-            let lx = W - MR - 150.0;
+            // one row under the axis label, so the legend never hides a curve
+            let ly = HGT - 8.0;
+            let lx = ML + i as f64 * (W - ML - MR) / series.len() as f64;
             let _ = write!(
                 s,
                 "<line x1=\"{lx:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{col}\" stroke-width=\"2\" \
