@@ -159,6 +159,9 @@ fn rated(h: &mut String, ds: &Datasheet) {
     );
 }
 
+/// Reads one efficiency of a point.
+type Getter = fn(&Point) -> f64;
+
 fn speed_label(w: f64) -> String {
     format!("{} rpm", fx(rpm(w), 0))
 }
@@ -176,7 +179,7 @@ fn over_pressure(h: &mut String, ds: &Datasheet) {
         "<p>At full swivel angle {}&deg;, three speeds.</p>\n<div class=\"ds-row\">",
         fx(deg(ds.grid.beta_max), 1)
     );
-    let charts: [(&str, fn(&Point) -> f64); 3] = [
+    let charts: [(&str, Getter); 3] = [
         ("Volumetric efficiency", |p| p.eta_v),
         ("Hydromechanical efficiency", |p| p.eta_hm),
         ("Overall efficiency", |p| p.eta_t),
