@@ -50,6 +50,15 @@ impl Prepared {
         let res_dir = resources_dir_of(&self.desc_path);
         let ds = crate::datasheet::section(&self.desc, &self.bytes, &res_dir, cache_dir)
             .map_err(|e| in_file(&self.desc_path, &format!("datasheet: {e}")))?;
+        if ds
+            .as_ref()
+            .is_some_and(|d| d.contains(crate::datasheet::html::FAILED))
+        {
+            eprintln!(
+                "warning: {}: a part of the datasheet could not be computed; the page says which",
+                self.desc_path.display()
+            );
+        }
         if ds.is_some() {
             self.html =
                 documentation_html(&self.desc, &self.registry, &self.model_html, ds.as_deref());

@@ -254,7 +254,7 @@ fn section_is_rounded_and_reproducible_through_the_cache() {
         cells += 1;
     }
     assert!(cells > 100, "{cells} numeric cells");
-    assert!(!a.contains("could not be computed"), "a part failed");
+    assert!(!a.contains(datasheet::html::FAILED), "a part failed");
     assert_eq!(a.matches("<svg").count(), 7, "seven charts");
     for label in ["[bar]", "[%]", "[deg]", "[ms]", "[L/min]", "shaft order"] {
         assert!(a.contains(label), "axis label {label}");

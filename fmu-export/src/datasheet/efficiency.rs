@@ -109,10 +109,21 @@ pub struct Grid {
 
 /// Fractions of the rated pressure of the pressure sweep.
 pub const PRESSURE_FRACTIONS: [f64; 10] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
-/// Fractions of the rated speed of the three speed curves.
+/// Fractions of the rated speed of the three speed curves (see [`speed_at`]).
 pub const SPEED_FRACTIONS: [f64; 3] = [1.0 / 3.0, 2.0 / 3.0, 1.0];
 /// Points of the swivel sweep.
 pub const N_ANGLES: usize = 8;
+
+/// The speed of a curve [rad/s]: the rated speed, or a fraction of it
+/// rounded to 100 rpm as a catalogue would give it (1167 rpm -> 1200 rpm).
+pub fn speed_at(g: &Grid, fraction: f64) -> f64 {
+    if fraction >= 1.0 {
+        return g.speed_rated;
+    }
+    let rpm = fraction * g.speed_rated * 60.0 / TAU;
+    let rounded = ((rpm / 100.0).round() * 100.0).max(100.0);
+    rounded * TAU / 60.0
+}
 
 /// Efficiencies over pressure at full angle, one row per pressure, one
 /// column per speed of [`SPEED_FRACTIONS`].
@@ -122,7 +133,7 @@ pub fn over_pressure(rig: &Rig, op: Operation, g: &Grid) -> Result<Vec<[Point; 3
         .map(|f| {
             let row = SPEED_FRACTIONS
                 .iter()
-                .map(|s| point(rig, op, f * g.dp_rated, s * g.speed_rated, g.beta_max))
+                .map(|s| point(rig, op, f * g.dp_rated, speed_at(g, *s), g.beta_max))
                 .collect::<Result<Vec<Point>, String>>()?;
             Ok([row[0], row[1], row[2]])
         })

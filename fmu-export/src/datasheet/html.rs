@@ -105,10 +105,14 @@ fn definitions(h: &mut String, op: Operation) {
         shaft torque depend only on the angle, the speed and the port pressures).</p>\n");
 }
 
+/// Class of the note that stands for a part that could not be computed
+/// (the packer warns of sections that hold one).
+pub const FAILED: &str = "ds-failed";
+
 fn error_note(h: &mut String, what: &str, e: &str) {
     let _ = writeln!(
         h,
-        "<p class=\"note\">The {what} could not be computed: {}</p>",
+        "<p class=\"note {FAILED}\">The {what} could not be computed: {}</p>",
         esc(e)
     );
 }

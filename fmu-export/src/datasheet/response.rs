@@ -45,14 +45,16 @@ impl Transition {
         Some(self.t90? - self.t10?)
     }
     /// What the swivel did: "stroke" (towards a larger displacement, |beta|
-    /// grows), "destroke", "over centre" (the angle changes sign: the
-    /// pump-motor C24) or "no movement".
+    /// grows), "destroke", "over centre to negative/positive angle" (the
+    /// angle changes sign: the pump-motor C24) or "no movement".
     pub fn kind(&self) -> &'static str {
         let (a, b) = (self.beta_from, self.beta_to);
         if (b - a).abs() < 1e-9 {
             "no movement"
+        } else if a * b < 0.0 && b < 0.0 {
+            "over centre to negative angle"
         } else if a * b < 0.0 {
-            "over centre"
+            "over centre to positive angle"
         } else if b.abs() > a.abs() {
             "stroke"
         } else {
