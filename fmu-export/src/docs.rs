@@ -16,7 +16,8 @@ padding:0 1rem;line-height:1.45;color:#1b1b1b}\
 h1{border-bottom:2px solid #345;padding-bottom:.3rem}h2{margin-top:2rem;border-bottom:1px solid #ccc}\
 table{border-collapse:collapse;margin:.5rem 0 1.5rem;font-size:.92rem}\
 th,td{border:1px solid #ccc;padding:.25rem .5rem;text-align:left;vertical-align:top}\
-th{background:#eef2f6}td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}td.txt{min-width:14rem}td.si{font-size:.85em}\
+th{background:#eef2f6}td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\
+td.range{white-space:normal;min-width:6rem}td.txt{min-width:9rem}td.si{font-size:.85em;white-space:normal}\
 code{font-size:.9em}.note{background:#fff6e0;border-left:4px solid #e0a000;padding:.6rem 1rem;margin:1rem 0}\
 .prov-assumed{color:#a04000;font-weight:600}.prov-catalogue{color:#006030}.prov-thesis{color:#003c80}\
 .prov-derived{color:#505050}";
@@ -196,7 +197,7 @@ fn inputs_table(h: &mut String, registry: &Registry) {
             let (val, unit) = shown_value(v, registry);
             let _ = writeln!(
                 h,
-                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num\">{}</td><td class=\"txt\">{}</td></tr>",
+                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num range\">{}</td><td class=\"txt\">{}</td></tr>",
                 esc(&v.name),
                 esc(&val),
                 esc(&unit),
@@ -265,10 +266,12 @@ fn parameter_tables(h: &mut String, registry: &Registry, params: &[&Variable]) {
             let prov = v.provenance.map(|p| p.as_str()).unwrap_or("-");
             let _ = writeln!(
                 h,
-                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num\">{}</td>\
+                "<tr><td><code>{}</code></td><td class=\"{}\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num range\">{}</td>\
                  <td>{}</td><td class=\"prov-{}\">{}</td><td class=\"txt\">{}</td><td class=\"txt\">{}</td></tr>",
-                esc(&v.name),
-                esc(&val),
+                breakable(&v.name),
+                // a string value (a file name) may break; a number stays on one line
+                if v.var_type == VarType::String { "" } else { "num" },
+                breakable(&val),
                 esc(&unit),
                 esc(&si_start(v)),
                 esc(&shown_range(v)),
@@ -336,6 +339,12 @@ fn enumerations(h: &mut String, registry: &Registry) {
             h.push_str("</table>\n");
         }
     }
+}
+
+/// A variable name escaped for HTML with a line-break opportunity after
+/// each '.' and '_', so a narrow column breaks names between their parts.
+fn breakable(name: &str) -> String {
+    esc(name).replace('.', ".<wbr>").replace('_', "_<wbr>")
 }
 
 /// Display unit of a real variable (declared or default), if any.
