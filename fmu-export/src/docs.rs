@@ -263,6 +263,7 @@ fn parameter_tables(h: &mut String, registry: &Registry, params: &[&Variable]) {
             .filter(|v| v.group.as_deref().unwrap_or("other") == g)
         {
             let (val, unit) = shown_value(v, registry);
+            let is_string = v.var_type == VarType::String;
             let prov = v.provenance.map(|p| p.as_str()).unwrap_or("-");
             let _ = writeln!(
                 h,
@@ -270,8 +271,8 @@ fn parameter_tables(h: &mut String, registry: &Registry, params: &[&Variable]) {
                  <td>{}</td><td class=\"prov-{}\">{}</td><td class=\"txt\">{}</td><td class=\"txt\">{}</td></tr>",
                 breakable(&v.name),
                 // a string value (a file name) may break; a number stays on one line
-                if v.var_type == VarType::String { "" } else { "num" },
-                breakable(&val),
+                if is_string { "" } else { "num" },
+                if is_string { breakable(&val) } else { esc(&val) },
                 esc(&unit),
                 esc(&si_start(v)),
                 esc(&shown_range(v)),
