@@ -243,6 +243,13 @@ fn section_is_rounded_and_reproducible_through_the_cache() {
     other.extend_from_slice(b"\n");
     datasheet::section(&desc, &other, &res_dir(), Some(&cache)).unwrap();
     assert_eq!(fs::read_dir(&cache).unwrap().count(), 2);
+    // pruning keeps the given key (and files that are no cache entries)
+    fs::write(cache.join("notes.txt"), b"kept").unwrap();
+    let keep = datasheet::cache::key(&desc, &bytes, &res_dir()).unwrap();
+    assert_eq!(datasheet::cache::prune(&cache, &[keep.clone()]).unwrap(), 1);
+    assert!(cache.join(format!("{keep}.html")).is_file());
+    assert!(cache.join("notes.txt").is_file());
+    assert_eq!(fs::read_dir(&cache).unwrap().count(), 2);
     let mut cells = 0;
     for cell in a.split("<td class=\"num\">").skip(1) {
         let v = &cell[..cell.find("</td>").unwrap()];

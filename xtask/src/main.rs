@@ -197,17 +197,35 @@ fn build_baseline_library(root: &Path) -> Result<Option<PathBuf>, String> {
 
 /// Add the datasheet to every machine FMU's documentation, on all cores,
 /// cached in `target/datasheet-cache`; prints the time taken.
-fn datasheets(root: &Path, preps: &mut [fmu_export::Prepared]) -> Vec<String> {
+/// When `all_read` (every description could be read), cached sections no
+/// description of this build uses are removed.
+fn datasheets(root: &Path, preps: &mut [fmu_export::Prepared], all_read: bool) -> Vec<String> {
     let cache = target_dir(root).join("datasheet-cache");
     let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
     let t0 = std::time::Instant::now();
-    let errors = fmu_export::add_datasheets(preps, Some(&cache), jobs);
+    let mut errors = fmu_export::add_datasheets(preps, Some(&cache), jobs);
     let n = preps.iter().filter(|p| p.datasheet.is_some()).count();
     println!(
         "datasheets of {n} machine FMU(s) in {:.1} s ({jobs} thread(s), cache {})",
         t0.elapsed().as_secs_f64(),
         rel(root, &cache)
     );
+    if all_read && errors.is_empty() {
+        // keep only the sections of this build's descriptions
+        let keys: Result<Vec<String>, String> = preps
+            .iter()
+            .filter(|p| p.datasheet.is_some())
+            .map(|p| {
+                let res = fmu_export::pack::resources_dir_of(&p.desc_path);
+                fmu_export::datasheet::cache::key(&p.desc, &p.bytes, &res)
+            })
+            .collect();
+        match keys.and_then(|k| fmu_export::datasheet::cache::prune(&cache, &k)) {
+            Ok(0) => {}
+            Ok(r) => println!("removed {r} datasheet(s) of earlier builds from the cache"),
+            Err(e) => errors.push(e),
+        }
+    }
     errors
 }
 
@@ -256,7 +274,7 @@ fn build_fmus(debug: bool, native: bool, binaries: Option<&str>) -> Result<(), S
             }
         }
     }
-    failures.extend(datasheets(&root, &mut preps));
+    failures.extend(datasheets(&root, &mut preps, all_read));
     for (f, p) in paths.into_iter().zip(preps) {
         let id = p.desc.model_identifier.clone();
         if let Some(first) = owner.get(&id) {

@@ -65,3 +65,27 @@ pub fn store(dir: &Path, key: &str, section: &str) -> Result<(), String> {
         .map_err(|e| format!("{}: cannot create the datasheet cache: {e}", dir.display()))?;
     write_atomically(&path_of(dir, key), section.as_bytes())
 }
+
+/// Remove the cached sections whose key is not in `keep` (those of older
+/// builds or changed descriptions), so the folder does not grow with every
+/// change; returns how many were removed. Only `<64 hex digits>.html`
+/// files are touched.
+pub fn prune(dir: &Path, keep: &[String]) -> Result<usize, String> {
+    let Ok(rd) = fs::read_dir(dir) else {
+        return Ok(0);
+    };
+    let mut removed = 0;
+    for entry in rd.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let Some(stem) = name.strip_suffix(".html") else {
+            continue;
+        };
+        let is_key = stem.len() == 64 && stem.bytes().all(|b| b.is_ascii_hexdigit());
+        if is_key && !keep.iter().any(|k| k == stem) {
+            fs::remove_file(entry.path())
+                .map_err(|e| format!("{}: cannot remove: {e}", entry.path().display()))?;
+            removed += 1;
+        }
+    }
+    Ok(removed)
+}
