@@ -246,7 +246,10 @@ fn section_is_rounded_and_reproducible_through_the_cache() {
     // pruning keeps the given key (and files that are no cache entries)
     fs::write(cache.join("notes.txt"), b"kept").unwrap();
     let keep = datasheet::cache::key(&desc, &bytes, &res_dir()).unwrap();
-    assert_eq!(datasheet::cache::prune(&cache, &[keep.clone()]).unwrap(), 1);
+    assert_eq!(
+        datasheet::cache::prune(&cache, std::slice::from_ref(&keep)).unwrap(),
+        1
+    );
     assert!(cache.join(format!("{keep}.html")).is_file());
     assert!(cache.join("notes.txt").is_file());
     assert_eq!(fs::read_dir(&cache).unwrap().count(), 2);
