@@ -16,7 +16,8 @@ padding:0 1rem;line-height:1.45;color:#1b1b1b}\
 h1{border-bottom:2px solid #345;padding-bottom:.3rem}h2{margin-top:2rem;border-bottom:1px solid #ccc}\
 table{border-collapse:collapse;margin:.5rem 0 1.5rem;font-size:.92rem}\
 th,td{border:1px solid #ccc;padding:.25rem .5rem;text-align:left;vertical-align:top}\
-th{background:#eef2f6}td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}td.txt{min-width:14rem}td.si{font-size:.85em}\
+th{background:#eef2f6}td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\
+td.range{white-space:normal;min-width:6rem}td.txt{min-width:9rem}td.si{font-size:.85em;white-space:normal}\
 code{font-size:.9em}.note{background:#fff6e0;border-left:4px solid #e0a000;padding:.6rem 1rem;margin:1rem 0}\
 .prov-assumed{color:#a04000;font-weight:600}.prov-catalogue{color:#006030}.prov-thesis{color:#003c80}\
 .prov-derived{color:#505050}";
@@ -25,8 +26,15 @@ code{font-size:.9em}.note{background:#fff6e0;border-left:4px solid #e0a000;paddi
 ///
 /// `model_html` is the model's own fragment (equations, sign conventions,
 /// SVG diagrams, from `axial_piston_fmu::models::documentation_html`); it is
-/// included verbatim in the "Model" section.
-pub fn documentation_html(desc: &Description, registry: &Registry, model_html: &str) -> String {
+/// included verbatim in the "Model" section. `datasheet` is the machine's
+/// datasheet section (`crate::datasheet::section`), placed after the
+/// module choices.
+pub fn documentation_html(
+    desc: &Description,
+    registry: &Registry,
+    model_html: &str,
+    datasheet: Option<&str>,
+) -> String {
     let title = if desc.title.trim().is_empty() {
         desc.model_identifier.as_str()
     } else {
@@ -35,7 +43,11 @@ pub fn documentation_html(desc: &Description, registry: &Registry, model_html: &
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     let _ = writeln!(h, "<title>{}</title>", esc(title));
-    let _ = writeln!(h, "<style>{STYLE}</style>\n</head>\n<body>");
+    let _ = writeln!(
+        h,
+        "<style>{STYLE}{}</style>\n</head>\n<body>",
+        crate::datasheet::html::STYLE
+    );
     let _ = writeln!(h, "<h1>{}</h1>", esc(title));
     if !desc.description.trim().is_empty() {
         let _ = writeln!(h, "<p>{}</p>", esc(&desc.description));
@@ -65,6 +77,9 @@ pub fn documentation_html(desc: &Description, registry: &Registry, model_html: &
         h.push_str("</table>\n");
     }
 
+    if let Some(ds) = datasheet {
+        h.push_str(ds);
+    }
     inputs_table(&mut h, registry);
     outputs_table(&mut h, registry);
     parameter_tables(&mut h, registry, &params);
@@ -182,7 +197,7 @@ fn inputs_table(h: &mut String, registry: &Registry) {
             let (val, unit) = shown_value(v, registry);
             let _ = writeln!(
                 h,
-                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num\">{}</td><td class=\"txt\">{}</td></tr>",
+                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num range\">{}</td><td class=\"txt\">{}</td></tr>",
                 esc(&v.name),
                 esc(&val),
                 esc(&unit),
@@ -248,13 +263,16 @@ fn parameter_tables(h: &mut String, registry: &Registry, params: &[&Variable]) {
             .filter(|v| v.group.as_deref().unwrap_or("other") == g)
         {
             let (val, unit) = shown_value(v, registry);
+            let is_string = v.var_type == VarType::String;
             let prov = v.provenance.map(|p| p.as_str()).unwrap_or("-");
             let _ = writeln!(
                 h,
-                "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num\">{}</td>\
+                "<tr><td><code>{}</code></td><td class=\"{}\">{}</td><td>{}</td><td class=\"num si\">{}</td><td class=\"num range\">{}</td>\
                  <td>{}</td><td class=\"prov-{}\">{}</td><td class=\"txt\">{}</td><td class=\"txt\">{}</td></tr>",
-                esc(&v.name),
-                esc(&val),
+                breakable(&v.name),
+                // a string value (a file name) may break; a number stays on one line
+                if is_string { "" } else { "num" },
+                if is_string { breakable(&val) } else { esc(&val) },
                 esc(&unit),
                 esc(&si_start(v)),
                 esc(&shown_range(v)),
@@ -322,6 +340,12 @@ fn enumerations(h: &mut String, registry: &Registry) {
             h.push_str("</table>\n");
         }
     }
+}
+
+/// A variable name escaped for HTML with a line-break opportunity after
+/// each '.' and '_', so a narrow column breaks names between their parts.
+fn breakable(name: &str) -> String {
+    esc(name).replace('.', ".<wbr>").replace('_', "_<wbr>")
 }
 
 /// Display unit of a real variable (declared or default), if any.
