@@ -5,11 +5,12 @@ use std::fs;
 use std::io::{self, Write};
 use std::path::{Component, Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
 
 use axial_piston_fmu::description::{guid_of, Description};
 use axial_piston_fmu::registry::Registry;
 use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, System, ZipWriter};
+use zip::{CompressionMethod, DateTime, System, ZipArchive, ZipWriter};
 
 use crate::docs::documentation_html;
 use crate::xml::model_description_xml;
@@ -167,18 +168,62 @@ pub fn fmu_bytes(p: &Prepared, lib_bytes: &[u8]) -> Result<Vec<u8>, String> {
     let zip_err = |e: zip::result::ZipError| in_file(&p.desc_path, &format!("writing zip: {e}"));
     let mut zw = ZipWriter::new(io::Cursor::new(Vec::new()));
     for (name, (data, mode)) in &entries {
-        let opts = SimpleFileOptions::default()
-            .compression_method(CompressionMethod::Deflated)
-            .compression_level(Some(6))
-            .last_modified_time(DateTime::DEFAULT)
-            .unix_permissions(*mode)
-            .system(System::Unix)
-            .large_file(false);
-        zw.start_file(name.as_str(), opts).map_err(zip_err)?;
+        if data.len() >= REUSE_DEFLATE_FROM {
+            let single = deflated_once(data, *mode).map_err(zip_err)?;
+            let mut src = ZipArchive::new(io::Cursor::new(single)).map_err(zip_err)?;
+            let file = src.by_index_raw(0).map_err(zip_err)?;
+            zw.raw_copy_file_rename(file, name).map_err(zip_err)?;
+            continue;
+        }
+        zw.start_file(name.as_str(), entry_options(*mode))
+            .map_err(zip_err)?;
         zw.write_all(data)
             .map_err(|e| in_file(&p.desc_path, &format!("writing zip entry {name}: {e}")))?;
     }
     Ok(zw.finish().map_err(zip_err)?.into_inner())
+}
+
+/// How every entry is stored (see [`fmu_bytes`]).
+fn entry_options(mode: u32) -> SimpleFileOptions {
+    SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .compression_level(Some(6))
+        .last_modified_time(DateTime::DEFAULT)
+        .unix_permissions(mode)
+        .system(System::Unix)
+        .large_file(false)
+}
+
+/// Entries of at least this many bytes are deflated once per process and
+/// copied compressed into every FMU that packs the same bytes: deflating the
+/// same shared library (about 2.5 MB) into each of the 40 FMUs was most of a
+/// no-change `cargo xtask build-fmus`. Deflate is deterministic, so the copy
+/// is byte for byte what deflating again gives (test
+/// `reused_deflate_gives_the_same_bytes`).
+const REUSE_DEFLATE_FROM: usize = 256 * 1024;
+
+/// The deflated entries kept for reuse: (data, mode, a one-entry zip).
+/// A few at most (one library per platform), the oldest dropped first.
+static DEFLATED: Mutex<Vec<(Vec<u8>, u32, Vec<u8>)>> = Mutex::new(Vec::new());
+
+/// A one-entry zip holding `data` stored as [`entry_options`]`(mode)`,
+/// deflated on the first call for these bytes and reused after.
+fn deflated_once(data: &[u8], mode: u32) -> zip::result::ZipResult<Vec<u8>> {
+    // A poisoned lock only means another thread panicked while holding it;
+    // the list is valid at every point, so keep using it.
+    let mut memo = DEFLATED.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, _, z)) = memo.iter().find(|(d, m, _)| *m == mode && d == data) {
+        return Ok(z.clone());
+    }
+    let mut zw = ZipWriter::new(io::Cursor::new(Vec::new()));
+    zw.start_file("entry", entry_options(mode))?;
+    zw.write_all(data)?;
+    let z = zw.finish()?.into_inner();
+    if memo.len() >= 4 {
+        memo.remove(0);
+    }
+    memo.push((data.to_vec(), mode, z.clone()));
+    Ok(z)
 }
 
 /// Write `data` to `dest` atomically: into a temporary file in the same

@@ -727,3 +727,72 @@ fn initial_dependencies_are_written_to_initial_unknowns_only() {
     );
     assert!(bad.is_err());
 }
+
+/// A large library is deflated once and copied compressed into each FMU:
+/// the FMU must be byte for byte the zip written entry by entry with the
+/// documented options (deflate level 6, 1980-01-01, Unix modes), on the
+/// first call (deflated now) and the second (copied).
+#[test]
+fn reused_deflate_gives_the_same_bytes() {
+    use std::io::Write;
+    use zip::write::SimpleFileOptions;
+    let s = Scratch::new("reuse-deflate");
+    let desc = s.file("machines/test_lag.json", LAG.as_bytes());
+    let p = prepare(&desc).unwrap();
+    // 1 MB, half noise and half text, so deflate has work of both kinds
+    let mut x: u64 = 12345;
+    let lib: Vec<u8> = (0..1usize << 20)
+        .map(|i| {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            if i % 2 == 0 {
+                (x >> 56) as u8
+            } else {
+                b"fmi2DoStep "[i % 11]
+            }
+        })
+        .collect();
+    let mut entries = vec![
+        (
+            "binaries/linux64/TestLag.so".to_string(),
+            lib.clone(),
+            0o755,
+        ),
+        (
+            "documentation/index.html".into(),
+            p.html.clone().into_bytes(),
+            0o644,
+        ),
+        (
+            "modelDescription.xml".into(),
+            p.xml.clone().into_bytes(),
+            0o644,
+        ),
+        ("resources/model.json".into(), p.bytes.clone(), 0o644),
+    ];
+    entries.sort();
+    let mut zw = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    for (name, data, mode) in &entries {
+        let o = SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated)
+            .compression_level(Some(6))
+            .last_modified_time(zip::DateTime::DEFAULT)
+            .unix_permissions(*mode)
+            .system(zip::System::Unix)
+            .large_file(false);
+        zw.start_file(name.as_str(), o).unwrap();
+        zw.write_all(data).unwrap();
+    }
+    let expected = zw.finish().unwrap().into_inner();
+    let first = crate::pack::fmu_bytes(&p, &lib).unwrap();
+    let second = crate::pack::fmu_bytes(&p, &lib).unwrap();
+    assert!(
+        first == expected,
+        "first packing differs from the plain zip"
+    );
+    assert!(
+        second == expected,
+        "reused deflate differs from the plain zip"
+    );
+}
