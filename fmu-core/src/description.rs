@@ -49,7 +49,7 @@ pub struct Description {
     #[serde(default)]
     pub modules: BTreeMap<String, String>,
     /// Parameter values by registry name.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "named_entries")]
     pub parameters: BTreeMap<String, ParamEntry>,
     /// Files (relative to the description file's `resources/` folder) the FMU
     /// needs at run time; copied into the FMU's `resources/`.
@@ -72,6 +72,24 @@ pub struct DefaultExperiment {
     pub stop_time: f64,
     pub tolerance: f64,
     pub step_size: f64,
+}
+
+/// The `parameters` object, each entry read on its own so that a malformed
+/// one (no `value`, no `provenance`, a misspelt field) is reported with the
+/// parameter's name: serde's own message names only the missing field.
+fn named_entries<'de, D>(d: D) -> Result<BTreeMap<String, ParamEntry>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    let raw = BTreeMap::<String, serde_json::Value>::deserialize(d)?;
+    raw.into_iter()
+        .map(|(name, v)| match serde_json::from_value::<ParamEntry>(v) {
+            Ok(entry) => Ok((name, entry)),
+            Err(e) => Err(serde::de::Error::custom(format!(
+                "field 'parameters.{name}': {e}"
+            ))),
+        })
+        .collect()
 }
 
 impl Description {
@@ -107,8 +125,13 @@ pub enum DescriptionError {
         unit: String,
     },
     /// The file has a parameter no module of its choice declares; `modules`
-    /// lists the file's module choice as "slot=choice, ...".
-    UnknownParameter { name: String, modules: String },
+    /// lists the file's module choice as "slot=choice, ..."; `close` the
+    /// model's parameters with a similar name (a misspelling's "did you mean").
+    UnknownParameter {
+        name: String,
+        modules: String,
+        close: Vec<String>,
+    },
     /// A parameter's value is unusable (not a number, wrong unit, out of
     /// range): what is wrong with it.
     BadParameter { name: String, problem: String },
@@ -130,10 +153,20 @@ impl std::fmt::Display for DescriptionError {
                 f,
                 "field 'parameters.{name}' is missing ({description}, unit {unit})"
             ),
-            DescriptionError::UnknownParameter { name, modules } => write!(
-                f,
-                "field 'parameters.{name}' is not a parameter of this model (modules: {modules})"
-            ),
+            DescriptionError::UnknownParameter {
+                name,
+                modules,
+                close,
+            } => {
+                write!(
+                    f,
+                    "field 'parameters.{name}' is not a parameter of this model (modules: {modules})"
+                )?;
+                if !close.is_empty() {
+                    write!(f, "; did you mean {}?", close.join(", "))?;
+                }
+                Ok(())
+            }
             DescriptionError::BadParameter { name, problem } => {
                 write!(f, "field 'parameters.{name}': {problem}")
             }
@@ -282,6 +315,12 @@ mod tests {
             DescriptionError::UnknownParameter {
                 name: "x".into(),
                 modules: "s=c".into(),
+                close: vec![],
+            },
+            DescriptionError::UnknownParameter {
+                name: "swivel.J2".into(),
+                modules: "s=c".into(),
+                close: vec!["swivel.J".into()],
             },
             DescriptionError::BadParameter {
                 name: "y".into(),
@@ -297,9 +336,32 @@ mod tests {
             e.to_string(),
             "field 'parameters.a.b' is missing (Length, unit m)\n\
              field 'parameters.x' is not a parameter of this model (modules: s=c)\n\
+             field 'parameters.swivel.J2' is not a parameter of this model (modules: s=c); did you mean swivel.J?\n\
              field 'parameters.y': value is not finite\n\
              field 'modules.s' is missing; allowed: c\n\
              other"
+        );
+    }
+
+    /// A parameter entry without `value` (or with a misspelt field) names
+    /// the parameter, not only the field serde missed.
+    #[test]
+    fn malformed_entry_names_the_parameter() {
+        let text = r#"{"kind":"machine","model_identifier":"M","parameters":{
+            "swivel.J":{"value":0.03,"unit":"kg.m2","provenance":"assumed"},
+            "swivel.beta_max":{"unit":"deg","provenance":"assumed"}}}"#;
+        let e = Description::parse(text).unwrap_err();
+        assert!(
+            e.contains("field 'parameters.swivel.beta_max'") && e.contains("`value`"),
+            "{e}"
+        );
+        assert!(!e.contains("swivel.J'"), "{e}");
+        let text = r#"{"kind":"machine","model_identifier":"M","parameters":{
+            "swivel.J":{"valeu":0.03,"provenance":"assumed"}}}"#;
+        let e = Description::parse(text).unwrap_err();
+        assert!(
+            e.contains("field 'parameters.swivel.J'") && e.contains("valeu"),
+            "{e}"
         );
     }
 

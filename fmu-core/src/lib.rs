@@ -27,5 +27,6 @@ pub mod registry;
 pub mod sim;
 pub mod slave;
 pub mod state_bytes;
+pub mod suggest;
 pub mod test_lag;
 pub mod units;

@@ -353,6 +353,9 @@ impl<'a> ParamReader<'a> {
     /// Parameters in the file that no module asked for (typos, wrong module,
     /// a name that was replaced: [`REPLACED`]).
     pub fn check_unused(&mut self) {
+        let mut known = self.used.clone();
+        known.sort();
+        known.dedup();
         for k in self.desc.parameters.keys() {
             if self.used.iter().any(|u| u == k) {
                 continue;
@@ -366,6 +369,7 @@ impl<'a> ParamReader<'a> {
             }
             self.errors.push(DescriptionError::UnknownParameter {
                 name: k.clone(),
+                close: crate::suggest::close_matches(k, &known),
                 modules: self
                     .desc
                     .modules

@@ -29,7 +29,8 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 use axial_piston_fmu::components::signal_source::{self, MAX_POINTS};
-use axial_piston_fmu::registry::{Causality, Registry, Store, VarType};
+use axial_piston_fmu::registry::{Causality, Registry, Store, VarType, Variable};
+use axial_piston_fmu::suggest::did_you_mean;
 use serde::Deserialize;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, System, ZipWriter};
@@ -250,7 +251,12 @@ impl<'a> Checker<'a> {
                     return Some((i.to_string(), v.to_string()));
                 }
                 Some(_) => format!("{at_type}'{r}' is not a Real {}", causality.as_str()),
-                None => format!("{at}{} has no variable '{v}'", self.study.components[i]),
+                None => format!(
+                    "{at}{}",
+                    no_variable(&self.study.components[i], reg, v, |x| {
+                        x.causality == causality && x.var_type.store() == Store::Real
+                    })
+                ),
             },
             Err(e) => format!("{at}{e}"),
         };
@@ -294,9 +300,11 @@ impl<'a> Checker<'a> {
         for (name, value) in &self.study.parameters {
             let r = split(name, self.path, "parameter").and_then(|(i, v)| {
                 let reg = self.reg_of(i)?;
-                let var = reg
-                    .by_name(v)
-                    .ok_or_else(|| format!("{} has no variable '{v}'", self.study.components[i]))?;
+                let var = reg.by_name(v).ok_or_else(|| {
+                    no_variable(&self.study.components[i], reg, v, |x| {
+                        matches!(x.causality, Causality::Parameter | Causality::Input)
+                    })
+                })?;
                 if !matches!(var.causality, Causality::Parameter | Causality::Input) {
                     return Err(format!(
                         "'{v}' is a {}: only parameters and input start values can be set",
@@ -348,10 +356,9 @@ impl<'a> Checker<'a> {
                         Ok(())
                     }
                     Some(_) => Err(format!("'{r}' is not a Real output")),
-                    None => Err(format!(
-                        "{} has no variable '{v}'",
-                        self.study.components[i]
-                    )),
+                    None => Err(no_variable(&self.study.components[i], reg, v, |x| {
+                        x.causality == Causality::Output && x.var_type.store() == Store::Real
+                    })),
                 }
             });
             if let Err(e) = ok {
@@ -359,6 +366,27 @@ impl<'a> Checker<'a> {
             }
         }
     }
+}
+
+/// "`component` has no variable 'v'", with "did you mean" among the
+/// variables that `fits` the place `v` was named in (an input for a
+/// connection's end, an output for a record, ...).
+fn no_variable(
+    component: &str,
+    reg: &Registry,
+    v: &str,
+    fits: impl Fn(&Variable) -> bool,
+) -> String {
+    let names: Vec<String> = reg
+        .variables
+        .iter()
+        .filter(|x| fits(x))
+        .map(|x| x.name.clone())
+        .collect();
+    format!(
+        "{component} has no variable '{v}'{}",
+        did_you_mean(v, &names)
+    )
 }
 
 /// The item name of Enumeration value `value` (items numbered from 1).

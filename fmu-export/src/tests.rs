@@ -600,6 +600,16 @@ fn bad_descriptions_name_file_and_field_and_leave_old_fmu_untouched() {
             LAG.replace("\"y0\"", "\"y1\""),
             vec!["field 'parameters.y1'", "field 'parameters.y0'"],
         ),
+        // a misspelt parameter: the close name is suggested
+        (
+            LAG.replace("\"tau\"", "\"tua\""),
+            vec!["field 'parameters.tua'", "did you mean tau?"],
+        ),
+        // an entry without its value: the parameter is named
+        (
+            LAG.replace("\"value\":0.1,", ""),
+            vec!["field 'parameters.tau'", "missing field `value`"],
+        ),
     ];
     for (json, wants) in cases {
         fs::write(&desc, &json).unwrap();

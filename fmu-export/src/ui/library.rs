@@ -9,8 +9,8 @@ use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::Registry;
 
 use super::args::Opts;
-use super::suggest::close_matches;
 use super::{failed, R};
+use axial_piston_fmu::suggest::close_matches;
 
 /// The workspace: the first folder above the current one with a
 /// `Cargo.toml` and a `machines/` folder, else the one this binary was

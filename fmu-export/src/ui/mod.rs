@@ -13,7 +13,8 @@
 //!
 //! One file per command (`list`, `show`, `build_one`, `transform` with its
 //! pure [`transform::plan`]), beside the pieces they share: option parsing
-//! (`args`), the library folder (`library`), name suggestions (`suggest`),
+//! (`args`), the library folder (`library`) (name suggestions are
+//! `axial_piston_fmu::suggest`, shared with the description-file checks),
 //! values and units (`values`), column tables (`table`), `--set` values
 //! (`set`) and writing description files (`write`).
 
@@ -37,7 +38,6 @@ mod list;
 mod pulsation_table;
 mod set;
 mod show;
-mod suggest;
 mod table;
 mod transform;
 mod values;

@@ -7,9 +7,9 @@ use axial_piston_fmu::units;
 use fmu_export::fmt::fmt_human;
 
 use super::library::Loaded;
-use super::suggest::close_matches;
 use super::values::{allowed_units, display_unit, in_unit, is_module_choice, range_text, slot_of};
 use super::SET_NOTE;
+use axial_piston_fmu::suggest::close_matches;
 
 /// One `--set NAME=VALUE[UNIT]`.
 #[derive(Debug, Clone, PartialEq)]

@@ -13,9 +13,9 @@ use axial_piston_fmu::models::registry_for;
 use axial_piston_fmu::registry::{Provenance, Registry};
 use axial_piston_fmu::units;
 
-use super::super::suggest::close_matches;
 use super::super::values::{displacement_of, enum_items, module_vars, value_text};
 use super::super::write::registry_order;
+use axial_piston_fmu::suggest::close_matches;
 
 /// One `--modules SLOT=CHOICE`, checked against the source's registry.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,4 +1,16 @@
-//! "Did you mean" suggestions for mistyped names.
+//! "Did you mean" suggestions for mistyped names: of parameters in
+//! description files (`params::ParamReader`), of variables in study files
+//! and of the packer's command-line arguments. Uses nothing of the crate.
+
+/// `"; did you mean A, B?"` for the names close to `wanted`, or `""`.
+pub fn did_you_mean(wanted: &str, names: &[String]) -> String {
+    let close = close_matches(wanted, names);
+    if close.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", close.join(", "))
+    }
+}
 
 /// Edit distance (Levenshtein) between two strings.
 pub fn edit_distance(a: &str, b: &str) -> usize {
