@@ -202,9 +202,17 @@ fn entry_options(mode: u32) -> SimpleFileOptions {
 /// `reused_deflate_gives_the_same_bytes`).
 const REUSE_DEFLATE_FROM: usize = 256 * 1024;
 
-/// The deflated entries kept for reuse: (data, mode, a one-entry zip).
-/// A few at most (one library per platform), the oldest dropped first.
-static DEFLATED: Mutex<Vec<(Vec<u8>, u32, Vec<u8>)>> = Mutex::new(Vec::new());
+/// One deflated entry kept for reuse: its data, its Unix mode and the
+/// one-entry zip that holds it compressed.
+struct Deflated {
+    data: Vec<u8>,
+    mode: u32,
+    zip: Vec<u8>,
+}
+
+/// The deflated entries kept for reuse: a few at most (one library per
+/// platform), the oldest dropped first.
+static DEFLATED: Mutex<Vec<Deflated>> = Mutex::new(Vec::new());
 
 /// A one-entry zip holding `data` stored as [`entry_options`]`(mode)`,
 /// deflated on the first call for these bytes and reused after.
@@ -212,8 +220,8 @@ fn deflated_once(data: &[u8], mode: u32) -> zip::result::ZipResult<Vec<u8>> {
     // A poisoned lock only means another thread panicked while holding it;
     // the list is valid at every point, so keep using it.
     let mut memo = DEFLATED.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, _, z)) = memo.iter().find(|(d, m, _)| *m == mode && d == data) {
-        return Ok(z.clone());
+    if let Some(d) = memo.iter().find(|d| d.mode == mode && d.data == data) {
+        return Ok(d.zip.clone());
     }
     let mut zw = ZipWriter::new(io::Cursor::new(Vec::new()));
     zw.start_file("entry", entry_options(mode))?;
@@ -222,7 +230,11 @@ fn deflated_once(data: &[u8], mode: u32) -> zip::result::ZipResult<Vec<u8>> {
     if memo.len() >= 4 {
         memo.remove(0);
     }
-    memo.push((data.to_vec(), mode, z.clone()));
+    memo.push(Deflated {
+        data: data.to_vec(),
+        mode,
+        zip: z.clone(),
+    });
     Ok(z)
 }
 
@@ -306,7 +318,13 @@ fn strip(lib_so: &Path) -> Result<PathBuf, String> {
         .map(|n| n.to_string_lossy().to_string())
         .unwrap_or_default();
     let debug = lib_so.with_file_name(format!("{name}.debug"));
-    let stripped = lib_so.with_file_name(format!(".{name}.stripped.tmp"));
+    // Unique per process and call: two packers stripping the same library
+    // at once (parallel tests running build-one) must not share, and
+    // remove, each other's copy.
+    static STRIPPED: AtomicUsize = AtomicUsize::new(0);
+    let n = STRIPPED.fetch_add(1, Ordering::Relaxed);
+    let stripped =
+        lib_so.with_file_name(format!(".{name}.{}-{n}.stripped.tmp", std::process::id()));
     let objcopy = |args: &[&std::ffi::OsStr]| -> Result<(), String> {
         let out = std::process::Command::new("objcopy")
             .args(args)

@@ -414,7 +414,11 @@ fn slots(r: &Registry, d: &Description) -> Vec<(String, String, Vec<String>)> {
     r.variables
         .iter()
         .filter_map(|v| match v.var_type {
-            VarType::Enumeration(i) if v.causality == Causality::Parameter => {
+            // module choices are `module.<slot>`; `fmu.input_range` is a
+            // setting of every FMU, not a slot
+            VarType::Enumeration(i)
+                if v.causality == Causality::Parameter && v.name.starts_with("module.") =>
+            {
                 let slot = v.name.rsplit('.').next().unwrap().to_string();
                 let items: Vec<String> = r.enum_types[i]
                     .items
@@ -581,4 +585,118 @@ fn transform_writes_files_that_parse() {
     assert_eq!(fs::read(pv360_path()).unwrap(), before);
     let _ = fs::remove_dir_all(&dir);
     let _ = fs::remove_dir_all(&lonely);
+}
+
+/// A description that fails the consistency check (a start angle outside the
+/// end stops) builds once `--set` repairs it: the values are applied before
+/// the file is checked. Without the repair it is refused, naming the value.
+#[test]
+fn build_one_repairs_a_file_that_does_not_build() {
+    let lib_dir = lib_with_360("repair");
+    let out = lib_dir.join("out");
+    let lib = lib_so(&lib_dir);
+    let (d, r) = pv360();
+    // the start angle, found by what its description says it must satisfy
+    let start = settable(&r)
+        .find(|v| v.description.contains("must lie between"))
+        .unwrap();
+    let entry = &d.parameters[&start.name];
+    let unit = entry.unit.clone().unwrap();
+    let good = entry.value.as_f64().unwrap();
+    let max_si = r.by_name(&start.name).unwrap().max.unwrap();
+    // above the end stop but inside the parameter's own range
+    let hi = units::from_si(max_si, "rad", &unit).unwrap();
+    let bad = good + 0.5 * (hi - good);
+    let broken = fs::read_to_string(pv360_path())
+        .unwrap()
+        .parse::<serde_json::Value>()
+        .map(|mut j| {
+            j["parameters"][&start.name]["value"] = serde_json::json!(bad);
+            j.to_string()
+        })
+        .unwrap();
+    let file = lib_dir.join("pvplus_360.json");
+    fs::write(&file, &broken).unwrap();
+    let run_one = |extra: &[&str]| {
+        let mut a = vec![
+            "build-one",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--lib",
+            lib.to_str().unwrap(),
+        ];
+        a.extend_from_slice(extra);
+        run(&a)
+    };
+    let o = run_one(&[]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = text(&o.stderr);
+    assert!(
+        e.contains("does not build") && e.contains(&start.name),
+        "{e}"
+    );
+    // a --set of another parameter does not repair it, and says so
+    let other = settable(&r)
+        .find(|v| v.name != start.name && d.parameters.contains_key(&v.name))
+        .unwrap();
+    let same = format!(
+        "{}={}",
+        other.name,
+        d.parameters[&other.name].value.as_f64().unwrap()
+    );
+    let o = run_one(&["--set", &same]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("with the --set values"));
+    assert!(!out.join("PVplus_360_custom.fmu").exists());
+    // the repair builds, and the FMU carries the repaired value
+    let fix = format!("{}={good}{unit}", start.name);
+    let o = run_one(&["--set", &fix]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let m = model_json(&out.join("PVplus_360_custom.fmu"));
+    assert_eq!(m.parameters[&start.name].value.as_f64(), Some(good));
+    assert_eq!(fs::read_to_string(&file).unwrap(), broken, "file changed");
+    let _ = fs::remove_dir_all(&lib_dir);
+}
+
+/// A module choice given by its item name (`--set module.<slot>=<item>`)
+/// gets the module-choice message with the `transform` to run, as a number
+/// does; a model without module slots says so on `transform`.
+#[test]
+fn module_choices_are_named_as_such() {
+    let out = scratch("module-set");
+    let lib = lib_so(&out);
+    let (d, r) = pv360();
+    let (slot, _, alts) = slots(&r, &d).into_iter().next().unwrap();
+    for value in [alts[0].clone(), "2".to_string()] {
+        let set = format!("module.{slot}={value}");
+        let o = build_one(&out, lib.to_str().unwrap(), &["--set", &set]);
+        assert_eq!(o.status.code(), Some(1), "{set}");
+        let e = text(&o.stderr);
+        assert!(
+            e.contains("is a module choice") && e.contains(&format!("--modules {slot}=")),
+            "{set}: {e}"
+        );
+        assert!(
+            !e.contains("malformed") && !e.contains("number"),
+            "{set}: {e}"
+        );
+    }
+    // a model whose only Enumeration parameter is fmu.input_range has no slots
+    let mmc = machines().join("mmc.json");
+    let md = Description::parse(&fs::read_to_string(&mmc).unwrap()).unwrap();
+    assert!(md.modules.is_empty());
+    let o = transform(
+        mmc.to_str().unwrap(),
+        "input_range=clamp",
+        out.join("m.json").to_str().unwrap(),
+        &[],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    let e = text(&o.stderr);
+    assert!(e.contains("has no module slots"), "{e}");
+    assert!(!out.join("m.json").exists());
+    let o = run(&["show", mmc.to_str().unwrap()]);
+    assert!(!text(&o.stdout).contains("MODULES"), "{}", text(&o.stdout));
+    let _ = fs::remove_dir_all(&out);
 }

@@ -8,8 +8,10 @@ use std::path::{Path, PathBuf};
 use axial_piston_fmu::description::Description;
 
 use super::args::Opts;
-use super::library::{indent, load, machines_dir, resolve, shown_path, workspace_root, Loaded};
-use super::set::{entry_for_set, entry_text, parse_set, SetArg};
+use super::library::{
+    indent, load, load_patched, machines_dir, resolve, shown_path, workspace_root, Loaded,
+};
+use super::set::{entry_for_set, entry_text, module_word, parse_set, unchecked_entry, SetArg};
 use super::write::{check_identifier, description_json, registry_order, TempDir};
 use super::{failed, usage, UiError, DEFAULT_LIB, R, SET_NOTE};
 
@@ -23,10 +25,24 @@ pub(super) fn cmd_build_one(o: &Opts) -> R<()> {
     if let Some(id) = explicit_id {
         check_identifier(id, "--id")?;
     }
-    let sets = set_args(o)?;
+    let sets = set_args(o, machine)?;
     let dir = machines_dir(o)?;
     let path = resolve(machine, &dir)?;
-    let m = load(&path)?;
+    // The --set values are applied before the file is checked: a file that
+    // does not build as it is may build with them.
+    let m = match load(&path) {
+        Ok(m) => m,
+        Err(_) if !sets.is_empty() => {
+            let patch = |d: &mut Description| {
+                for s in &sets {
+                    let e = unchecked_entry(d, s);
+                    d.parameters.insert(s.name.clone(), e);
+                }
+            };
+            load_patched(&path, Some(&patch))?
+        }
+        Err(e) => return Err(e),
+    };
     let lib = match o.single("--lib")? {
         Some(l) => PathBuf::from(l),
         None => workspace_root().join(DEFAULT_LIB),
@@ -55,10 +71,14 @@ pub(super) fn cmd_build_one(o: &Opts) -> R<()> {
     Ok(())
 }
 
-/// The `--set` options, each parameter once.
-fn set_args(o: &Opts) -> R<Vec<SetArg>> {
+/// The `--set` options, each parameter once; a module choice given by its
+/// item name (`module.pulsation=off`) gets the module-choice message.
+fn set_args(o: &Opts, machine: &str) -> R<Vec<SetArg>> {
     let mut sets = Vec::new();
     for s in o.all("--set") {
+        if let Some(msg) = module_word(s, machine) {
+            return failed(msg);
+        }
         sets.push(parse_set(s).map_err(UiError::Usage)?);
     }
     let mut seen = BTreeSet::new();

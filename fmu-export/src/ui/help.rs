@@ -74,7 +74,11 @@ OPTIONS:
                        writes for that parameter (SI if the file omits it). The unit
                        must be the parameter's SI unit or one of its display units;
                        the value must lie in the parameter's range. `fmu-export show`
-                       lists the names, units and ranges.
+                       lists the names, units and ranges. The values are applied
+                       before the file is checked, so a file that does not build as it
+                       is (a `transform` output whose geometry does not close) can be
+                       repaired here. Module choices (module.<slot>) are switched with
+                       `fmu-export transform`, not --set.
     --id <IDENTIFIER>  Model identifier of the new FMU (letters, digits, '_'); default
                        <MACHINE's identifier>_custom, so the library's own FMU name is
                        used only when you ask for it here.

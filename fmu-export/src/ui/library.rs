@@ -161,12 +161,30 @@ pub(super) fn indent(text: &str) -> String {
 }
 
 pub(super) fn load(path: &Path) -> R<Loaded> {
+    load_patched(path, None)
+}
+
+/// [`load`], with the registry of the description after `patch` (the
+/// `--set` values of `build-one`) when one is given: a file that builds
+/// only with them (a `transform` output whose geometry does not close, a
+/// value it left null) is repaired from the command line instead of being
+/// refused before the values are applied. `desc` and `raw` stay the file's
+/// own, so the changes are shown against it.
+pub(super) fn load_patched(path: &Path, patch: Option<&dyn Fn(&mut Description)>) -> R<Loaded> {
     let desc = match read_description(path) {
         Ok(d) => d,
         Err(e) => return failed(format!("{}: {e}", shown_path(path))),
     };
     let res_dir = fmu_export::pack::resources_dir_of(path);
-    match registry_for(&desc, Some(&res_dir)) {
+    let checked = match patch {
+        Some(f) => {
+            let mut patched = desc.clone();
+            f(&mut patched);
+            registry_for(&patched, Some(&res_dir))
+        }
+        None => registry_for(&desc, Some(&res_dir)),
+    };
+    match checked {
         Ok(registry) => Ok(Loaded {
             path: path.to_path_buf(),
             raw: fs::read_to_string(path)
@@ -178,8 +196,13 @@ pub(super) fn load(path: &Path) -> R<Loaded> {
             registry,
         }),
         Err(e) => failed(format!(
-            "{} does not build:\n{}",
+            "{} does not build{}:\n{}",
             shown_path(path),
+            if patch.is_some() {
+                " with the --set values"
+            } else {
+                ""
+            },
             indent(&e.to_string())
         )),
     }

@@ -1,13 +1,13 @@
 //! `--set NAME=VALUE[UNIT]`: parsed, checked against the registry, and
 //! turned into a description-file entry.
 
-use axial_piston_fmu::description::ParamEntry;
+use axial_piston_fmu::description::{Description, ParamEntry};
 use axial_piston_fmu::registry::{Causality, Provenance, Registry, VarType};
 use axial_piston_fmu::units;
 use fmu_export::fmt::fmt_human;
 
 use super::library::Loaded;
-use super::values::{allowed_units, display_unit, in_unit, is_module_choice, range_text, slot_of};
+use super::values::{allowed_units, display_unit, in_unit, is_module_choice, range_text};
 use super::SET_NOTE;
 use axial_piston_fmu::suggest::close_matches;
 
@@ -111,11 +111,7 @@ pub(super) fn entry_for_set(m: &Loaded, s: &SetArg) -> Result<(ParamEntry, f64),
         return Err(format!("unknown parameter '{}' of {id}{hint}", s.name));
     };
     if is_module_choice(v) {
-        return Err(format!(
-            "'{}' is a module choice, not a value; switch modules with `fmu-export transform {id} --modules {}=<CHOICE> --out <FILE>`",
-            s.name,
-            slot_of(v)
-        ));
+        return Err(module_choice_message(&v.name, id, None));
     }
     match v.causality {
         Causality::Parameter => {}
@@ -204,6 +200,46 @@ pub(super) fn entry_for_set(m: &Loaded, s: &SetArg) -> Result<(ParamEntry, f64),
         },
         si_value,
     ))
+}
+
+/// The entry a `--set` writes into `desc`, before any check: the value in
+/// the unit given, else the file's unit for it. `build-one` builds the
+/// registry of a file that does not build as it is from the description
+/// with these entries; [`entry_for_set`] then checks each against it.
+pub(super) fn unchecked_entry(desc: &Description, s: &SetArg) -> ParamEntry {
+    ParamEntry {
+        value: json_number(s.value),
+        unit: s
+            .unit
+            .clone()
+            .or_else(|| desc.parameters.get(&s.name).and_then(|e| e.unit.clone())),
+        provenance: Provenance::Assumed,
+        note: Some(SET_NOTE.into()),
+    }
+}
+
+/// A `--set` of a module choice (`module.pulsation=off`): modules are
+/// switched with `transform`, which also drops the parameters the old module
+/// used and copies those the new one needs. `choice` is the value given when
+/// it is a word (else the placeholder `<CHOICE>`).
+pub(super) fn module_choice_message(name: &str, machine: &str, choice: Option<&str>) -> String {
+    let slot = name.rsplit('.').next().unwrap_or(name);
+    format!(
+        "'{name}' is a module choice, not a value; switch modules with `fmu-export transform {machine} --modules {slot}={} --out <FILE>`",
+        choice.unwrap_or("<CHOICE>")
+    )
+}
+
+/// The module-choice message for a `--set NAME=WORD` whose name is a module
+/// slot (`module.<slot>`), which [`parse_set`] would call malformed (its
+/// value is not a number); `None` for any other `--set`.
+pub(super) fn module_word(s: &str, machine: &str) -> Option<String> {
+    let (name, value) = s.split_once('=')?;
+    let (name, value) = (name.trim(), value.trim());
+    let word = !value.is_empty() && value.chars().all(|c| c.is_alphanumeric() || c == '_');
+    let numeric = value.starts_with(|c: char| c.is_ascii_digit() || "+-.".contains(c));
+    (name.starts_with("module.") && word && !numeric)
+        .then(|| module_choice_message(name, machine, Some(value)))
 }
 
 /// `value unit` of a file entry for messages.

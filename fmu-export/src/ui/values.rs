@@ -5,8 +5,18 @@ use axial_piston_fmu::registry::{Causality, Registry, Start, VarType, Variable};
 use axial_piston_fmu::units;
 use fmu_export::fmt::fmt_human;
 
+/// The prefix of the Enumeration parameters that hold a module choice
+/// (`module.<slot>`, set in a description file's `modules`).
+const MODULE_PREFIX: &str = "module.";
+
+/// Whether `v` holds a module choice. Other Enumeration parameters
+/// (`fmu.input_range`, which every FMU has) are settings of the FMU that a
+/// description file does not choose: taking them for slots made `show` and
+/// `transform` offer a slot the model then refuses.
 pub(super) fn is_module_choice(v: &Variable) -> bool {
-    matches!(v.var_type, VarType::Enumeration(_)) && v.causality == Causality::Parameter
+    matches!(v.var_type, VarType::Enumeration(_))
+        && v.causality == Causality::Parameter
+        && v.name.starts_with(MODULE_PREFIX)
 }
 
 /// The module slot an Enumeration parameter chooses (its last dotted part,

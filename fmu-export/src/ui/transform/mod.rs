@@ -15,6 +15,7 @@ use axial_piston_fmu::description::Description;
 use super::args::Opts;
 use super::library::{load, machines_dir, resolve, scan, shown_path, LibEntry, Loaded};
 use super::set::entry_text;
+use super::values::module_vars;
 use super::write::{check_identifier, description_json};
 use super::{failed, usage, UiError, R};
 use plan::{Naming, Plan};
@@ -30,6 +31,12 @@ pub(super) fn cmd_transform(o: &Opts) -> R<()> {
     let path = resolve(machine, &dir)?;
     let src = load(&path)?;
     let src_id = src.desc.model_identifier.clone();
+    if module_vars(&src.registry).is_empty() {
+        return failed(format!(
+            "{src_id} has no module slots to switch: a {} is built from its parameters alone; change values with `fmu-export build-one {src_id} --set NAME=VALUE --out <DIR>`",
+            src.desc.kind
+        ));
+    }
     let mut changes = Vec::new();
     for (slot, choice) in &wanted {
         let c = plan::change(&src.registry, slot, choice).map_err(UiError::Failed)?;
