@@ -37,6 +37,19 @@ pub fn registry_for(
     }
 }
 
+/// [`registry_for`] with the warnings about a description that builds but
+/// looks wrong (a machine whose displacement at the largest swivel angle is
+/// above its catalogue displacement); each names the parameters at fault.
+pub fn registry_and_warnings(
+    desc: &Description,
+    resource_dir: Option<&Path>,
+) -> Result<(Registry, Vec<String>), BuildError> {
+    match kind_of(desc).map_err(BuildError::other)? {
+        Kind::Machine => crate::fmu::machine::registry_and_warnings(desc, resource_dir),
+        _ => registry_for(desc, resource_dir).map(|r| (r, Vec::new())),
+    }
+}
+
 /// A fresh model instance with start values.
 pub fn instantiate(
     desc: &Description,

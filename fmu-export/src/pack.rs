@@ -34,6 +34,9 @@ pub struct Prepared {
     pub html: String,
     /// Extra resources: (name inside `resources/`, source path).
     pub resources: Vec<(String, PathBuf)>,
+    /// What builds but looks wrong, each message starting with the file
+    /// name (the packer prints them; the FMU is built all the same).
+    pub warnings: Vec<String>,
 }
 
 impl Prepared {
@@ -93,8 +96,10 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
         .map_err(|e| in_file(desc_path, &format!("not UTF-8 text: {e}")))?;
     let desc = Description::parse(text).map_err(|e| in_file(desc_path, &e))?;
     let res_dir = resources_dir_of(desc_path);
-    let registry = axial_piston_fmu::models::registry_for(&desc, Some(&res_dir))
-        .map_err(|e| in_file(desc_path, &e.to_string()))?;
+    let (registry, warnings) =
+        axial_piston_fmu::models::registry_and_warnings(&desc, Some(&res_dir))
+            .map_err(|e| in_file(desc_path, &e.to_string()))?;
+    let warnings = warnings.iter().map(|w| in_file(desc_path, w)).collect();
     let guid = guid_of(&bytes);
     let xml = model_description_xml(&desc, &registry, &guid).map_err(|e| in_file(desc_path, &e))?;
     let model_html = axial_piston_fmu::models::documentation_html(&desc, Some(&res_dir))
@@ -129,6 +134,7 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
         xml,
         html,
         resources,
+        warnings,
     })
 }
 

@@ -700,3 +700,55 @@ fn module_choices_are_named_as_such() {
     assert!(!text(&o.stdout).contains("MODULES"), "{}", text(&o.stdout));
     let _ = fs::remove_dir_all(&out);
 }
+
+/// An end stop raised past the catalogue displacement builds, with a
+/// warning naming the angle, the catalogue displacement and the angle that
+/// reaches it; the library value gives none.
+#[test]
+fn end_stop_above_the_catalogue_displacement_warns() {
+    let out = lib_with_360("beta-max");
+    let lib = lib_so(&out);
+    let (d, _) = pv360();
+    let e = &d.parameters["swivel.beta_max"];
+    let beta = e.value.as_f64().unwrap();
+    let unit = e.unit.clone().unwrap();
+    // without pulsation tables, which another end stop would derive anew (slow)
+    let file = out.join("pvplus_360.json");
+    let mut j: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(&file).unwrap()).unwrap();
+    j["modules"]["pulsation"] = serde_json::json!("off");
+    fs::write(&file, j.to_string()).unwrap();
+    let warned = |set: &[&str]| {
+        let mut a = vec![
+            "build-one",
+            file.to_str().unwrap(),
+            "--lib",
+            lib.to_str().unwrap(),
+        ];
+        a.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        a.extend_from_slice(set);
+        let o = run(&a);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        text(&o.stderr)
+    };
+    let e = warned(&[]);
+    assert!(!e.contains("warning"), "{e}");
+    let raised = format!("swivel.beta_max={}{unit}", beta * 1.25);
+    let e = warned(&["--set", &raised]);
+    assert!(
+        e.contains("warning")
+            && e.contains("swivel.beta_max")
+            && e.contains("above machine.displacement_catalogue"),
+        "{e}"
+    );
+    // the angle that gives the catalogue displacement is the library's (to 0.5 %)
+    let at: f64 = e
+        .split("reached at ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("{e}"));
+    let beta_deg = units::to_si(beta, &unit, "rad").unwrap().to_degrees();
+    assert!((at / beta_deg - 1.0).abs() < 0.005, "{at} vs {beta_deg}");
+    let _ = fs::remove_dir_all(&out);
+}

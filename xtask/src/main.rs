@@ -71,6 +71,11 @@ fn rel(root: &Path, p: &Path) -> String {
     p.strip_prefix(root).unwrap_or(p).display().to_string()
 }
 
+/// A message with the workspace root taken off its paths.
+fn rel_text(root: &Path, msg: &str) -> String {
+    msg.replace(&format!("{}/", root.display()), "")
+}
+
 fn size_text(bytes: u64) -> String {
     if bytes >= 1 << 20 {
         format!("{:.1} MB", bytes as f64 / (1u64 << 20) as f64)
@@ -222,6 +227,9 @@ fn build_fmus(debug: bool, native: bool) -> Result<(), String> {
                 continue;
             }
         };
+        for w in &p.warnings {
+            eprintln!("warning: {}", rel_text(&root, w));
+        }
         let id = p.desc.model_identifier.clone();
         if let Some(first) = owner.get(&id) {
             failures.push(format!(

@@ -169,6 +169,13 @@ fn pack_copy(m: &Loaded, desc: &Description, lib: &Path, out: &Path) -> R<PathBu
             indent(&e.replace(&tmp_prefix, ""))
         ))
     })?;
+    for w in &prepared.warnings {
+        eprintln!(
+            "warning: {}: {}",
+            desc.model_identifier,
+            w.replace(&tmp_prefix, "")
+        );
+    }
     let lib_bytes = fmu_export::read_library(lib).map_err(UiError::Failed)?;
     fmu_export::write_fmu(&prepared, &lib_bytes, out).map_err(UiError::Failed)
 }

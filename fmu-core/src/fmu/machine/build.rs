@@ -27,6 +27,8 @@ pub(crate) struct Built {
     pub(crate) registry: Registry,
     pub(crate) choice: Choice,
     pub(crate) tables: Tables,
+    /// What builds but looks wrong ([`displacement_warning`]).
+    pub(crate) warnings: Vec<String>,
 }
 
 pub(crate) fn read_table(
@@ -191,18 +193,76 @@ pub(crate) fn build(desc: &Description, resource_dir: Option<&Path>) -> Result<B
     let registry = Registry::build(specs, enum_types)?;
     // Consistency checks that need several values: build the machine once.
     let values = registry.start_values();
-    Machine::from_values(&registry, &values, &tables)
+    let machine = Machine::from_values(&registry, &values, &tables)
         .map_err(|e| BuildError::other(format!("inconsistent machine: {e}")))?;
+    let lk = ValueLookup {
+        reg: &registry,
+        values: &values,
+    };
+    let catalogue = RatingParams::read(&lk, "").displacement_catalogue;
+    let warnings = displacement_warning(&machine, catalogue)
+        .into_iter()
+        .collect();
     Ok(Built {
         registry,
         choice,
         tables,
+        warnings,
     })
+}
+
+/// Relative excess of the displacement at the largest swivel angle over the
+/// catalogue displacement that is still quiet: the library derives the
+/// piston diameter from the catalogue displacement and rounds it (within
+/// 0.5 %).
+const DISPLACEMENT_TOLERANCE: f64 = 0.01;
+
+/// A warning when the displacement at the largest swivel angle exceeds the
+/// catalogue displacement `catalogue` [m3] by more than
+/// [`DISPLACEMENT_TOLERANCE`]: an end stop raised past what the catalogue
+/// machine reaches, so the FMU delivers more than the machine can. It names
+/// the angle [deg] at which the catalogue displacement is reached.
+fn displacement_warning(m: &Machine, catalogue: f64) -> Option<String> {
+    if m.v_max <= catalogue * (1.0 + DISPLACEMENT_TOLERANCE) {
+        return None;
+    }
+    let (name, stop) = if m.beta_max.abs() >= m.beta_min.abs() {
+        ("swivel.beta_max", m.beta_max)
+    } else {
+        ("swivel.beta_min", m.beta_min)
+    };
+    // |V(beta)| grows with |beta| up to the end stop: bisect for V = catalogue
+    let (mut lo, mut hi) = (0.0, stop.abs());
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if m.group.displacement(mid).abs() < catalogue {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(format!(
+        "{name} = {:.3} deg gives a displacement of {:.1} cm3, {:.0} % above machine.displacement_catalogue = {:.1} cm3: the FMU delivers more than the catalogue machine; the catalogue displacement is reached at {:.3} deg (lower {name}, or correct machine.displacement_catalogue)",
+        stop.to_degrees(),
+        m.v_max * 1e6,
+        (m.v_max / catalogue - 1.0) * 100.0,
+        catalogue * 1e6,
+        lo.to_degrees() * stop.signum()
+    ))
 }
 
 /// The registry of a machine description.
 pub fn registry(desc: &Description, resource_dir: Option<&Path>) -> Result<Registry, BuildError> {
     build(desc, resource_dir).map(|b| b.registry)
+}
+
+/// The registry of a machine description and the warnings about a machine
+/// that builds but looks wrong (the packer prints them).
+pub fn registry_and_warnings(
+    desc: &Description,
+    resource_dir: Option<&Path>,
+) -> Result<(Registry, Vec<String>), BuildError> {
+    build(desc, resource_dir).map(|b| (b.registry, b.warnings))
 }
 
 /// Name lookup over a registry and a value store (construction only).

@@ -9,6 +9,6 @@ pub mod declarations;
 pub mod docs;
 
 pub use adapter::{MachineModel, LOW_PRESSURE_WARNING};
-pub use build::registry;
+pub use build::{registry, registry_and_warnings};
 pub use declarations::{parameter_specs, parameter_specs_for, Choice};
 pub use docs::documentation_html;
