@@ -219,9 +219,29 @@ pub fn to_si(value: f64, given: &str, si: &str) -> Result<f64, String> {
         .chain(unit.displays.iter().map(|d| d.name))
         .collect();
     Err(format!(
-        "unit '{given}' is not allowed here; allowed: {}",
+        "unit '{given}' is not allowed here{}; allowed: {}",
+        not_taken_hint(given),
         allowed.join(", ")
     ))
+}
+
+/// Pa per psi.
+const PSI: f64 = 6894.757293168;
+
+/// Why a unit people often write is not in the table, with the conversion
+/// (" (...)"), or "". psi is refused here as in measured-data files (the
+/// Python package's `units.py`): those need the pressure reference, gauge or
+/// absolute, written into the unit (`bar(g)`), and psi would need the same
+/// (psig/psia) for a factor nobody in this library's data uses.
+pub fn not_taken_hint(given: &str) -> String {
+    if given.trim().to_lowercase().starts_with("psi") {
+        format!(
+            " (psi is not taken, as in measured-data files: convert, 1 psi = {:.7} bar)",
+            PSI / 1e5
+        )
+    } else {
+        String::new()
+    }
 }
 
 /// Convert an SI value to a display unit of `si`.
@@ -256,6 +276,8 @@ mod tests {
         assert!((from_si(0.349_065_850_398_865_9, "rad", "deg").unwrap() - 20.0).abs() < 1e-12);
         let e = to_si(1.0, "psi", "Pa").unwrap_err();
         assert!(e.contains("psi") && e.contains("bar"), "{e}");
+        // the conversion, as the measured-data reader gives it
+        assert!(e.contains("1 psi = 0.0689476 bar"), "{e}");
     }
 
     #[test]

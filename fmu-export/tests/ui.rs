@@ -322,6 +322,7 @@ fn errors_name_the_thing_and_fail() {
         e.contains("psi") && e.contains(&p.name) && e.contains("bar") && e.contains("Pa"),
         "{e}"
     );
+    assert!(e.contains("1 psi = 0.0689476 bar"), "the conversion: {e}");
 
     // Out of range: the range in display units.
     let v = settable(&r)

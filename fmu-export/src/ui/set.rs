@@ -156,8 +156,9 @@ pub(super) fn entry_for_set(m: &Loaded, s: &SetArg) -> Result<(ParamEntry, f64),
                 .unwrap_or_else(|| si.to_string());
             if !allowed.contains(&given.as_str()) {
                 return Err(format!(
-                    "wrong unit '{given}' for '{}'; allowed units: {}",
+                    "wrong unit '{given}' for '{}'{}; allowed units: {}",
                     s.name,
+                    units::not_taken_hint(&given),
                     allowed.join(", ")
                 ));
             }
