@@ -5,11 +5,12 @@ use std::fs;
 use std::io::{self, Write};
 use std::path::{Component, Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
 
 use axial_piston_fmu::description::{guid_of, Description};
 use axial_piston_fmu::registry::Registry;
 use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, System, ZipWriter};
+use zip::{CompressionMethod, DateTime, System, ZipArchive, ZipWriter};
 
 use crate::binaries::PlatformBinary;
 use crate::docs::documentation_html;
@@ -40,6 +41,9 @@ pub struct Prepared {
     pub datasheet: Option<String>,
     /// Extra resources: (name inside `resources/`, source path).
     pub resources: Vec<(String, PathBuf)>,
+    /// What builds but looks wrong, each message starting with the file
+    /// name (the packer prints them; the FMU is built all the same).
+    pub warnings: Vec<String>,
 }
 
 impl Prepared {
@@ -123,8 +127,10 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
         .map_err(|e| in_file(desc_path, &format!("not UTF-8 text: {e}")))?;
     let desc = Description::parse(text).map_err(|e| in_file(desc_path, &e))?;
     let res_dir = resources_dir_of(desc_path);
-    let registry = axial_piston_fmu::models::registry_for(&desc, Some(&res_dir))
-        .map_err(|e| in_file(desc_path, &e.to_string()))?;
+    let (registry, warnings) =
+        axial_piston_fmu::models::registry_and_warnings(&desc, Some(&res_dir))
+            .map_err(|e| in_file(desc_path, &e.to_string()))?;
+    let warnings = warnings.iter().map(|w| in_file(desc_path, w)).collect();
     let guid = guid_of(&bytes);
     let xml = model_description_xml(&desc, &registry, &guid).map_err(|e| in_file(desc_path, &e))?;
     let model_html = axial_piston_fmu::models::documentation_html(&desc, Some(&res_dir))
@@ -161,6 +167,7 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
         model_html,
         datasheet: None,
         resources,
+        warnings,
     })
 }
 
@@ -215,18 +222,74 @@ pub fn fmu_bytes_with(
     let zip_err = |e: zip::result::ZipError| in_file(&p.desc_path, &format!("writing zip: {e}"));
     let mut zw = ZipWriter::new(io::Cursor::new(Vec::new()));
     for (name, (data, mode)) in &entries {
-        let opts = SimpleFileOptions::default()
-            .compression_method(CompressionMethod::Deflated)
-            .compression_level(Some(6))
-            .last_modified_time(DateTime::DEFAULT)
-            .unix_permissions(*mode)
-            .system(System::Unix)
-            .large_file(false);
-        zw.start_file(name.as_str(), opts).map_err(zip_err)?;
+        if data.len() >= REUSE_DEFLATE_FROM {
+            let single = deflated_once(data, *mode).map_err(zip_err)?;
+            let mut src = ZipArchive::new(io::Cursor::new(single)).map_err(zip_err)?;
+            let file = src.by_index_raw(0).map_err(zip_err)?;
+            zw.raw_copy_file_rename(file, name).map_err(zip_err)?;
+            continue;
+        }
+        zw.start_file(name.as_str(), entry_options(*mode))
+            .map_err(zip_err)?;
         zw.write_all(data)
             .map_err(|e| in_file(&p.desc_path, &format!("writing zip entry {name}: {e}")))?;
     }
     Ok(zw.finish().map_err(zip_err)?.into_inner())
+}
+
+/// How every entry is stored (see [`fmu_bytes`]).
+fn entry_options(mode: u32) -> SimpleFileOptions {
+    SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .compression_level(Some(6))
+        .last_modified_time(DateTime::DEFAULT)
+        .unix_permissions(mode)
+        .system(System::Unix)
+        .large_file(false)
+}
+
+/// Entries of at least this many bytes are deflated once per process and
+/// copied compressed into every FMU that packs the same bytes: deflating the
+/// same shared library (about 2.5 MB) into each of the 40 FMUs was most of a
+/// no-change `cargo xtask build-fmus`. Deflate is deterministic, so the copy
+/// is byte for byte what deflating again gives (test
+/// `reused_deflate_gives_the_same_bytes`).
+const REUSE_DEFLATE_FROM: usize = 256 * 1024;
+
+/// One deflated entry kept for reuse: its data, its Unix mode and the
+/// one-entry zip that holds it compressed.
+struct Deflated {
+    data: Vec<u8>,
+    mode: u32,
+    zip: Vec<u8>,
+}
+
+/// The deflated entries kept for reuse: a few at most (one library per
+/// platform), the oldest dropped first.
+static DEFLATED: Mutex<Vec<Deflated>> = Mutex::new(Vec::new());
+
+/// A one-entry zip holding `data` stored as [`entry_options`]`(mode)`,
+/// deflated on the first call for these bytes and reused after.
+fn deflated_once(data: &[u8], mode: u32) -> zip::result::ZipResult<Vec<u8>> {
+    // A poisoned lock only means another thread panicked while holding it;
+    // the list is valid at every point, so keep using it.
+    let mut memo = DEFLATED.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(d) = memo.iter().find(|d| d.mode == mode && d.data == data) {
+        return Ok(d.zip.clone());
+    }
+    let mut zw = ZipWriter::new(io::Cursor::new(Vec::new()));
+    zw.start_file("entry", entry_options(mode))?;
+    zw.write_all(data)?;
+    let z = zw.finish()?.into_inner();
+    if memo.len() >= 4 {
+        memo.remove(0);
+    }
+    memo.push(Deflated {
+        data: data.to_vec(),
+        mode,
+        zip: z.clone(),
+    });
+    Ok(z)
 }
 
 /// Write `data` to `dest` atomically: into a temporary file in the same
@@ -311,7 +374,13 @@ fn strip(lib_so: &Path) -> Result<PathBuf, String> {
         .map(|n| n.to_string_lossy().to_string())
         .unwrap_or_default();
     let debug = lib_so.with_file_name(format!("{name}.debug"));
-    let stripped = lib_so.with_file_name(format!(".{name}.stripped.tmp"));
+    // Unique per process and call: two packers stripping the same library
+    // at once (parallel tests running build-one) must not share, and
+    // remove, each other's copy.
+    static STRIPPED: AtomicUsize = AtomicUsize::new(0);
+    let n = STRIPPED.fetch_add(1, Ordering::Relaxed);
+    let stripped =
+        lib_so.with_file_name(format!(".{name}.{}-{n}.stripped.tmp", std::process::id()));
     let objcopy = |args: &[&std::ffi::OsStr]| -> Result<(), String> {
         let out = std::process::Command::new("objcopy")
             .args(args)
