@@ -275,12 +275,6 @@ pub struct Forces {
     /// Sums over the pistons (`pistons` mode; set by the caller, see
     /// [`Machine::forces_with_pistons`]).
     pub bank: PistonSums,
-    /// Servo spring force [N] (compression positive).
-    pub f_spring: f64,
-    /// Load on the swivel bearing [N] ([`Machine::bearing_load`]).
-    pub bearing_load: f64,
-    /// Friction on the swivel at this operating point.
-    pub friction: FrictionLevels,
 }
 
 impl Forces {
@@ -354,7 +348,6 @@ impl Machine {
             let ks = s.mechanism.kinematics(beta);
             let force = self.scale[1] * s.k * (s.free_length - s.length(ks.x)).max(0.0);
             f.t_spring = force * ks.dx;
-            f.f_spring = force;
         }
         let (j_pg, t_pg) = self.group.inertia(beta, dbeta, phi, inp.w, 0.0);
         f.t_group = self.scale[2] * t_pg;
@@ -362,17 +355,34 @@ impl Machine {
         let lever = self.pulsation_lever(inp, beta, phi);
         f.t_pulsation = lever * (inp.pb - inp.pa).abs();
         f.q_swivel = lever * dbeta;
-        let a = self.group.piston_area() * self.group.pistons() as f64 / 2.0;
-        let pumping = a * ((inp.pa - inp.pcase).abs() + (inp.pb - inp.pcase).abs());
-        self.set_friction(inp, &mut f, pumping);
         f
     }
 
-    /// The swivel bearing's load [N] with the pumping pistons' axial force
-    /// `pumping` [N]: that force, the setting pistons' and the servo
-    /// spring's forces and the side moment `Mx` over the bearing span, as
-    /// magnitudes added (an upper bound: the directions are not resolved).
-    pub fn bearing_load(&self, f: &Forces, pumping: f64) -> f64 {
+    /// Servo spring force [N] at `beta` (compression positive; 0 without).
+    fn spring_force(&self, beta: f64) -> f64 {
+        self.spring.as_ref().map_or(0.0, |s| {
+            let x = s.mechanism.kinematics(beta).x;
+            self.scale[1] * s.k * (s.free_length - s.length(x)).max(0.0)
+        })
+    }
+
+    /// The pumping pistons' axial force [N]: `z/2 A (|p_A - p_case| + |p_B -
+    /// p_case|)` (half the pistons on each kidney), in `pistons` mode their
+    /// own sum `A sum (p_i - p_case)` from `f`.
+    fn pumping_force(&self, inp: &Inputs, f: &Forces) -> f64 {
+        if self.bank.is_some() {
+            return f.bank.axial_force;
+        }
+        let a = self.group.piston_area() * self.group.pistons() as f64 / 2.0;
+        a * ((inp.pa - inp.pcase).abs() + (inp.pb - inp.pcase).abs())
+    }
+
+    /// Load on the swivel bearing [N] at swivel angle `beta` with the forces
+    /// `f`: the pumping pistons' axial force, the setting pistons' and the
+    /// servo spring's forces and the side moment `Mx` over the bearing span,
+    /// as magnitudes added (an upper bound: the directions are not
+    /// resolved).
+    pub fn bearing_load(&self, inp: &Inputs, beta: f64, f: &Forces) -> f64 {
         let setting: f64 = f.pistons[..self.pistons.len()]
             .iter()
             .map(|p| p.force.abs())
@@ -382,13 +392,17 @@ impl Machine {
         } else {
             0.0
         };
-        pumping.abs() + setting + f.f_spring.abs() + side
+        self.pumping_force(inp, f).abs() + setting + self.spring_force(beta).abs() + side
     }
 
-    /// Fill `f.bearing_load` and `f.friction` (bearing and seals) for the
-    /// pumping pistons' axial force `pumping` [N].
-    fn set_friction(&self, inp: &Inputs, f: &mut Forces, pumping: f64) {
-        f.bearing_load = self.bearing_load(f, pumping);
+    /// The friction on the swivel at swivel angle `beta` with the forces
+    /// `f` (bearing under its load, seals under their pressures). Without
+    /// load or seal terms the levels are the constant ones, and the load is
+    /// not computed (the hot path).
+    pub fn friction_at(&self, inp: &Inputs, beta: f64, f: &Forces) -> FrictionLevels {
+        if !self.friction_depends_on_state() {
+            return self.friction.levels(0.0, &[]);
+        }
         let mut seals = [(SealFriction::default(), 0.0, 0.0); 2];
         for (i, sp) in self.pistons.iter().enumerate() {
             let p = match sp.pressure {
@@ -397,9 +411,17 @@ impl Machine {
             };
             seals[i] = (sp.seal, p - inp.pcase, f.pistons[i].dx);
         }
-        f.friction = self
-            .friction
-            .levels(f.bearing_load, &seals[..self.pistons.len()]);
+        let load = self.bearing_load(inp, beta, f);
+        self.friction.levels(load, &seals[..self.pistons.len()])
+    }
+
+    /// Whether the friction depends on the operating point (a load
+    /// coefficient or a seal): see [`Machine::friction_at`].
+    pub fn friction_depends_on_state(&self) -> bool {
+        let seal = |s: &SealFriction| *s != SealFriction::default();
+        self.friction.mu_coulomb != 0.0
+            || self.friction.mu_stiction != 0.0
+            || self.pistons.iter().any(|p| seal(&p.seal))
     }
 
     /// [`Machine::forces`] in `pistons` mode: the chamber states `zs` (one
@@ -418,8 +440,6 @@ impl Machine {
         if self.bank.is_some() {
             f.bank = self.piston_sums(inp, (beta, dbeta, phi), zs, rates);
             f.t_pulsation = self.scale[3] * f.bank.moment;
-            let axial = f.bank.axial_force;
-            self.set_friction(inp, &mut f, axial);
         }
         f
     }

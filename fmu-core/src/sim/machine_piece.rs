@@ -146,7 +146,8 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
         dy[IPHI] = self.inp.w;
         match self.mode {
             SwivelMode::Free { .. } => {
-                let (t_fric, _) = reactions(self.mode, f.active(), dbeta, &f.friction);
+                let fr = self.m.friction_at(self.inp, beta, &f);
+                let (t_fric, _) = reactions(self.mode, f.active(), dbeta, &fr);
                 dy[IB] = dbeta;
                 dy[IV] = (f.active() + t_fric) / f.j_eff;
             }
@@ -256,7 +257,8 @@ impl<const N: usize> Piece<'_, N> {
             }
             SwivelMode::Stuck => {
                 let f = self.forces_at(y, 0.0);
-                let (t, stiction) = (f.active(), f.friction.stiction);
+                let stiction = self.m.friction_at(self.inp, y[IB], &f).stiction;
+                let t = f.active();
                 g[0] = t - stiction;
                 g[1] = -t - stiction;
                 2
@@ -281,7 +283,8 @@ impl<const N: usize> Piece<'_, N> {
             return;
         }
         let f = self.forces_at(y, 0.0);
-        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &f.friction);
+        let fr = m.friction_at(self.inp, y[IB], &f);
+        let new = at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &fr);
         if new != mode {
             log.log(
                 Severity::Info,
@@ -340,7 +343,8 @@ impl<const N: usize> Piece<'_, N> {
         y[IV] = 0.0;
         let f = self.forces_at(y, 0.0);
         let ta = f.active();
-        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &f.friction);
+        let fr = m.friction_at(self.inp, y[IB], &f);
+        let mut new = at_rest_mode(y[IB], m.beta_min, m.beta_max, ta, &fr);
         if !matches!(old, SwivelMode::Free { .. }) && new == old {
             // Released exactly at the threshold: move in the torque's direction.
             new = SwivelMode::Free {
@@ -381,10 +385,12 @@ impl<const N: usize> Piece<'_, N> {
             return;
         };
         let f = self.forces_at(y, y[IV]);
-        let (tf, _) = reactions(self.mode, f.active(), y[IV], &f.friction);
+        let fr = self.m.friction_at(self.inp, y[IB], &f);
+        let (tf, _) = reactions(self.mode, f.active(), y[IV], &fr);
         let decel = (f.active() + tf) * dir < 0.0;
         let at_rest = self.forces_at(y, 0.0);
-        if decel && at_rest.active().abs() <= at_rest.friction.stiction {
+        let stiction = self.m.friction_at(self.inp, y[IB], &at_rest).stiction;
+        if decel && at_rest.active().abs() <= stiction {
             y[IV] = 0.0;
             self.mode = SwivelMode::Stuck;
             log.log(

@@ -324,7 +324,13 @@ impl MachineModel {
                 dir: y[IV].signum(),
             }
         } else {
-            at_rest_mode(y[IB], m.beta_min, m.beta_max, f.active(), &f.friction)
+            at_rest_mode(
+                y[IB],
+                m.beta_min,
+                m.beta_max,
+                f.active(),
+                &m.friction_at(&inp, y[IB], &f),
+            )
         };
         self.dynamic.time = self.start_time;
         self.dynamic.y = y;

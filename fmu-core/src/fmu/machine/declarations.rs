@@ -10,7 +10,7 @@ use crate::model::fluid::Fluid;
 use crate::model::losses::PortResult;
 use crate::model::machine::{Forces, Inputs, Machine};
 use crate::model::modules::{self, SLOTS};
-use crate::model::swivel::{reactions, SwivelMode};
+use crate::model::swivel::{reactions, FrictionLevels, SwivelMode};
 use crate::model::valve_plate::ValvePlate;
 use crate::params::{declare_params, ParamSpec, Provenance};
 use crate::registry::VarSpec;
@@ -370,6 +370,9 @@ pub(crate) struct OutputCtx<'a> {
     /// Friction and end-stop reaction torques on the swivel [N.m].
     pub(crate) t_fric: f64,
     pub(crate) t_stop: f64,
+    /// The friction levels and the bearing load [N] at this point.
+    pub(crate) friction: FrictionLevels,
+    pub(crate) bearing_load: f64,
     pub(crate) pr: PortResult,
     /// Displacement at the current swivel angle [m3].
     pub(crate) disp: f64,
@@ -389,7 +392,9 @@ impl<'a> OutputCtx<'a> {
             0.0
         };
         let f = forces_at(m, &inp, &y, dbeta);
-        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &f.friction);
+        let friction = m.friction_at(&inp, y[IB], &f);
+        let bearing_load = m.bearing_load(&inp, y[IB], &f);
+        let (t_fric, t_stop) = reactions(mode, f.active(), dbeta, &friction);
         let ddbeta = if matches!(mode, SwivelMode::Free { .. }) {
             (f.active() + t_fric) / f.j_eff
         } else {
@@ -406,6 +411,8 @@ impl<'a> OutputCtx<'a> {
             f,
             t_fric,
             t_stop,
+            friction,
+            bearing_load,
             pr,
             disp,
         }
@@ -535,8 +542,8 @@ const MACHINE_LAST: &[Output] = outputs![
     "power.loss_leakage", "W", "Internal and external leakage loss", SPEED_PORTS_CASE => |c, _| c.pr.loss_leak_internal + c.pr.loss_leak_external;
     "power.shaft", "W", "Mechanical power into the machine at the shaft", Deps::AllPressures => |c, _| c.pr.torque * c.inp.w;
     "power.swivel", "W", "Power the swivel side takes from the shaft and the ports beyond power.loss (shaft + port power - power.loss): the pulsation torque's work through the swivel flow, the setting pistons' swept volumes, the pumping pistons' inertia, less the setting-chamber leakage leaving at case pressure", Deps::AllPressures => |c, _| c.pr.torque * c.inp.w + c.inp.pa * c.pr.q_a + c.inp.pb * c.pr.q_b + c.inp.pcase * c.pr.q_case - c.pr.loss_total();
-    "swivel.bearing_load", "N", "Load on the swivel bearing: the pumping pistons' axial force, the setting pistons' and servo spring's forces and the side moment over friction.bearing_span, magnitudes added", Deps::AllPressures => |c, _| c.f.bearing_load;
-    "torque.friction_limit", "N.m", "Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals' through their levers)", Deps::AllPressures => |c, _| c.f.friction.stiction;
+    "swivel.bearing_load", "N", "Load on the swivel bearing: the pumping pistons' axial force, the setting pistons' and servo spring's forces and the side moment over friction.bearing_span, magnitudes added", Deps::AllPressures => |c, _| c.bearing_load;
+    "torque.friction_limit", "N.m", "Largest friction torque the swivel can hold at rest at this operating point (bearing stiction under its load plus the seals' through their levers)", Deps::AllPressures => |c, _| c.friction.stiction;
     "power.swivel_friction", "W", "Power dissipated by the swivel bearing and the setting pistons' seals (>= 0; part of power.swivel)", Deps::AllPressures => |c, _| -c.t_fric * c.dbeta;
 ];
 

@@ -96,7 +96,7 @@ fn evaluate(m: &Machine, inp: &Inputs, y: &State) -> (State, Powers) {
     let (beta, dbeta) = (y[IB], y[IV]);
     let p_state = [y[IP], y[IP + 1]];
     let f = m.forces(inp, beta, dbeta, y[IPHI], p_state);
-    let (t_fric, _) = reactions(mode, f.active(), dbeta, &f.friction);
+    let (t_fric, _) = reactions(mode, f.active(), dbeta, &m.friction_at(inp, beta, &f));
     let r = m.ports(inp, (beta, dbeta, dy[IV], y[IPHI]), &f);
     let mut p = Powers {
         shaft: r.torque * inp.w,

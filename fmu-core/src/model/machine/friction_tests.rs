@@ -271,7 +271,8 @@ fn seal_friction_dissipates_what_the_seals_do() {
     for (beta, dbeta) in [(5.0 * DEG, 0.8), (14.0 * DEG, -1.7)] {
         let f = mach.forces(&inp, beta, dbeta, 0.3, [0.0; 2]);
         let dir = dbeta.signum();
-        let (t_fric, _) = reactions(SwivelMode::Free { dir }, f.active(), dbeta, &f.friction);
+        let fr = mach.friction_at(&inp, beta, &f);
+        let (t_fric, _) = reactions(SwivelMode::Free { dir }, f.active(), dbeta, &fr);
         let mut seals = 0.0;
         for (i, sp) in mach.pistons.iter().enumerate() {
             let d = 1e-6;

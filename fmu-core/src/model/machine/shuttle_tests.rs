@@ -32,7 +32,9 @@ fn a_motor_fed_at_either_port_keeps_its_stroke_back_force() {
     let sp = &mach.pistons[0];
     let (p_hi, p_lo, p_ch) = (250e5, 5e5, 80e5);
     let force = |mach: &crate::model::machine::Machine, pa: f64, pb: f64| {
-        mach.forces(&ports(pa, pb), 10.0 * DEG, 0.0, 0.0, [0.0; 2]).pistons[0].force
+        mach.forces(&ports(pa, pb), 10.0 * DEG, 0.0, 0.0, [0.0; 2])
+            .pistons[0]
+            .force
     };
     let control = (p_ch - 1e5) * sp.a_control;
     let bias_hi = (p_hi - 1e5) * sp.a_bias;
@@ -70,6 +72,10 @@ fn higher_port_selection_is_smooth_where_the_ports_meet() {
         let da = (b.at(pa + h, pb) - b.at(pa - h, pb)) / (2.0 * h);
         let db = (b.at(pa, pb + h) - b.at(pa, pb - h)) / (2.0 * h);
         assert!((-1e-9..=1.0 + 1e-9).contains(&da), "{pa}: dp/dpA {da}");
-        assert!((da + db - 1.0).abs() < 1e-6, "{pa}: the rates sum to {}", da + db);
+        assert!(
+            (da + db - 1.0).abs() < 1e-6,
+            "{pa}: the rates sum to {}",
+            da + db
+        );
     }
 }
