@@ -47,24 +47,9 @@ pub struct Point {
 
 /// Evaluate one point: `dp` [Pa], `speed` [rad/s], `beta` [rad].
 pub fn point(rig: &Rig, op: Operation, dp: f64, speed: f64, beta: f64) -> Result<Point, String> {
-    // A pump takes in at A and delivers at B; a motor is fed at A and
-    // returns at B (positive speed, positive angle). The case is at the
-    // low pressure, so the net hydraulic power is dp times the flow.
-    let (pa, pb) = match op {
-        Operation::Pump => (P_LOW, P_LOW + dp),
-        Operation::Motor => (P_LOW + dp, P_LOW),
-    };
-    let mut run = rig.instance(
-        &[
-            ("swivel.beta_start", beta),
-            ("shaft_speed", speed),
-            ("p_A", pa),
-            ("p_B", pb),
-            ("p_case", P_LOW),
-            ("chamber_A.p_measured", P_LOW),
-        ],
-        PULSATION_OFF,
-    )?;
+    // the case is at the low pressure, so the net hydraulic power is dp
+    // times the flow
+    let mut run = rig.operating_point(op, (dp, speed, beta), PULSATION_OFF)?;
     run.initialize(RTOL)?;
     let disp = run.get("displacement")?;
     let torque = run.get("shaft_torque")?;

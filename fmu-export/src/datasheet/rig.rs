@@ -8,6 +8,9 @@ use axial_piston_fmu::description::Description;
 use axial_piston_fmu::fmu::machine::MachineModel;
 use axial_piston_fmu::slave::{NullLogger, SimModel, StepOutcome};
 
+use super::efficiency::P_LOW;
+use super::Operation;
+
 /// `module.pulsation` items (1-based, as in the Enumeration type).
 pub const PULSATION_OFF: i32 = 1;
 /// `module.pulsation = pistons`: every displacement chamber a state.
@@ -65,6 +68,34 @@ impl Rig {
             .ok_or("the machine has no module.pulsation")?;
         m.values_mut().integers[slot] = pulsation;
         Ok(Run { m, t: 0.0 })
+    }
+}
+
+impl Rig {
+    /// A fresh instance at an operating point: pressure difference `dp`
+    /// [Pa] over the low pressure `P_LOW` (a pump takes in at A and
+    /// delivers at B, a motor is fed at A; the case and setting chamber at
+    /// the low pressure), shaft speed `speed` [rad/s], swivel angle `beta`
+    /// [rad] and `module.pulsation` item `pulsation`.
+    pub fn operating_point(
+        &self,
+        op: Operation,
+        (dp, speed, beta): (f64, f64, f64),
+        pulsation: i32,
+    ) -> Result<Run, String> {
+        let (pa, pb) = match op {
+            Operation::Pump => (P_LOW, P_LOW + dp),
+            Operation::Motor => (P_LOW + dp, P_LOW),
+        };
+        let reals = [
+            ("swivel.beta_start", beta),
+            ("shaft_speed", speed),
+            ("p_A", pa),
+            ("p_B", pb),
+            ("p_case", P_LOW),
+            ("chamber_A.p_measured", P_LOW),
+        ];
+        self.instance(&reals, pulsation)
     }
 }
 

@@ -9,7 +9,6 @@
 
 use std::f64::consts::TAU;
 
-use super::efficiency::P_LOW;
 use super::rig::{Rig, PULSATION_PISTONS};
 use super::Operation;
 
@@ -49,21 +48,7 @@ pub struct Ripple {
 /// Run the piston-resolved model at `dp` [Pa], `speed` [rad/s], full angle.
 pub fn ripple(rig: &Rig, op: Operation, dp: f64, speed: f64, beta: f64) -> Result<Ripple, String> {
     let z = rig.start_int("pumping_group.z")?.max(1) as usize;
-    let (pa, pb) = match op {
-        Operation::Pump => (P_LOW, P_LOW + dp),
-        Operation::Motor => (P_LOW + dp, P_LOW),
-    };
-    let mut run = rig.instance(
-        &[
-            ("swivel.beta_start", beta),
-            ("shaft_speed", speed),
-            ("p_A", pa),
-            ("p_B", pb),
-            ("p_case", P_LOW),
-            ("chamber_A.p_measured", P_LOW),
-        ],
-        PULSATION_PISTONS,
-    )?;
+    let mut run = rig.operating_point(op, (dp, speed, beta), PULSATION_PISTONS)?;
     run.initialize(RTOL)?;
     let per_rev = z * SAMPLES_PER_PISTON;
     let h = TAU / speed.abs() / per_rev as f64;
