@@ -557,9 +557,12 @@ impl Registry {
 
     /// The policy for inputs outside their range in `values`.
     pub fn input_range(&self, values: &Values) -> InputRange {
-        let v = self
-            .by_name(INPUT_RANGE)
-            .and_then(|v| values.integers.get(v.slot));
+        // `build` declares it last: no hash lookup on every fmi2SetReal
+        let var = match self.variables.last() {
+            Some(v) if v.name == INPUT_RANGE => Some(v),
+            _ => self.by_name(INPUT_RANGE),
+        };
+        let v = var.and_then(|v| values.integers.get(v.slot));
         if v == Some(&(InputRange::Clamp as i32)) {
             InputRange::Clamp
         } else {
