@@ -591,6 +591,8 @@ impl Machine {
 }
 
 #[cfg(test)]
+mod breakaway_tests;
+#[cfg(test)]
 mod chamber_tests;
 #[cfg(test)]
 mod energy_tests;

@@ -191,7 +191,8 @@ impl Machine {
         let l = &self.losses;
         let dp = inp.pb - inp.pa;
         let q_x = l.k_int * dp;
-        let t_f = l.friction_torque(inp.w, dp);
+        // the pistons' torque is the hydraulic torque static friction holds
+        let t_f = l.friction_torque(inp.w, dp, s.torque);
         PortResult {
             q_a: s.q_a - q_x,
             q_b: s.q_b + q_x,

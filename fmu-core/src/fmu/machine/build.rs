@@ -8,8 +8,8 @@ use std::sync::Arc;
 use crate::description::{BuildError, Description, DescriptionError, DescriptionErrors};
 use crate::fmu::machine::declarations::{
     chamber_prefix, input_specs, output_specs, parameter_specs, piston_prefix, read_choice,
-    union_specs, widest, BearingFrictionParams, ChamberParams, Choice, LossParams, OilParams,
-    RatingParams, ScaleParams, SealParams, ShuttleParams, SwivelParams, G_OTHER, G_PULS,
+    union_specs, widest, BearingFrictionParams, BreakawayParams, ChamberParams, Choice, LossParams,
+    OilParams, RatingParams, ScaleParams, SealParams, ShuttleParams, SwivelParams, G_OTHER, G_PULS,
 };
 use crate::model::losses::LossModel;
 use crate::model::machine::{
@@ -448,6 +448,7 @@ impl Machine {
         }
         let v_max = group.displacement(beta_abs_max).abs();
         let loss = LossParams::read(&lk, "");
+        let breakaway = BreakawayParams::read(&lk, "");
         let bank = if pulsation == PulsationMode::Pistons {
             let range = (beta_min, beta_max);
             let (v_comp, k_ext) = (loss.compression_volume, loss.leak_external);
@@ -498,6 +499,8 @@ impl Machine {
                 c_visc: loss.friction_viscous,
                 t_coulomb: loss.friction_coulomb,
                 c_press: loss.friction_pressure,
+                t_breakaway: breakaway.friction_breakaway,
+                c_breakaway: breakaway.friction_breakaway_pressure,
                 v_max,
                 w_smooth: loss.speed_smoothing,
             },

@@ -124,9 +124,13 @@ pub(crate) fn widest(base: &Choice) -> Choice {
 /// The parameters of every module (generic machines), without duplicates.
 pub(crate) fn union_specs(base: &Choice) -> Vec<ParamSpec> {
     let mut out: Vec<ParamSpec> = Vec::new();
+    // last in the union too, so the other choices' parameters keep their
+    // value references
+    let late = BreakawayParams::specs("");
     let mut add = |c: &Choice| {
         for s in parameter_specs(c) {
-            if !out.iter().any(|o| o.name == s.name) {
+            let is_late = late.iter().any(|l| l.name == s.name);
+            if !is_late && !out.iter().any(|o| o.name == s.name) {
                 out.push(s);
             }
         }
@@ -141,6 +145,7 @@ pub(crate) fn union_specs(base: &Choice) -> Vec<ParamSpec> {
             add(&c);
         }
     }
+    out.extend(late);
     out
 }
 
@@ -230,7 +235,16 @@ declare_params! {
         friction_viscous: "losses.friction_viscous", "N.m.s/rad", G_LOSS, "Viscous shaft friction coefficient".range(0.0, 100.0);
         friction_coulomb: "losses.friction_coulomb", "N.m", G_LOSS, "Constant Coulomb shaft friction torque".range(0.0, 1e4);
         friction_pressure: "losses.friction_pressure", "1", G_LOSS, "Pressure-dependent shaft friction: torque = value * Vmax * |pB - pA| / (2 pi)".range(0.0, 0.5);
-        speed_smoothing: "losses.speed_smoothing", "rad/s", G_LOSS, "Speed over which the Coulomb shaft friction fades in around standstill".range(1e-3, 100.0).default(1.0, Provenance::Assumed, "numerical smoothing");
+        speed_smoothing: "losses.speed_smoothing", "rad/s", G_LOSS, "Speed scale of the shaft's standstill region: the dry friction fades in over it and its Stribeck rise towards the breakaway torque decays with it".range(1e-3, 100.0).default(1.0, Provenance::Assumed, "numerical smoothing");
+    }
+}
+
+declare_params! {
+    /// Breakaway (starting) friction of the shaft, after `LossParams` in the
+    /// registry order (appended last so older value references stay).
+    pub struct BreakawayParams {
+        friction_breakaway: "losses.friction_breakaway", "N.m", G_LOSS, "Constant part of the shaft's breakaway (starting) friction torque T_b0; the breakaway torque is never below the Coulomb torque".range(0.0, 1e4).default(0.0, Provenance::Assumed, "no data: the starting friction equals the Coulomb friction");
+        friction_breakaway_pressure: "losses.friction_breakaway_pressure", "1", G_LOSS, "Pressure-dependent breakaway friction: T_b = max(T_c, friction_breakaway + value * Vmax * |pB - pA| / (2 pi))".range(0.0, 0.5).default(0.0, Provenance::Assumed, "no data: the starting friction equals the Coulomb friction");
     }
 }
 
@@ -280,6 +294,7 @@ pub fn parameter_specs(choice: &Choice) -> Vec<ParamSpec> {
     for (name, _) in &choice.pistons() {
         v.extend(SealParams::specs(&piston_prefix(name)));
     }
+    v.extend(BreakawayParams::specs(""));
     v
 }
 

@@ -69,7 +69,7 @@ pub fn documentation_html(
     s += &pulsation_html(m);
     s += "<h3>Ports and losses</h3><p>At a steady swivel angle: <code>Q_A = V&omega;/2&pi; - Q_x + Q_eA</code>, <code>Q_B = -V&omega;/2&pi; + Q_x + Q_eB</code>, <code>Q_case = -(Q_eA + Q_eB)</code>, \
           <code>Q_x = k_int (p_B - p_A) + V_c (p_B - p_A)/K |&omega;|/2&pi;</code>, <code>Q_e = k_ext (p - p_case)</code>; \
-          <code>T = V (p_B - p_A)/2&pi; + c_v &omega; + (T_c0 + C_f V_max |p_B - p_A|/2&pi;) &omega;/sqrt(&omega;&sup2; + &omega;_s&sup2;)</code>. \
+          <code>T = V (p_B - p_A)/2&pi; + T_f</code>, shaft friction <code>T_f</code> below. \
           Power balance <code>T&omega; + p_A Q_A + p_B Q_B + p_case Q_case = power.loss &ge; 0</code> in all four quadrants.</p>\
           <p>A moving swivel adds what it exchanges with the ports and the shaft: the swivel flow \
           <code>Q_sw = M_puls &beta;&#775; / |p_B - p_A|</code> into the pressurised port and out of the other (so <code>|p_B - p_A| Q_sw = M_puls &beta;&#775;</code>, \
@@ -78,7 +78,39 @@ pub fn documentation_html(
           <code>T_pg = &Sigma; m (s&#776; - s<sub>&beta;</sub> &beta;&#776;) s<sub>&phi;</sub> + (&Sigma; m s<sub>&beta;</sub> s<sub>&phi;</sub>) &beta;&#776;</code>. \
           Then shaft + ports (setting chambers and control edges included) = losses + swivel friction + d/dt (kinetic + spring energy) + chamber compression power, \
           exactly, when <code>scale.setting_piston</code> is 1 (it scales a force without its flow), but for one term: the setting pistons' faces under port-B pressure do not draw their swept volume from port B yet (drawn, it destabilises the pressure compensator's undamped loop; it follows with the setting circuit's damping), so their work <code>p_B &times; swept volume rate</code> is missing. Output <code>power.swivel</code> = shaft + port power - <code>power.loss</code>.</p>";
+    s += &shaft_friction_html(m);
     Ok(s)
+}
+
+/// The shaft friction law and this machine's starting torque at its rated
+/// pressure difference, full displacement.
+fn shaft_friction_html(m: &Machine) -> String {
+    let l = &m.losses;
+    let dp = m.p_rated;
+    let (t_c, t_b) = l.dry_friction(dp);
+    let t_hyd = m.group.displacement(m.beta_max).abs() * dp / std::f64::consts::TAU;
+    let start = (t_hyd - t_b).max(0.0);
+    format!(
+        "<h3>Shaft friction and starting torque</h3><p>Coulomb torque <code>T_c = T_c0 + C_f V_max |p_B - p_A|/2&pi;</code> \
+         (<code>losses.friction_coulomb</code>, <code>losses.friction_pressure</code>), breakaway torque \
+         <code>T_b = max(T_c, T_b0 + C_b V_max |p_B - p_A|/2&pi;)</code> (<code>losses.friction_breakaway</code>, \
+         <code>losses.friction_breakaway_pressure</code>). The shaft speed is an input, so at <code>&omega; = 0</code> static friction \
+         holds the hydraulic torque <code>T_hyd = V (p_B - p_A)/2&pi;</code>: <code>T_f = -clamp(T_hyd, -T_b, T_b)</code>, and \
+         <code>shaft_torque = T_hyd - clamp(T_hyd, -T_b, T_b)</code> is what the shaft must apply to hold the machine \
+         (0 while <code>|T_hyd| &le; T_b</code>). Moving, <code>T_f = c_v &omega; + sign(&omega;) [r T_d + (1 - r) max(0, sign(&omega;) T_f(0))]</code>, \
+         <code>T_d = T_c + (T_b - T_c) exp(-(&omega;/&omega;_s)&sup2;)</code> (Stribeck), <code>r = |&omega;|/sqrt(&omega;&sup2; + &omega;_s&sup2;)</code>, \
+         <code>&omega;_s</code> = <code>losses.speed_smoothing</code>: every term opposes the motion (<code>T_f &omega; &ge; 0</code>, in \
+         <code>power.loss_friction</code>), the torque is continuous except at <code>&omega; = 0</code>, where it steps by at most <code>T_b</code> \
+         towards the holding value (monotone through zero: a load driven across zero is damped, not made to chatter, while the \
+         communication step <code>h</code> keeps <code>h (c_v + 3 T_b/&omega;_s) &lt; J_load</code>). In <code>pistons</code> mode <code>T_hyd</code> \
+         is the pistons' torque sum.</p><p><b>This machine</b> at the rated pressure difference {bar:.0} bar, full displacement: \
+         breakaway torque <code>T_b</code> = {t_b:.1} N&middot;m (Coulomb {t_c:.1} N&middot;m) against a hydraulic torque of {t_hyd:.0} N&middot;m: \
+         as a motor it starts with {start:.0} N&middot;m ({eff:.1} % starting efficiency); as a pump the starting friction adds up to <code>T_b</code> \
+         to the hydraulic torque ({pump:.0} N&middot;m).</p>",
+        bar = dp / 1e5,
+        eff = if t_hyd > 0.0 { 100.0 * start / t_hyd } else { 0.0 },
+        pump = t_hyd + t_b,
+    )
 }
 
 /// What the Generic FMU's defaults are, and what does not follow a change.
