@@ -32,18 +32,7 @@ const CHANGE: f64 = 1e-8;
 /// Each component description in the library (one of each kind) and the
 /// test lag.
 fn descriptions() -> Vec<(String, Description)> {
-    let mut v: Vec<(String, Description)> = std::fs::read_dir(repo().join("machines"))
-        .unwrap()
-        .filter_map(|e| e.ok())
-        .map(|e| e.file_name().to_string_lossy().to_string())
-        .filter(|n| n.ends_with(".json"))
-        .map(|n| {
-            let d = load(&n);
-            (n, d)
-        })
-        .filter(|(_, d)| d.kind != "machine")
-        .collect();
-    v.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut v = crate::components::tests::component_files();
     let kinds: Vec<&str> = v.iter().map(|(_, d)| d.kind.as_str()).collect();
     for k in crate::components::KINDS {
         assert!(kinds.contains(k), "no description of component kind {k}");

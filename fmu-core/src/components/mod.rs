@@ -27,7 +27,7 @@ pub mod signal_source;
 pub mod volume;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 pub use framework::{Component, ComponentModel, ParamValues};
 

@@ -28,8 +28,8 @@ fn desc(file: &str) -> Description {
     Description::parse(&std::fs::read_to_string(&p).unwrap()).unwrap()
 }
 
-/// The component descriptions in the library.
-fn component_files() -> Vec<(String, Description)> {
+/// The component descriptions in the library, sorted by file name.
+pub(crate) fn component_files() -> Vec<(String, Description)> {
     let mut v: Vec<(String, Description)> = std::fs::read_dir(repo().join("machines"))
         .unwrap()
         .filter_map(|e| e.ok())
