@@ -63,6 +63,61 @@ pub struct Description {
     /// initialization (transformation without rebuilding).
     #[serde(default)]
     pub generic: bool,
+    /// A unit FMU (`kind: "unit"`): its parts by instance name (a machine
+    /// and its controllers), see `fmu::unit`.
+    #[serde(default)]
+    pub parts: BTreeMap<String, UnitPart>,
+    /// A unit FMU's internal connections, `"part.output -> part.input"`
+    /// (the syntax of the system studies).
+    #[serde(default)]
+    pub connections: Vec<String>,
+    /// A unit FMU's own inputs by name: what each one feeds.
+    #[serde(default)]
+    pub inputs: BTreeMap<String, UnitInput>,
+}
+
+/// One part of a unit FMU.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitPart {
+    /// Model identifier of the part's description file, in the unit file's
+    /// folder (the packer inlines it as `description`).
+    #[serde(default)]
+    pub model: Option<String>,
+    /// The part's whole description file, inlined by the packer (the FMU
+    /// carries it in its `resources/model.json`).
+    #[serde(default)]
+    pub description: Option<Box<Description>>,
+    /// Module choices that replace the part's own.
+    #[serde(default)]
+    pub modules: BTreeMap<String, String>,
+    /// Parameter values that replace (or add to) the part's own.
+    #[serde(default, deserialize_with = "named_entries")]
+    pub parameters: BTreeMap<String, ParamEntry>,
+}
+
+/// One input of a unit FMU: what a user sets on the real unit.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitInput {
+    /// SI unit of the input.
+    pub unit: String,
+    /// Display unit (one of the unit's display units).
+    #[serde(default)]
+    pub display_unit: Option<String>,
+    /// Start value [SI].
+    pub start: f64,
+    /// Range [SI].
+    pub min: f64,
+    pub max: f64,
+    #[serde(default)]
+    pub description: String,
+    /// The part inputs it feeds, `"part.input"`.
+    pub to: Vec<String>,
+    /// Another unit input added to this one before it reaches the parts: a
+    /// pressure setting given as a difference above a drain pressure.
+    #[serde(default)]
+    pub plus: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, Deserialize, PartialEq)]

@@ -11,15 +11,17 @@ enum Kind {
     Machine,
     TestLag,
     Component,
+    Unit,
 }
 
 fn kind_of(desc: &Description) -> Result<Kind, String> {
     match desc.kind.as_str() {
         "machine" => Ok(Kind::Machine),
         "test_lag" => Ok(Kind::TestLag),
+        "unit" => Ok(Kind::Unit),
         k if crate::components::KINDS.contains(&k) => Ok(Kind::Component),
         other => Err(format!(
-            "field 'kind': '{other}' is not a model kind; allowed: machine, test_lag, or a component kind"
+            "field 'kind': '{other}' is not a model kind; allowed: machine, unit, test_lag, or a component kind"
         )),
     }
 }
@@ -34,6 +36,7 @@ pub fn registry_for(
         Kind::Machine => crate::fmu::machine::registry(desc, resource_dir),
         Kind::TestLag => crate::test_lag::registry(desc),
         Kind::Component => crate::components::registry(desc, resource_dir),
+        Kind::Unit => crate::fmu::unit::assemble(desc, resource_dir).map(|a| a.registry),
     }
 }
 
@@ -59,6 +62,7 @@ pub fn instantiate(
         Kind::Machine => Box::new(crate::fmu::machine::MachineModel::new(desc, resource_dir)?),
         Kind::TestLag => Box::new(crate::test_lag::TestLag::new(desc)?),
         Kind::Component => crate::components::instantiate(desc, resource_dir)?,
+        Kind::Unit => Box::new(crate::fmu::unit::UnitModel::new(desc, resource_dir)?),
     })
 }
 
@@ -75,6 +79,7 @@ pub fn documentation_html(
             Ok("<h2>Equations</h2><p>tau dy/dt = u - y, solved exactly over each step.</p>".into())
         }
         Kind::Component => crate::components::documentation_html(desc, resource_dir),
+        Kind::Unit => crate::fmu::unit::docs::documentation_html(desc, resource_dir),
     }
 }
 

@@ -40,6 +40,11 @@ impl Writer {
         self.u64(s.len() as u64);
         self.buf.extend_from_slice(s.as_bytes());
     }
+    /// A length-prefixed byte string (a part's own serialized state).
+    pub fn bytes(&mut self, b: &[u8]) {
+        self.u64(b.len() as u64);
+        self.buf.extend_from_slice(b);
+    }
     pub fn f64s(&mut self, xs: &[f64]) {
         self.u64(xs.len() as u64);
         for &x in xs {
@@ -128,6 +133,11 @@ impl<'a> Reader<'a> {
         let n = self.u64()? as usize;
         let s = self.take(n)?;
         String::from_utf8(s.to_vec()).map_err(|_| bad("string"))
+    }
+    /// A byte string written by [`Writer::bytes`].
+    pub fn bytes(&mut self) -> Result<Vec<u8>, ModelError> {
+        let n = self.u64()? as usize;
+        Ok(self.take(n)?.to_vec())
     }
     pub fn f64s(&mut self, expect: usize) -> Result<Vec<f64>, ModelError> {
         let n = self.u64()? as usize;

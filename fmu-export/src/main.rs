@@ -21,6 +21,7 @@ USAGE:
     fmu-export pulsation-table <MACHINE>... | --all [--check]
     fmu-export build-ssp <STUDY.json>... [--fmu-dir <DIR>] [--out <DIR>]
     fmu-export datasheet <MACHINE> [--out <FILE.html>] [--cache <DIR>]
+    fmu-export unit-files [--check]
     fmu-export <COMMAND> --help
     fmu-export --help
 
@@ -39,6 +40,8 @@ as PVplus_360 or the path of a description file; the library folder is
                 them into the library (provenance 'derived').
     datasheet   Write a machine FMU's documentation page with its datasheet
                 (efficiencies, rated point, response times, flow ripple), simulated.
+    unit-files  Write the library's unit description files (machines/units/): each
+                machine with its usual controller, sized for the size.
     Run `fmu-export <COMMAND> --help` for every option of a command.
 
 PACKING:

@@ -115,6 +115,8 @@ fn check_resource_name(name: &str) -> Result<(), String> {
     Ok(())
 }
 
+pub use axial_piston_fmu::fmu::unit::UNITS_DIR;
+
 /// Read, parse and check one description file and compute the FMU's
 /// contents (XML, documentation, list of resources). Nothing is written.
 ///
@@ -126,7 +128,19 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
     let text = std::str::from_utf8(&bytes)
         .map_err(|e| in_file(desc_path, &format!("not UTF-8 text: {e}")))?;
     let desc = Description::parse(text).map_err(|e| in_file(desc_path, &e))?;
-    let res_dir = resources_dir_of(desc_path);
+    let (bytes, desc, part_resources, res_dir) = if desc.kind == "unit" {
+        let i = axial_piston_fmu::fmu::unit::inline::inline_parts(desc_path, bytes)
+            .map_err(|e| in_file(desc_path, &e))?;
+        let text = std::str::from_utf8(&i.bytes).map_err(|e| in_file(desc_path, &e.to_string()))?;
+        let desc = Description::parse(text).map_err(|e| in_file(desc_path, &e))?;
+        let res = i
+            .machine_resources
+            .unwrap_or_else(|| resources_dir_of(desc_path));
+        (i.bytes, desc, i.resources, res)
+    } else {
+        let res = resources_dir_of(desc_path);
+        (bytes, desc, Vec::new(), res)
+    };
     let (registry, warnings) =
         axial_piston_fmu::models::registry_and_warnings(&desc, Some(&res_dir))
             .map_err(|e| in_file(desc_path, &e.to_string()))?;
@@ -136,7 +150,7 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
     let model_html = axial_piston_fmu::models::documentation_html(&desc, Some(&res_dir))
         .map_err(|e| in_file(desc_path, &e))?;
     let html = documentation_html(&desc, &registry, &model_html, None);
-    let mut resources = Vec::new();
+    let mut resources = part_resources;
     let mut problems = Vec::new();
     for name in &desc.resources {
         if let Err(e) = check_resource_name(name) {

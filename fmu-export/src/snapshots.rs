@@ -7,9 +7,17 @@ use std::path::{Path, PathBuf};
 
 use crate::pack::model_description_for_file;
 
-/// The description files (`*.json`) directly in `dir`, sorted by name.
-/// A missing folder gives an empty list.
+/// The description files (`*.json`) in `dir` and in its `units/` folder,
+/// sorted by name within each. A missing folder gives an empty list.
 pub fn description_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut out = json_files(dir)?;
+    // unit FMUs (a machine with its controllers) live in `units/`
+    out.extend(json_files(&dir.join(crate::pack::UNITS_DIR))?);
+    Ok(out)
+}
+
+/// The `*.json` files in `dir`, sorted; none if it does not exist.
+fn json_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
     let rd = match fs::read_dir(dir) {
         Ok(rd) => rd,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),

@@ -4,3 +4,4 @@
 
 pub mod component;
 pub mod machine;
+pub mod unit;

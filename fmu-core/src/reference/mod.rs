@@ -14,7 +14,7 @@
 mod c24;
 mod mmc;
 mod regeneration;
-mod study;
+pub(crate) mod study;
 
 #[cfg(test)]
 mod tests;

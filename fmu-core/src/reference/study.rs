@@ -70,7 +70,7 @@ pub fn signal_at(points: &[[f64; 2]], t: f64) -> f64 {
     points[points.len() - 1][1]
 }
 
-pub(super) fn description_of(machines: &Path, id: &str) -> Result<(Description, PathBuf), String> {
+pub(crate) fn description_of(machines: &Path, id: &str) -> Result<(Description, PathBuf), String> {
     let rd = std::fs::read_dir(machines).map_err(|e| format!("{}: {e}", machines.display()))?;
     for e in rd.flatten() {
         let p = e.path();

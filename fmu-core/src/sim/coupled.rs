@@ -1,6 +1,7 @@
 //! Machines and a circuit integrated together in one solver: a monolithic
 //! system, the reference against which the co-simulation studies measure
-//! their coupling error (`reference/`), not used by the FMI layer.
+//! their coupling error (`reference/`), and the solver of the unit FMUs
+//! (`fmu::unit`: a machine and its controllers in one FMU).
 
 use std::sync::Arc;
 
@@ -81,6 +82,8 @@ pub struct CoupledFlows {
     pub q_tank: f64,
     /// Chamber pressures [Pa].
     pub p_chamber: [f64; 2],
+    /// Setting piston travels (A, B) [m].
+    pub x_setting: [f64; 2],
     /// Power the swivel side takes from the shaft and the ports beyond the
     /// losses [W] (the machine's `power.swivel`).
     pub power_swivel: f64,
@@ -215,6 +218,7 @@ impl OdeSystem<NREF> for CoupledSystem<'_> {
                 q_supply: f.q_sup,
                 q_tank: f.q_tank,
                 p_chamber: f.p_ch,
+                x_setting: [f.pistons[0].x, f.pistons[1].x],
             };
         }
         let nc = self.circuit.dim();
@@ -484,12 +488,22 @@ impl CoupledSolver {
         }
     }
 
+    /// The solver's step-size memory [s] (kept in a unit FMU's state).
+    pub fn step_size(&self) -> f64 {
+        self.integrator.h
+    }
+
+    /// Restore the step-size memory [s].
+    pub fn set_step_size(&mut self, h: f64) {
+        self.integrator.h = h;
+    }
+
     /// Advance `machines` and `circuit` together from `t` to `t + h` in one
     /// solver: the circuit states `x` and the machine inputs they set change
     /// continuously within the step, with every machine's events (stops,
     /// stick and slip) located as in a stand-alone step. The inputs the
-    /// circuit does not set are held. Used as the reference of the
-    /// co-simulation studies, not by the FMI layer.
+    /// circuit does not set are held. The reference of the co-simulation
+    /// studies and the step of a unit FMU.
     pub fn step<M: CoupledMachineModel>(
         &mut self,
         machines: &mut [&mut M],

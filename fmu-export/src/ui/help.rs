@@ -175,6 +175,30 @@ OPTIONS:
     -h, --help         Print this help.
 ";
 
+pub const UNIT_FILES_HELP: &str = "\
+fmu-export unit-files: write the library's unit description files (a machine with its controller)
+
+USAGE:
+    fmu-export unit-files [--check] [--machines <DIR>]
+
+For every machine of a series with a usual controller (PVplus + MMC, V14 and V12
++ HP) writes <DIR>/units/<machine>_<controller>.json: a unit FMU's description
+(parts, internal connections, the unit's inputs) with the controller sized for
+that size. The controller is sized for one machine (the MMC for the PVplus 360,
+the HP for the V14-110); for another size its metering widths and largest
+metering area are scaled with the swept volume of the setting piston's control
+face (pi/4 d_control^2 stroke), so the setting piston crosses its stroke in the
+same time at the same pressures, and the HP's feedback.piston_stroke is the
+size's own stroke. The spool, springs and pressure setting are kept, so the
+static characteristic is the same for every size. Each sized value has
+provenance 'derived' and a note with the ratio and this command.
+
+OPTIONS:
+    --check            Compare with the files on disk instead of writing; exit
+                       non-zero if any differs.
+    --machines <DIR>   The library folder (default: <workspace>/machines).
+";
+
 pub const DATASHEET_HELP: &str = "\
 fmu-export datasheet: write a machine FMU's documentation page with its datasheet
 

@@ -41,12 +41,14 @@ mod set;
 mod show;
 mod table;
 mod transform;
+mod unit_files;
 mod values;
 mod write;
 
 use args::{parse_opts, Opts};
 use help::{
     BUILD_ONE_HELP, DATASHEET_HELP, LIST_HELP, PULSATION_TABLE_HELP, SHOW_HELP, TRANSFORM_HELP,
+    UNIT_FILES_HELP,
 };
 
 fn emit(s: &str) {
@@ -66,7 +68,7 @@ struct Command {
 }
 
 /// The subcommands this module handles.
-const COMMANDS: [Command; 6] = [
+const COMMANDS: [Command; 7] = [
     Command {
         name: "list",
         with_value: &["--machines"],
@@ -116,6 +118,13 @@ const COMMANDS: [Command; 6] = [
         flags: &[],
         help: DATASHEET_HELP,
         run: datasheet::cmd_datasheet,
+    },
+    Command {
+        name: "unit-files",
+        with_value: &["--machines"],
+        flags: &["--check"],
+        help: UNIT_FILES_HELP,
+        run: unit_files::cmd_unit_files,
     },
 ];
 

@@ -731,6 +731,9 @@ pub fn parameter_specs_for(
         resources: vec![],
         default_experiment: None,
         generic: false,
+        parts: Default::default(),
+        connections: vec![],
+        inputs: Default::default(),
     };
     let mut errors = Vec::new();
     let choice = read_choice(&desc, &mut errors);
