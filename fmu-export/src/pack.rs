@@ -41,6 +41,8 @@ pub struct Prepared {
     pub datasheet: Option<String>,
     /// Extra resources: (name inside `resources/`, source path).
     pub resources: Vec<(String, PathBuf)>,
+    /// Where the model reads its resources from (a unit: its machine's).
+    pub res_dir: PathBuf,
     /// What builds but looks wrong, each message starting with the file
     /// name (the packer prints them; the FMU is built all the same).
     pub warnings: Vec<String>,
@@ -51,9 +53,14 @@ impl Prepared {
     /// when it holds it) and put it into `html`; other kinds are left as
     /// they are. The error names the description file.
     pub fn add_datasheet(&mut self, cache_dir: Option<&Path>) -> Result<(), String> {
-        let res_dir = resources_dir_of(&self.desc_path);
-        let ds = crate::datasheet::section(&self.desc, &self.bytes, &res_dir, cache_dir)
-            .map_err(|e| in_file(&self.desc_path, &format!("datasheet: {e}")))?;
+        let ds = crate::datasheet::section(
+            &self.desc,
+            &self.bytes,
+            &self.res_dir,
+            &self.resources,
+            cache_dir,
+        )
+        .map_err(|e| in_file(&self.desc_path, &format!("datasheet: {e}")))?;
         if ds
             .as_ref()
             .is_some_and(|d| d.contains(crate::datasheet::html::FAILED))
@@ -64,11 +71,33 @@ impl Prepared {
             );
         }
         if ds.is_some() {
-            self.html =
-                documentation_html(&self.desc, &self.registry, &self.model_html, ds.as_deref());
             self.datasheet = ds;
+            self.render();
         }
         Ok(())
+    }
+
+    /// `html` again from the model's fragment and the datasheet section.
+    fn render(&mut self) {
+        self.html = documentation_html(
+            &self.desc,
+            &self.registry,
+            &self.model_html,
+            self.datasheet.as_deref(),
+        );
+    }
+
+    /// The model identifier of a unit's machine part (None for other kinds).
+    fn unit_machine(&self) -> Option<&str> {
+        if self.desc.kind != "unit" {
+            return None;
+        }
+        self.desc.parts.values().find_map(|p| {
+            p.description
+                .as_deref()
+                .filter(|d| d.kind == "machine")
+                .map(|d| d.model_identifier.as_str())
+        })
     }
 
     /// File name of the FMU: `<modelIdentifier>.fmu`.
@@ -181,6 +210,7 @@ pub fn prepare(desc_path: &Path) -> Result<Prepared, String> {
         model_html,
         datasheet: None,
         resources,
+        res_dir,
         warnings,
     })
 }
@@ -478,5 +508,36 @@ pub fn add_datasheets(
     });
     let mut errors = errors.into_inner().unwrap_or_else(|p| p.into_inner());
     errors.sort();
+    add_unit_responses(preps);
     errors.into_iter().map(|(_, e)| e).collect()
+}
+
+/// A machine whose unit FMU is built in the same run repeats the unit's
+/// response table (stroke and destroke under its usual controller) in its
+/// own datasheet; the first unit by model identifier when there are several.
+fn add_unit_responses(preps: &mut [Prepared]) {
+    let mut from_units: Vec<(String, String)> = preps
+        .iter()
+        .filter_map(|u| {
+            let m = u.unit_machine()?;
+            let part = crate::datasheet::controlled::machine_part_of(
+                &u.desc.model_identifier,
+                u.datasheet.as_deref()?,
+            )?;
+            Some((m.to_string(), part))
+        })
+        .collect();
+    from_units.sort();
+    for p in preps.iter_mut().filter(|p| p.desc.kind == "machine") {
+        let Some((_, part)) = from_units
+            .iter()
+            .find(|(m, _)| *m == p.desc.model_identifier)
+        else {
+            continue;
+        };
+        if let Some(ds) = &mut p.datasheet {
+            ds.push_str(part);
+            p.render();
+        }
+    }
 }

@@ -215,25 +215,34 @@ fn piston_model_mean_flow_agrees_with_the_lumped_model() {
     assert!(ds.response.is_ok(), "{:?}", ds.response.as_ref().err());
 }
 
+/// The resources a machine FMU ships: (name, path in the library).
+fn shipped(desc: &Description) -> Vec<(String, PathBuf)> {
+    desc.resources
+        .iter()
+        .map(|n| (n.clone(), res_dir().join(n)))
+        .collect()
+}
+
 /// Every number in the datasheet's tables is rounded (no float noise such
 /// as 0.10715000000000001), and the same input gives the same bytes,
 /// computed or read from the cache.
 #[test]
 fn section_is_rounded_and_reproducible_through_the_cache() {
     let (desc, bytes, _) = load("vp1_045.json");
-    let a = datasheet::section(&desc, &bytes, &res_dir(), None)
+    let res = shipped(&desc);
+    let a = datasheet::section(&desc, &bytes, &res_dir(), &res, None)
         .unwrap()
         .unwrap();
-    let b = datasheet::section(&desc, &bytes, &res_dir(), None)
+    let b = datasheet::section(&desc, &bytes, &res_dir(), &res, None)
         .unwrap()
         .unwrap();
     assert_eq!(a, b, "two computations differ");
     let cache = common::scratch("datasheet", "cache");
-    let c = datasheet::section(&desc, &bytes, &res_dir(), Some(&cache))
+    let c = datasheet::section(&desc, &bytes, &res_dir(), &res, Some(&cache))
         .unwrap()
         .unwrap();
     assert_eq!(fs::read_dir(&cache).unwrap().count(), 1, "one cache entry");
-    let d = datasheet::section(&desc, &bytes, &res_dir(), Some(&cache))
+    let d = datasheet::section(&desc, &bytes, &res_dir(), &res, Some(&cache))
         .unwrap()
         .unwrap();
     assert_eq!(a, c);
@@ -241,11 +250,11 @@ fn section_is_rounded_and_reproducible_through_the_cache() {
     // a different description is a different key
     let mut other = bytes.clone();
     other.extend_from_slice(b"\n");
-    datasheet::section(&desc, &other, &res_dir(), Some(&cache)).unwrap();
+    datasheet::section(&desc, &other, &res_dir(), &res, Some(&cache)).unwrap();
     assert_eq!(fs::read_dir(&cache).unwrap().count(), 2);
     // pruning keeps the given key (and files that are no cache entries)
     fs::write(cache.join("notes.txt"), b"kept").unwrap();
-    let keep = datasheet::cache::key(&desc, &bytes, &res_dir()).unwrap();
+    let keep = datasheet::cache::key(&bytes, &res).unwrap();
     assert_eq!(
         datasheet::cache::prune(&cache, std::slice::from_ref(&keep)).unwrap(),
         1
@@ -272,7 +281,7 @@ fn section_is_rounded_and_reproducible_through_the_cache() {
     // components have none
     let (mmc, mb, _) = load("mmc.json");
     assert_eq!(
-        datasheet::section(&mmc, &mb, &res_dir(), None).unwrap(),
+        datasheet::section(&mmc, &mb, &res_dir(), &[], None).unwrap(),
         None
     );
 }
@@ -349,7 +358,7 @@ fn command_errors_name_the_problem() {
     assert_eq!(o.status.code(), Some(1));
     let e = text(&o.stderr);
     assert!(
-        e.contains("mmc.json") && e.contains("only machine descriptions"),
+        e.contains("mmc.json") && e.contains("machine and unit descriptions"),
         "{e}"
     );
     let missing = s.join("nope/page.html");
@@ -464,4 +473,58 @@ fn prebuilt_binaries_of_other_platforms() {
     let found = fmu_export::binaries::binaries_in(&dir).unwrap();
     assert_eq!(found.len(), 1);
     assert_eq!(found[0].platform.name(), "win64");
+}
+
+/// A unit's inlined description and its machine's resources folder.
+fn unit(file: &str) -> (Description, PathBuf) {
+    let path = res_dir().parent().unwrap().join("units").join(file);
+    let i =
+        axial_piston_fmu::fmu::unit::inline::inline_parts(&path, fs::read(&path).unwrap()).unwrap();
+    let d = Description::parse(std::str::from_utf8(&i.bytes).unwrap()).unwrap();
+    (d, i.machine_resources.unwrap())
+}
+
+/// The response under the MMC against what it must be physically, not
+/// against the code that computes it: after the outlet pressure steps above
+/// the setting the pump ends near zero displacement (it delivers only its
+/// leakage, a small angle), after the step back at full angle (the stop);
+/// each crossing lies inside its window, and the controlled destroke is
+/// slower than the ideal setting-chamber pressure step of the machine's
+/// own datasheet (the MMC's valve must first fill the setting chamber).
+#[test]
+fn unit_response_under_the_mmc_destrokes_and_strokes() {
+    let (d, res) = unit("pvplus_360_mmc.json");
+    let [a, b] = datasheet::controlled::steps(&d, &res).unwrap();
+    let beta_max = 20f64.to_radians();
+    let (t10, t90, from, to) = (a.t10, a.t90, a.beta_from, a.beta_to);
+    assert!(
+        (from - beta_max).abs() < 0.01 * beta_max,
+        "starts at full angle: {from}"
+    );
+    assert!(to.abs() < 0.1 * beta_max, "destroked: {to}");
+    let (t10, t90) = (t10.unwrap(), t90.unwrap());
+    assert!(0.0 < t10 && t10 < t90 && t90 < datasheet::controlled::WINDOW);
+    let (back90, from2, to2) = (b.t90, b.beta_from, b.beta_to);
+    assert!(
+        (from2 - to).abs() < 1e-9 && (to2 - beta_max).abs() < 0.01 * beta_max,
+        "{from2} -> {to2}"
+    );
+    assert!(back90.is_some());
+    let (desc, _, _) = load("pvplus_360.json");
+    let ideal = datasheet::compute(&desc, &res_dir())
+        .unwrap()
+        .response
+        .unwrap();
+    let ideal_destroke = ideal.iter().find(|t| t.kind() == "destroke").unwrap();
+    assert!(
+        t90 > ideal_destroke.t90.unwrap(),
+        "{t90} s against the ideal {:?}",
+        ideal_destroke.t90
+    );
+    let page = datasheet::controlled::section(&d, &res);
+    assert!(
+        page.contains("destroke") && !page.contains(datasheet::html::FAILED),
+        "{page}"
+    );
+    assert!(datasheet::controlled::machine_part_of("PVplus_360_MMC", &page).is_some());
 }

@@ -20,6 +20,11 @@ volume receives -Q_B (pump delivery), -Q of the load orifice and
     and back (downstroke: it overshoots); settling = time until the pressure
     stays within +/-2 % of the setting.
 
+With --unit the pump and the MMC are one unit FMU (PVplus_360_MMC, both
+integrated in one solver: no coupling error between them); the circuit is
+then the unit, the line volume and the load orifice, and every name below
+reads as the unit's ("pump.Q_B" is the unit's "pump.Q_B").
+
 Writes PNG plots into build/studies/ and prints a table. --help explains the
 options. The functions are used by tests/python/test_mmc.py.
 """
@@ -57,6 +62,19 @@ CONNECTIONS = [
     "mmc.valve.area_AT -> pump.valve.area_AT",
 ]
 
+# the same circuit around the unit FMU (instance "unit"): the pump's p_B,
+# valve.p_supply and the MMC's p_sys are the unit's p_B; the chamber and
+# metering-edge connections are inside the unit
+UNIT_CONNECTIONS = [
+    "line.pressure -> unit.p_B",
+    "-unit.pump.Q_B -> line.Q_in_1",
+    "-load.Q -> line.Q_in_2",
+    "-unit.pump.valve.Q_supply -> line.Q_in_3",
+    "line.pressure -> load.p_1",
+]
+UNIT_FMU = "PVplus_360_MMC"
+P_CASE = 1e5  # the unit's p_case start [Pa]: pressure_setting is above it
+
 RECORD = [
     "line.pressure",
     "pump.Q_B",
@@ -76,6 +94,41 @@ def area_for(q: float, p: float) -> float:
     return q / (CD * math.sqrt(2 * max(p, 1.0) / RHO))
 
 
+# pump inputs the unit feeds from its own inputs
+UNIT_FED = {f"pump.{n}": f"unit.{n}" for n in ("shaft_speed", "p_A", "p_B", "p_case")}
+
+
+def unit_name(name: str) -> str:
+    """A pump or MMC variable of the four-FMU circuit as the unit's."""
+    inst, _, var = name.partition(".")
+    if name in UNIT_FED:
+        return UNIT_FED[name]
+    return f"unit.{inst}.{var}" if inst in ("pump", "mmc") else name
+
+
+class UnitCircuit:
+    """The circuit around the unit FMU, read and recorded under the
+    four-FMU circuit's names (so the evaluation is the same code)."""
+
+    def __init__(self, sim: CoSim) -> None:
+        self.sim = sim
+
+    def __enter__(self) -> UnitCircuit:
+        self.sim.__enter__()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.sim.__exit__(*exc)
+
+    def get(self, name: str) -> float:
+        return self.sim.get(unit_name(name))
+
+    def run(self, stop: float, record: list[str], **kw: object) -> dict:
+        r = self.sim.run(stop, [unit_name(n) for n in record], **kw)
+        back = {unit_name(n): n for n in record}
+        return {back.get(k, k): v for k, v in r.items()}
+
+
 def circuit(
     p_set: float,
     step: float = 2e-4,
@@ -83,8 +136,19 @@ def circuit(
     fmu_dir: Path = FMU_DIR,
     area0: float = 1e-4,
     extra: dict | None = None,
-) -> CoSim:
-    """The four-FMU circuit at setting p_set [Pa]."""
+    unit: bool = False,
+) -> CoSim | UnitCircuit:
+    """The four-FMU circuit at setting p_set [Pa] (unit: the unit FMU, the
+    line and the load)."""
+    if unit:
+        params = {
+            "unit.pump.module.pulsation": PULSATION[pulsation],
+            "unit.pressure_setting": p_set - P_CASE,
+            "load.area": area0,
+        }
+        params.update({unit_name(k): v for k, v in (extra or {}).items()})
+        fmus = {n: fmu_dir / f"{f}.fmu" for n, f in (("unit", UNIT_FMU), ("line", "Volume"), ("load", "Orifice"))}
+        return UnitCircuit(CoSim(fmus, UNIT_CONNECTIONS, params, step=step, tolerance=1e-6))
     params = {
         "pump.module.control_mode": 2,  # valve
         "pump.module.pulsation": PULSATION[pulsation],
@@ -127,6 +191,7 @@ def sweep(
     t_rise: float = 0.6,
     t_close: float = 1.5,
     t_hold: float = 0.3,
+    unit: bool = False,
 ) -> Sweep:
     """Close the load orifice slowly: pressure ramp at full flow from 0.3 to
     0.97 p_set, then the area falls linearly to zero, then deadhead."""
@@ -145,7 +210,7 @@ def sweep(
             return a1 * (t2 - t) / t_close
         return 0.0
 
-    with circuit(p_set, step, pulsation, fmu_dir, area0=a0) as sim:
+    with circuit(p_set, step, pulsation, fmu_dir, area0=a0, unit=unit) as sim:
         r = _arrays(sim.run(t2 + t_hold, RECORD, inputs={"load.area": area}))
         w = sim.get("pump.shaft_speed")
         vmax = sim.get("pump.machine.displacement_max")
@@ -219,6 +284,7 @@ def steps(
     q_high: float = 350 * LPM,
     t_up: float = 0.35,
     t_hold: float = 0.35,
+    unit: bool = False,
 ) -> Steps:
     """Load-orifice steps: flow q_low -> q_high at t_up (upstroke) and back
     at t_up + t_hold (downstroke); areas sized for the flows at p_set."""
@@ -226,7 +292,7 @@ def steps(
     t_dn = t_up + t_hold
     t_end = t_dn + t_hold
     area = piecewise_linear([(0, a_lo), (t_up, a_lo), (t_up, a_hi), (t_dn, a_hi), (t_dn, a_lo)])
-    with circuit(p_set, step, pulsation, fmu_dir, area0=a_lo) as sim:
+    with circuit(p_set, step, pulsation, fmu_dir, area0=a_lo, unit=unit) as sim:
         r = _arrays(sim.run(t_end, RECORD, inputs={"load.area": area}))
     t, p = r["time"], r["line.pressure"]
     win = 0.05
@@ -332,12 +398,19 @@ def main(argv: list[str] | None = None) -> int:
         metavar="H2",
         help="also run the steps with communication step H2 and print the differences",
     )
+    ap.add_argument(
+        "--unit",
+        action="store_true",
+        help=f"the pump and the MMC as one unit FMU ({UNIT_FMU}.fmu: one solver, no coupling between them) "
+        "instead of two FMUs coupled by the master",
+    )
     ap.add_argument("--out", type=Path, default=OUT_DIR, help="folder for the PNG plots")
     a = ap.parse_args(argv)
     settings = [float(x) * BAR for x in a.settings.split(",")]
-    sw = [sweep(p, a.step, a.pulsation, a.fmus) for p in settings]
-    st = [steps(p, a.step, a.pulsation, a.fmus) for p in settings]
-    print(f"communication step {a.step:g} s, pulsation {a.pulsation}")
+    sw = [sweep(p, a.step, a.pulsation, a.fmus, unit=a.unit) for p in settings]
+    st = [steps(p, a.step, a.pulsation, a.fmus, unit=a.unit) for p in settings]
+    what = f"unit FMU {UNIT_FMU}" if a.unit else "PVplus_360 + MMC co-simulated"
+    print(f"{what}, communication step {a.step:g} s, pulsation {a.pulsation}")
     print("\n(a) flow vs pressure (load orifice closing slowly)")
     print(
         f"{'setting':>8} {'full flow':>10} {'flatness':>9} {'cut-off':>9} {'error':>7} {'deadhead p':>11} "
@@ -365,7 +438,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.compare_step:
         print(f"\nsame steps with communication step {a.compare_step:g} s (difference to {a.step:g} s)")
         for s in st:
-            s2 = steps(s.p_set, a.compare_step, a.pulsation, a.fmus)
+            s2 = steps(s.p_set, a.compare_step, a.pulsation, a.fmus, unit=a.unit)
             print(
                 f"{s.p_set / BAR:7.0f}b undershoot {s2.undershoot / BAR:6.2f}b ({(s2.undershoot - s.undershoot) / BAR:+.2f}), "
                 f"overshoot {s2.overshoot / BAR:6.2f}b ({(s2.overshoot - s.overshoot) / BAR:+.2f}), "

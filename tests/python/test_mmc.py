@@ -11,6 +11,8 @@ Stated limits (docs/controllers.md):
   overshoot on the downstroke, back within +/-2 % of the setting in 150 ms
   (upstroke) and 300 ms (downstroke).
 Communication step 2e-4 s; the machine runs with module.pulsation = mean.
+Each limit is checked twice: the pump and the MMC as two FMUs coupled by the
+master ("cosim"), and as the unit FMU PVplus_360_MMC ("unit": one solver).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import csv
 import functools
 import math
 import subprocess
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -35,14 +38,23 @@ BAND = (-1 * BAR, 2 * BAR)
 H = 2e-4
 
 
-@functools.cache
-def sweep(p_set: float) -> mc.Sweep:
-    return mc.sweep(p_set, H)
+MODES = ["cosim", "unit"]
 
 
 @functools.cache
-def steps(p_set: float, h: float = H) -> mc.Steps:
-    return mc.steps(p_set, h)
+def sweep(p_set: float, mode: str = "cosim") -> mc.Sweep:
+    return mc.sweep(p_set, H, unit=mode == "unit")
+
+
+@functools.cache
+def steps(p_set: float, h: float = H, mode: str = "cosim") -> mc.Steps:
+    return mc.steps(p_set, h, unit=mode == "unit")
+
+
+def each_setting_and_mode(f: Callable[..., None]) -> Callable[..., None]:
+    """Parametrize a test over the settings and both circuits."""
+    f = pytest.mark.parametrize("mode", MODES)(f)
+    return pytest.mark.parametrize("p_set", SETTINGS, ids=lambda p: f"{p / BAR:.0f}bar")(f)
 
 
 @functools.cache
@@ -64,9 +76,9 @@ def leakage(p_b: float, p_a: float = 1e5, p_case: float = 1e5) -> float:
     )
 
 
-@pytest.mark.parametrize("p_set", SETTINGS, ids=lambda p: f"{p / BAR:.0f}bar")
-def test_flow_is_flat_below_the_setting_and_cuts_off_at_it(p_set: float) -> None:
-    s = sweep(p_set)
+@each_setting_and_mode
+def test_flow_is_flat_below_the_setting_and_cuts_off_at_it(p_set: float, mode: str) -> None:
+    s = sweep(p_set, mode)
     assert s.flatness < 0.03, f"delivery varies by {100 * s.flatness:.2f} % below the setting"
     # the flat part is the displacement flow less the leakage at that pressure
     d = pump_data()
@@ -83,9 +95,9 @@ def test_flow_is_flat_below_the_setting_and_cuts_off_at_it(p_set: float) -> None
     assert np.all(p[low] > p_set + BAND[0]) and np.all(p[low] < p_set + BAND[1] + 1 * BAR)
 
 
-@pytest.mark.parametrize("p_set", SETTINGS, ids=lambda p: f"{p / BAR:.0f}bar")
-def test_deadhead_holds_the_band_and_the_pump_delivers_only_its_leakage(p_set: float) -> None:
-    s = sweep(p_set)
+@each_setting_and_mode
+def test_deadhead_holds_the_band_and_the_pump_delivers_only_its_leakage(p_set: float, mode: str) -> None:
+    s = sweep(p_set, mode)
     lo, hi = s.p_dead_span
     assert p_set + BAND[0] <= lo and hi <= p_set + BAND[1], (
         f"deadhead pressure {lo / BAR:.2f} .. {hi / BAR:.2f} bar, band {p_set / BAR - 1:.0f} .. {p_set / BAR + 2:.0f} bar"
@@ -98,9 +110,9 @@ def test_deadhead_holds_the_band_and_the_pump_delivers_only_its_leakage(p_set: f
     assert 0.002 < s.disp_dead < 0.04, "held at a small angle, not on the stop"
 
 
-@pytest.mark.parametrize("p_set", SETTINGS, ids=lambda p: f"{p / BAR:.0f}bar")
-def test_orifice_steps_dip_on_upstroke_overshoot_on_downstroke_and_recover(p_set: float) -> None:
-    s = steps(p_set)
+@each_setting_and_mode
+def test_orifice_steps_dip_on_upstroke_overshoot_on_downstroke_and_recover(p_set: float, mode: str) -> None:
+    s = steps(p_set, mode=mode)
     for name, p in (("before", s.p_before), ("after upstroke", s.p_up_final), ("after downstroke", s.p_down_final)):
         assert p_set + BAND[0] <= p <= p_set + BAND[1], f"{name}: {p / BAR:.2f} bar"
     assert s.undershoot > 10 * BAR, f"upstroke dips only {s.undershoot / BAR:.1f} bar"
@@ -118,6 +130,19 @@ def test_orifice_steps_dip_on_upstroke_overshoot_on_downstroke_and_recover(p_set
 
 def test_step_response_does_not_depend_on_the_communication_step() -> None:
     a, b = steps(200 * BAR), steps(200 * BAR, 1e-4)
+    assert abs(a.undershoot - b.undershoot) < 2 * BAR, (a.undershoot, b.undershoot)
+    assert abs(a.overshoot - b.overshoot) < 2 * BAR, (a.overshoot, b.overshoot)
+    t = np.arange(0.3, 1.0, 1e-3)
+    pa = np.interp(t, a.data["time"], a.data["line.pressure"])
+    pb = np.interp(t, b.data["time"], b.data["line.pressure"])
+    assert np.sqrt(np.mean((pa - pb) ** 2)) < 1.5 * BAR
+
+
+def test_the_unit_fmu_and_the_coupled_pair_give_the_same_load_steps() -> None:
+    """The unit integrates pump and MMC in one solver; the pair is coupled
+    by the master at 2e-4 s: two computations of one circuit, which agree
+    within the coupling error the step test above allows (1.5 bar RMS)."""
+    a, b = steps(200 * BAR), steps(200 * BAR, mode="unit")
     assert abs(a.undershoot - b.undershoot) < 2 * BAR, (a.undershoot, b.undershoot)
     assert abs(a.overshoot - b.overshoot) < 2 * BAR, (a.overshoot, b.overshoot)
     t = np.arange(0.3, 1.0, 1e-3)

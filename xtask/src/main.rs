@@ -211,7 +211,7 @@ fn datasheets(root: &Path, preps: &mut [fmu_export::Prepared], all_read: bool) -
     let mut errors = fmu_export::add_datasheets(preps, Some(&cache), jobs);
     let n = preps.iter().filter(|p| p.datasheet.is_some()).count();
     println!(
-        "datasheets of {n} machine FMU(s) in {:.1} s ({jobs} thread(s), cache {})",
+        "datasheets of {n} machine and unit FMU(s) in {:.1} s ({jobs} thread(s), cache {})",
         t0.elapsed().as_secs_f64(),
         rel(root, &cache)
     );
@@ -220,10 +220,7 @@ fn datasheets(root: &Path, preps: &mut [fmu_export::Prepared], all_read: bool) -
         let keys: Result<Vec<String>, String> = preps
             .iter()
             .filter(|p| p.datasheet.is_some())
-            .map(|p| {
-                let res = fmu_export::pack::resources_dir_of(&p.desc_path);
-                fmu_export::datasheet::cache::key(&p.desc, &p.bytes, &res)
-            })
+            .map(|p| fmu_export::datasheet::cache::key(&p.bytes, &p.resources))
             .collect();
         match keys.and_then(|k| fmu_export::datasheet::cache::prune(&cache, &k)) {
             Ok(0) => {}

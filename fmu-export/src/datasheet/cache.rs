@@ -12,7 +12,6 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use axial_piston_fmu::description::Description;
 use sha2::{Digest, Sha256};
 
 use crate::pack::write_atomically;
@@ -31,16 +30,16 @@ fn build_hash() -> Result<&'static [u8; 32], String> {
     .map_err(Clone::clone)
 }
 
-/// The cache key (hex) of a description with its resources.
-pub fn key(desc: &Description, desc_bytes: &[u8], res_dir: &Path) -> Result<String, String> {
+/// The cache key (hex) of a description (a unit's with its parts inlined)
+/// with the resources its FMU ships, (name inside `resources/`, path).
+pub fn key(desc_bytes: &[u8], resources: &[(String, PathBuf)]) -> Result<String, String> {
     let mut h = Sha256::new();
     h.update(b"fmu-export datasheet 1\n");
     h.update(build_hash()?);
     h.update((desc_bytes.len() as u64).to_le_bytes());
     h.update(desc_bytes);
-    for name in &desc.resources {
-        let p = res_dir.join(name);
-        let data = fs::read(&p)
+    for (name, p) in resources {
+        let data = fs::read(p)
             .map_err(|e| format!("{}: cannot read (datasheet cache key): {e}", p.display()))?;
         h.update((name.len() as u64).to_le_bytes());
         h.update(name.as_bytes());

@@ -7,10 +7,13 @@
 //!   over pressure at three speeds and over swivel angle, the rated point;
 //! - [`response`]: stroke and destroke times (10-90 %);
 //! - [`ripple`]: the flow-ripple spectrum of the piston-resolved model;
+//! - [`controlled`]: a unit FMU's stroke and destroke under its own
+//!   controller (and the table a machine's page repeats from its unit);
 //! - [`svg`] draws the charts, [`html`] writes the section, [`cache`]
 //!   keeps finished sections so rebuilds stay fast.
 
 pub mod cache;
+pub mod controlled;
 pub mod efficiency;
 pub mod html;
 pub mod response;
@@ -108,28 +111,33 @@ pub fn compute(desc: &Description, res_dir: &Path) -> Result<Datasheet, String> 
     })
 }
 
-/// The datasheet section (HTML fragment) of a machine description, from
-/// the cache when `cache_dir` holds it. `None` for FMU kinds other than
-/// machines.
+/// The datasheet section (HTML fragment) of a machine or unit description
+/// (`desc_bytes`: a unit's with its parts inlined; `resources`: the files
+/// the FMU ships, (name, path)), from the cache when `cache_dir` holds it.
+/// `None` for the other FMU kinds.
 pub fn section(
     desc: &Description,
     desc_bytes: &[u8],
     res_dir: &Path,
+    resources: &[(String, std::path::PathBuf)],
     cache_dir: Option<&Path>,
 ) -> Result<Option<String>, String> {
-    if desc.kind != "machine" {
+    if desc.kind != "machine" && desc.kind != "unit" {
         return Ok(None);
     }
     let key = cache_dir
-        .map(|_| cache::key(desc, desc_bytes, res_dir))
+        .map(|_| cache::key(desc_bytes, resources))
         .transpose()?;
     if let (Some(dir), Some(k)) = (cache_dir, &key) {
         if let Some(hit) = cache::load(dir, k) {
             return Ok(Some(hit));
         }
     }
-    let ds = compute(desc, res_dir)?;
-    let frag = html::section(&ds);
+    let frag = if desc.kind == "unit" {
+        controlled::section(desc, res_dir)
+    } else {
+        html::section(&compute(desc, res_dir)?)
+    };
     if let (Some(dir), Some(k)) = (cache_dir, &key) {
         cache::store(dir, k, &frag)?;
     }

@@ -1,4 +1,4 @@
-//! `fmu-export datasheet`: write a machine FMU's documentation page, with
+//! `fmu-export datasheet`: write a machine or unit FMU's documentation page, with
 //! its datasheet, as a standalone HTML file (the bytes the FMU carries as
 //! `documentation/index.html`).
 
@@ -13,9 +13,9 @@ pub(super) fn cmd_datasheet(o: &Opts) -> R<()> {
     let dir = machines_dir(o)?;
     let path = resolve(o.machine("datasheet")?, &dir)?;
     let mut p = fmu_export::prepare(&path).or_else(failed)?;
-    if p.desc.kind != "machine" {
+    if p.desc.kind != "machine" && p.desc.kind != "unit" {
         return failed(format!(
-            "{}: kind '{}' has no datasheet; only machine descriptions (kind 'machine') have one",
+            "{}: kind '{}' has no datasheet; machine and unit descriptions (kinds 'machine', 'unit') have one",
             shown_path(&path),
             p.desc.kind
         ));

@@ -576,3 +576,67 @@ fn unit_state_round_trip_continues_identically() {
     assert_eq!(run(&mut u), a);
     assert!(u.deserialize_state(&bytes[..bytes.len() - 3]).is_err());
 }
+
+/// Time [s] after the outlet pressure steps from 190 to 215 bar (setting
+/// 200 bar above a 1 bar drain) until the pump's displacement falls below
+/// 10 % of its full value, at a 1e-4 s communication step.
+fn destroke_time(file: &str, unscaled: bool) -> f64 {
+    let (mut d, res) = unit_description(file);
+    if unscaled {
+        d.parts.get_mut("mmc").unwrap().parameters.clear();
+    }
+    let mut u = UnitModel::new(&d, Some(&res)).unwrap();
+    u.setup_experiment(None, 0.0);
+    set(&mut u, "p_B", 190e5);
+    u.exit_initialization(&mut NullLogger).unwrap();
+    let h = 1e-4;
+    let full = get(&u, "pump.displacement");
+    for k in 0..5000 {
+        let t = k as f64 * h;
+        if t >= 0.05 - 1e-12 {
+            set(&mut u, "p_B", 215e5);
+        }
+        u.do_step(t, h, &mut NullLogger).unwrap();
+        if t > 0.05 && get(&u, "pump.displacement") < 0.1 * full {
+            return t + h - 0.05;
+        }
+    }
+    f64::INFINITY
+}
+
+/// What the sizing rule states it keeps: with the MMC's metering scaled by
+/// the setting piston's control-face swept volume, a small and a large
+/// pump cross their stroke in about the same time after a pressure step
+/// above the setting. Measured here by simulating each unit (independent
+/// of the rule's arithmetic); within a factor 1.7 of the PVplus 360's
+/// (the bias piston, spring and friction differ per size and are not
+/// scaled), and closer to it than with the PVplus 360's MMC unscaled.
+#[test]
+fn sized_units_destroke_in_about_the_same_time() {
+    let t_ref = destroke_time("pvplus_360_mmc.json", false);
+    assert!(t_ref.is_finite() && t_ref > 1e-3, "PVplus 360: {t_ref}");
+    for f in [
+        "pvplus_016_mmc.json",
+        "pvplus_063_mmc.json",
+        "pvplus_180_mmc.json",
+    ] {
+        let t = destroke_time(f, false);
+        let t0 = destroke_time(f, true);
+        eprintln!(
+            "{f}: destroke in {:.1} ms, with the PVplus 360's MMC {:.1} ms (PVplus 360: {:.1} ms)",
+            t * 1e3,
+            t0 * 1e3,
+            t_ref * 1e3
+        );
+        // measured: 35.8 / 38.8 / 45.9 ms against 57.9 ms; unscaled 5.6 /
+        // 13.0 / 30.5 ms
+        assert!(
+            t / t_ref < 1.7 && t_ref / t < 1.7,
+            "{f}: {t} s against {t_ref} s"
+        );
+        assert!(
+            (t / t_ref).ln().abs() < (t0 / t_ref).ln().abs(),
+            "{f}: the rule brings it closer"
+        );
+    }
+}
