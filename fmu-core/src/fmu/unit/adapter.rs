@@ -12,7 +12,7 @@ use crate::fmu::unit::circuit::UnitCircuit;
 use crate::fmu::unit::layout::{assemble, Layout, PartId, Source};
 use crate::fmu::unit::part::CircuitPart;
 use crate::registry::{Registry, Store, Values};
-use crate::sim::coupled::CoupledSolver;
+use crate::sim::coupled::{CoupledMachineModel, CoupledSolver};
 use crate::sim::{relative_tolerance, DEFAULT_RTOL};
 use crate::slave::{Category, Logger, ModelError, Severity, SimModel, StepOutcome};
 
@@ -144,6 +144,13 @@ impl UnitModel {
     fn init_state(&mut self, log: &mut dyn Logger) -> Result<(), ModelError> {
         self.push();
         self.machine.update_initial(log)?;
+        if self.machine.assembled().is_some_and(|m| m.bank.is_some()) {
+            return Err(ModelError(format!(
+                "{}.module.pulsation = pistons: a unit integrates its machine and controllers in one solver, which \
+                 resolves no pistons yet; choose mean or table (the machine FMU alone runs pistons)",
+                self.layout.machine_name
+            )));
+        }
         self.rebuild_components()?;
         let mvals = self.machine.values().reals.clone();
         let mut x = vec![0.0; self.layout.nx];

@@ -640,3 +640,19 @@ fn sized_units_destroke_in_about_the_same_time() {
         );
     }
 }
+
+/// `pistons` mode is refused when the unit leaves Initialization Mode, with
+/// the reason and what to choose, not at the first step.
+#[test]
+fn pistons_mode_is_refused_at_initialization_with_the_choice() {
+    let (d, res) = unit_description("pvplus_360_mmc.json");
+    let mut u = UnitModel::new(&d, Some(&res)).unwrap();
+    u.setup_experiment(None, 0.0);
+    let slot = u.registry().by_name("pump.module.pulsation").unwrap().slot;
+    u.values_mut().integers[slot] = 4;
+    let e = u.exit_initialization(&mut NullLogger).unwrap_err().0;
+    assert!(
+        e.contains("pump.module.pulsation = pistons") && e.contains("mean or table"),
+        "{e}"
+    );
+}
