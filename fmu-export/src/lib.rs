@@ -20,6 +20,7 @@ pub mod fmt;
 pub mod pack;
 pub mod snapshots;
 pub mod ssp;
+pub mod ssp_variant;
 pub mod xml;
 
 pub use docs::documentation_html;

@@ -12,8 +12,12 @@
 //!   (no system-level connectors for the master to feed);
 //! - parameter values are bound on each component (its own
 //!   `ParameterBindings`, names without the instance prefix);
-//! - Enumeration parameters are written as `ssv:Enumeration` with the item
-//!   name and their types declared in `ssd:Enumerations`;
+//! - module choices (`instance.module.*`) are not bound: the SSP carries a
+//!   study variant of that instance's FMU with them as its own start values
+//!   ([`crate::ssp_variant`]), since C++ masters refuse `ssv:Enumeration`
+//!   or ignore FMI Enumeration variables; any other Enumeration parameter
+//!   is written as `ssv:Enumeration` with the item name and its type
+//!   declared in `ssd:Enumerations`;
 //! - the documented communication step (SSP 1.0 has no attribute for it) and
 //!   the recommended Gauss-Seidel order go in an `ssc:Annotation` of type
 //!   [`EXPERIMENT_ANNOTATION`] inside `ssd:DefaultExperiment`, and the step
@@ -705,7 +709,35 @@ pub fn write_ssp(
     fmu_dir: &Path,
     out_dir: &Path,
 ) -> Result<PathBuf, String> {
-    let (study, links) = check(study_path, registries)?;
+    let (mut study, links) = check(study_path, registries)?;
+    let read_fmu = |id: &str| {
+        let f = fmu_dir.join(format!("{id}.fmu"));
+        fs::read(&f).map_err(|e| {
+            format!(
+                "{}: FMU {}: {e} (run cargo xtask build-fmus)",
+                study_path.display(),
+                f.display()
+            )
+        })
+    };
+    let mut registries = registries.clone();
+    let mut fmus: BTreeMap<String, Vec<u8>> = BTreeMap::new();
+    for (inst, choices) in module_choices(&study, &registries) {
+        let base = study.components[&inst].clone();
+        let items: Vec<&str> = choices.iter().map(|(_, i)| i.as_str()).collect();
+        let id = crate::ssp_variant::variant_id(&base, &items);
+        if !fmus.contains_key(&id) {
+            let v = crate::ssp_variant::build_variant(&read_fmu(&base)?, &base, &choices)
+                .map_err(|e| format!("{}: {e}", study_path.display()))?;
+            registries.insert(id.clone(), v.prepared.registry);
+            fmus.insert(id.clone(), v.bytes);
+        }
+        study
+            .parameters
+            .retain(|n, _| !n.starts_with(&format!("{inst}.module.")));
+        study.components.insert(inst, id);
+    }
+    let registries = &registries;
     let xml = ssd(&study, &links, registries);
     let zip_err = |e: zip::result::ZipError| format!("{}: writing zip: {e}", study_path.display());
     let mut zw = ZipWriter::new(io::Cursor::new(Vec::new()));
@@ -721,14 +753,10 @@ pub fn write_ssp(
         .map_err(|e| format!("{}: {e}", study_path.display()))?;
     let ids: std::collections::BTreeSet<&String> = study.components.values().collect();
     for id in ids {
-        let f = fmu_dir.join(format!("{id}.fmu"));
-        let data = fs::read(&f).map_err(|e| {
-            format!(
-                "{}: FMU {}: {e} (run cargo xtask build-fmus)",
-                study_path.display(),
-                f.display()
-            )
-        })?;
+        let data = match fmus.remove(id) {
+            Some(v) => v,
+            None => read_fmu(id)?,
+        };
         // stored, not deflated again: the FMU is already a zip
         zw.start_file(
             format!("resources/{id}.fmu"),
@@ -745,6 +773,46 @@ pub fn write_ssp(
     let dest = out_dir.join(format!("{}.ssp", study.name));
     write_atomically(&dest, &bytes)?;
     Ok(dest)
+}
+
+/// The module choices (`instance.module.*` Enumeration bindings) of each
+/// instance that makes any, as (slot, item name) in slot order: the SSP
+/// carries a study variant of that instance's FMU with them as its own
+/// (`ssp_variant`) and binds none of them.
+fn module_choices(
+    study: &Study,
+    registries: &BTreeMap<String, Registry>,
+) -> Vec<(String, Vec<(String, String)>)> {
+    let mut out: Vec<(String, Vec<(String, String)>)> = Vec::new();
+    for (inst, id) in &study.components {
+        let Some(reg) = registries.get(id) else {
+            continue;
+        };
+        let prefix = format!("{inst}.module.");
+        let mut choices = Vec::new();
+        for (name, value) in &study.parameters {
+            let Some(slot) = name.strip_prefix(&prefix) else {
+                continue;
+            };
+            let Some(VarType::Enumeration(e)) =
+                reg.by_name(&format!("module.{slot}")).map(|v| v.var_type)
+            else {
+                continue;
+            };
+            let items = reg
+                .enum_types
+                .get(e)
+                .map(|t| t.items.as_slice())
+                .unwrap_or(&[]);
+            if let Some(item) = enum_item(items, *value) {
+                choices.push((slot.to_string(), item.to_string()));
+            }
+        }
+        if !choices.is_empty() {
+            out.push((inst.clone(), choices));
+        }
+    }
+    out
 }
 
 /// Study files in a folder, sorted.

@@ -59,9 +59,16 @@ def rms_error(t_ref: np.ndarray, y_ref: np.ndarray, t: np.ndarray, y: np.ndarray
     return float(np.sqrt(np.mean((y - np.interp(t, t_ref, y_ref)) ** 2)))
 
 
-# fmpy's SSP runner (Jacobi), cosim Jacobi, cosim Gauss-Seidel
+# fmpy's SSP runner (Jacobi), cosim Jacobi, cosim Gauss-Seidel; libcosim
+# (a C++ SSP master, Jacobi) on request (--runner libcosim)
 RUNNERS = ("ssp", "cosim", "cosim-gs")
-LABELS = {"ssp": "SSP runner (Jacobi)", "cosim": "cosim, Jacobi", "cosim-gs": "cosim, Gauss-Seidel"}
+ALL_RUNNERS = (*RUNNERS, "libcosim")
+LABELS = {
+    "ssp": "SSP runner (Jacobi)",
+    "cosim": "cosim, Jacobi",
+    "cosim-gs": "cosim, Gauss-Seidel",
+    "libcosim": "libcosim (C++, Jacobi)",
+}
 
 MONOLITHIC = {"mmc_load_steps", "c24_over_centre", "regeneration"}
 
@@ -110,6 +117,10 @@ def errors(name: str, steps: list[float], ref_step: float, runners: Sequence[str
             try:
                 if runner == "ssp":
                     r = run_ssp.run(name, h)
+                elif runner == "libcosim":
+                    from . import run_libcosim
+
+                    r = run_libcosim.run(name, h, record=[ang] + ([pv] if pv else []))
                 else:
                     r = run_ssp.run_cosim(name, h, gauss_seidel=runner == "cosim-gs")
                 e_a = rms_error(ref["time"], ref[ang], r["time"], r[ang]) / ang_range
@@ -144,7 +155,7 @@ def plot(rows: list[dict], path: Path) -> None:
     names = sorted({r["study"] for r in rows})
     fig, axes = plt.subplots(1, len(names), figsize=(4.6 * len(names), 4.2), squeeze=False)
     for ax, name in zip(axes[0], names):
-        for runner, color in zip(RUNNERS, ("C0", "C1", "C2")):
+        for runner, color in zip(ALL_RUNNERS, ("C0", "C1", "C2", "C3")):
             rr = sorted((r for r in rows if r["study"] == name and r["runner"] == runner), key=lambda r: r["step"])
             if not rr:
                 continue
@@ -200,8 +211,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--runner",
         action="append",
-        choices=RUNNERS,
-        help="ssp (fmpy's SSP runner, Jacobi), cosim (Jacobi) or cosim-gs (Gauss-Seidel); repeat (default: all)",
+        choices=ALL_RUNNERS,
+        help="ssp (fmpy's SSP runner, Jacobi), cosim (Jacobi), cosim-gs (Gauss-Seidel) or libcosim (a C++ SSP master, Jacobi; needs libcosimpy); repeat (default: the first three)",
     )
     ap.add_argument(
         "--steps",

@@ -39,13 +39,45 @@ NS = {
 }
 
 
+def module_choices(study: dict) -> dict[str, dict[str, float]]:
+    """{instance: {"module.slot": value}}: the module choices the study makes."""
+    out: dict[str, dict[str, float]] = {}
+    for k, v in study.get("parameters", {}).items():
+        inst, var = k.split(".", 1)
+        if var.startswith("module."):
+            out.setdefault(inst, {})[var] = float(v)
+    return out
+
+
+def variant_of(study: dict, inst: str) -> str:
+    """The model identifier of the study variant the SSP carries for an
+    instance with module choices: the library FMU's identifier and the
+    chosen items in slot order (item names read from the library FMU)."""
+    model = study["components"][inst]
+    enums = fmu_enumerations((FMU_DIR / f"{model}.fmu").read_bytes())
+    items = []
+    for var, value in sorted(module_choices(study)[inst].items()):
+        (item,) = [i for i, v in enums[var].items() if v == value]
+        items.append(item)
+    return "_".join([model, *items])
+
+
 def expected_study(study: dict) -> tuple[dict[str, str], dict[str, float], list[str]]:
     """What the SSP must hold, worked out from the study file alone: each
     signal as an instance of SignalSource named after it (its table as
     signal.n_points, signal.t_k, signal.y_k; its output y feeding the
-    inputs); instances, parameters and connections."""
+    inputs); instances, parameters and connections. An instance with module
+    choices is a study variant of its FMU (the choices are its own start
+    values, so they are not bound)."""
     comps = dict(study["components"])
-    params = {k: float(v) for k, v in study.get("parameters", {}).items()}
+    choices = module_choices(study)
+    for inst in choices:
+        comps[inst] = variant_of(study, inst)
+    params = {
+        k: float(v)
+        for k, v in study.get("parameters", {}).items()
+        if k.split(".", 1)[0] not in choices or not k.split(".", 1)[1].startswith("module.")
+    }
     conns = list(study["connections"])
     for n, i in study.get("inputs", {}).items():
         comps[n] = "SignalSource"
@@ -88,9 +120,26 @@ def test_ssp_is_schema_valid_and_self_contained(name: str) -> None:
     study = run_ssp.load_study(name)
     comps, params, conns = expected_study(study)
     with zipfile.ZipFile(ssp) as z:
-        for model in set(comps.values()):
-            # the FMU inside is the one the build wrote
-            assert z.read(f"resources/{model}.fmu") == (FMU_DIR / f"{model}.fmu").read_bytes()
+        for inst, model in comps.items():
+            if model == study["components"].get(inst, "SignalSource") or inst not in study["components"]:
+                # the FMU inside is the one the build wrote
+                assert z.read(f"resources/{model}.fmu") == (FMU_DIR / f"{model}.fmu").read_bytes()
+            else:
+                # a study variant: the library FMU's binary, the study's
+                # module choices as its start values
+                base = study["components"][inst]
+                variant = z.read(f"resources/{model}.fmu")
+                with zipfile.ZipFile(io.BytesIO(variant)) as v, zipfile.ZipFile(FMU_DIR / f"{base}.fmu") as b:
+                    assert v.read(f"binaries/linux64/{model}.so") == b.read(f"binaries/linux64/{base}.so")
+                    md = ET.fromstring(v.read("modelDescription.xml"))
+                assert md.find("CoSimulation").get("modelIdentifier") == model
+                starts = {
+                    x.get("name"): float(x.find("Enumeration").get("start"))
+                    for x in md.iter("ScalarVariable")
+                    if x.find("Enumeration") is not None
+                }
+                for var, value in module_choices(study)[inst].items():
+                    assert starts[var] == value, f"{inst}.{var}: start {starts[var]}, study {value}"
         root = ET.fromstring(z.read("SystemStructure.ssd"))
         enums = {m: fmu_enumerations(z.read(f"resources/{m}.fmu")) for m in set(comps.values())}
     system = root.find("ssd:System", NS)
@@ -136,7 +185,9 @@ def test_ssp_is_schema_valid_and_self_contained(name: str) -> None:
 def test_every_instance_reads_back_every_bound_value(name: str) -> None:
     """The parameter set run_ssp gives fmpy's runner, applied by fmpy's own
     instantiate_fmu to each instance: after initialization every instance
-    reads back every value the study binds on it (Enumerations by number).
+    reads back every value the study binds on it (Enumerations by number),
+    and every module choice the study makes (the start values of its
+    study variant).
     fmpy's own prefix match would hand `load_area.*` to the instance `load`
     as well: run_ssp.parameters_by_instance makes it exact."""
     from fmpy import extract
@@ -145,16 +196,19 @@ def test_every_instance_reads_back_every_bound_value(name: str) -> None:
 
     ssp = SSP_DIR / f"{name}.ssp"
     ssd = read_ssd(str(ssp))
-    _, params, _ = expected_study(run_ssp.load_study(name))
+    study = run_ssp.load_study(name)
+    _, params, _ = expected_study(study)
     ps = run_ssp.parameter_set(ssp, ssd)
     assert {p.name for p in ps.parameters} == set(params)
+    values = dict(params)
+    values.update({f"{i}.{v}": x for i, m in module_choices(study).items() for v, x in m.items()})
     unzip = extract(str(ssp))
     checked = 0
     for c in find_components(ssd.system):
         with run_ssp.parameters_by_instance():
             instantiate_fmu(c, unzip, 0.0, 1.0, ps)
         try:
-            for key, value in params.items():
+            for key, value in values.items():
                 inst, var = key.split(".", 1)
                 if inst == c.name:
                     assert get_value(c, var) == pytest.approx(value, rel=1e-15), key
@@ -162,7 +216,7 @@ def test_every_instance_reads_back_every_bound_value(name: str) -> None:
         finally:
             c.fmu.terminate()
             c.fmu.freeInstance()
-    assert checked == len(params)
+    assert checked == len(values)
 
 
 def test_signal_source_steps_at_the_communication_point() -> None:
