@@ -128,27 +128,25 @@ def test_orifice_steps_dip_on_upstroke_overshoot_on_downstroke_and_recover(p_set
     assert abs(q[after].mean() - 350 * LPM) < 5 * LPM
 
 
-def test_step_response_does_not_depend_on_the_communication_step() -> None:
-    a, b = steps(200 * BAR), steps(200 * BAR, 1e-4)
+def assert_same_steps(a: mc.Steps, b: mc.Steps) -> None:
+    """Dip and overshoot within 2 bar, line pressure within 1.5 bar RMS."""
     assert abs(a.undershoot - b.undershoot) < 2 * BAR, (a.undershoot, b.undershoot)
     assert abs(a.overshoot - b.overshoot) < 2 * BAR, (a.overshoot, b.overshoot)
     t = np.arange(0.3, 1.0, 1e-3)
     pa = np.interp(t, a.data["time"], a.data["line.pressure"])
     pb = np.interp(t, b.data["time"], b.data["line.pressure"])
     assert np.sqrt(np.mean((pa - pb) ** 2)) < 1.5 * BAR
+
+
+def test_step_response_does_not_depend_on_the_communication_step() -> None:
+    assert_same_steps(steps(200 * BAR), steps(200 * BAR, 1e-4))
 
 
 def test_the_unit_fmu_and_the_coupled_pair_give_the_same_load_steps() -> None:
     """The unit integrates pump and MMC in one solver; the pair is coupled
     by the master at 2e-4 s: two computations of one circuit, which agree
     within the coupling error the step test above allows (1.5 bar RMS)."""
-    a, b = steps(200 * BAR), steps(200 * BAR, mode="unit")
-    assert abs(a.undershoot - b.undershoot) < 2 * BAR, (a.undershoot, b.undershoot)
-    assert abs(a.overshoot - b.overshoot) < 2 * BAR, (a.overshoot, b.overshoot)
-    t = np.arange(0.3, 1.0, 1e-3)
-    pa = np.interp(t, a.data["time"], a.data["line.pressure"])
-    pb = np.interp(t, b.data["time"], b.data["line.pressure"])
-    assert np.sqrt(np.mean((pa - pb) ** 2)) < 1.5 * BAR
+    assert_same_steps(steps(200 * BAR), steps(200 * BAR, mode="unit"))
 
 
 def test_circuit_energy_balance_closes() -> None:

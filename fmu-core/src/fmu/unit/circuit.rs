@@ -19,6 +19,15 @@ pub struct PartIo {
     pub y: [[f64; MAX_Y]; MAX_PARTS],
 }
 
+impl PartIo {
+    fn zero() -> PartIo {
+        PartIo {
+            u: [[0.0; MAX_U]; MAX_PARTS],
+            y: [[0.0; MAX_Y]; MAX_PARTS],
+        }
+    }
+}
+
 /// The components of a unit with the unit inputs held over a step.
 pub struct UnitCircuit<'a> {
     pub layout: &'a Layout,
@@ -57,10 +66,7 @@ impl UnitCircuit<'_> {
     /// feed-through order, so each output sees the outputs it depends on;
     /// the inputs are then filled again for the right-hand sides.
     pub fn outputs(&self, x: &[f64], machine: &dyn Fn(MachineSignal, usize) -> f64) -> PartIo {
-        let mut io = PartIo {
-            u: [[0.0; MAX_U]; MAX_PARTS],
-            y: [[0.0; MAX_Y]; MAX_PARTS],
-        };
+        let mut io = PartIo::zero();
         for &c in &self.layout.order {
             self.fill_inputs(c, machine, &mut io);
             let (nu, ny) = (self.parts[c].n_inputs(), self.parts[c].n_outputs());
@@ -77,10 +83,7 @@ impl UnitCircuit<'_> {
     /// the feed-through order, each initialized before its outputs feed
     /// the next.
     pub fn init(&self, x: &mut [f64], machine: &dyn Fn(MachineSignal, usize) -> f64) {
-        let mut io = PartIo {
-            u: [[0.0; MAX_U]; MAX_PARTS],
-            y: [[0.0; MAX_Y]; MAX_PARTS],
-        };
+        let mut io = PartIo::zero();
         for &c in &self.layout.order {
             self.fill_inputs(c, machine, &mut io);
             let (nu, ny) = (self.parts[c].n_inputs(), self.parts[c].n_outputs());
