@@ -4,9 +4,14 @@
 //! pulsation table on and off, and the piston-resolved machine (`pistons`)
 //! at 1e-4 s. Medians over repeated runs; the integrator's internal steps
 //! per shaft revolution and right-hand-side evaluations per internal step
-//! of the last run.
+//! of the last run, and its final swivel angle (old and new builds compared
+//! side by side should agree to the integrator's tolerance).
 //!
-//! Run: `cargo run --release -p fmu-core --example bench_step [repeats]`
+//! Run: `cargo run --release -p fmu-core --example bench_step [repeats]
+//! [pulsation] [step]`; the optional `pulsation` (`table`, `off`,
+//! `pistons`) and `step` [s] run one case only, so that callgrind can count
+//! each case in a process of its own (`--toggle-collect` sums over every
+//! `do_step` of the process).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -20,6 +25,8 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(7);
+    let only_mode = std::env::args().nth(2);
+    let only_step: Option<f64> = std::env::args().nth(3).and_then(|s| s.parse().ok());
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let text = std::fs::read_to_string(root.join("machines/pvplus_360.json"))
         .expect("machines/pvplus_360.json");
@@ -27,14 +34,15 @@ fn main() {
     let res = root.join("machines/resources");
     println!("PV 360 step response, 0.4 s simulated, median of {repeats} runs");
     println!(
-        "{:>10} {:>10} {:>14} {:>16} {:>12} {:>12} {:>10}",
+        "{:>10} {:>10} {:>14} {:>16} {:>12} {:>12} {:>10} {:>16}",
         "step [s]",
         "pulsation",
         "us per doStep",
         "real-time factor",
         "doSteps",
         "steps/rev",
-        "rhs/step"
+        "rhs/step",
+        "beta_end [deg]"
     );
     let cases: [(i32, &str, &[f64]); 3] = [
         (3, "table", &[1e-4, 1e-3]),
@@ -42,10 +50,17 @@ fn main() {
         (4, "pistons", &[1e-4]),
     ];
     for (pulsation, label, steps) in cases {
+        if only_mode.as_deref().is_some_and(|m| m != label) {
+            continue;
+        }
         for &h in steps {
+            if only_step.is_some_and(|s| (s - h).abs() > 1e-12 * h) {
+                continue;
+            }
             let mut times = Vec::new();
             let mut isteps = 0;
             let mut counts = (0, 0, 0);
+            let mut beta_end = f64::NAN;
             for _ in 0..repeats {
                 let mut m = MachineModel::new(&desc, Some(&res)).expect("model");
                 let reg = m.registry().clone();
@@ -68,6 +83,7 @@ fn main() {
                 times.push(t0.elapsed().as_secs_f64());
                 isteps = n;
                 counts = m.integrator_counts();
+                beta_end = m.values().reals[slot("swivel_angle")].to_degrees();
             }
             times.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
             let med = times[times.len() / 2];
@@ -75,14 +91,15 @@ fn main() {
             let revs = 0.4 * 25.0;
             let (steps, _, rhs) = counts;
             println!(
-                "{:>10} {:>10} {:>14.2} {:>16.1} {:>12} {:>12.0} {:>10.2}",
+                "{:>10} {:>10} {:>14.2} {:>16.1} {:>12} {:>12.0} {:>10.2} {:>16.10}",
                 h,
                 label,
                 med / isteps as f64 * 1e6,
                 0.4 / med,
                 isteps,
                 steps as f64 / revs,
-                rhs as f64 / steps.max(1) as f64
+                rhs as f64 / steps.max(1) as f64,
+                beta_end
             );
         }
     }
