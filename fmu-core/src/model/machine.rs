@@ -163,6 +163,14 @@ pub struct Machine {
     pub beta_max: f64,
     pub j_swivel: f64,
     pub friction: Friction,
+    /// The friction levels when they do not depend on the operating point
+    /// (no load coefficient, no seal), decided at assembly; `None`: they do
+    /// ([`Machine::friction_at`]). Why stored: the right-hand side of the
+    /// free swivel asks for the friction at every evaluation. Whoever changes
+    /// `friction` or a piston's `seal` afterwards calls
+    /// [`Machine::refresh_friction`] (in the crate's tests `friction_at`
+    /// checks that it was).
+    pub constant_friction: Option<FrictionLevels>,
     pub pistons: Vec<SettingPiston>,
     pub chambers: Vec<ChamberData>,
     pub spring: Option<Spring>,
@@ -255,6 +263,10 @@ pub struct PistonState {
 pub struct Forces {
     pub t_setting: f64,
     pub t_spring: f64,
+    /// Servo spring force [N] (compression positive; 0 without): kept for
+    /// the bearing load, which would otherwise evaluate the spring's
+    /// kinematics again.
+    pub f_spring: f64,
     pub t_group: f64,
     pub t_pulsation: f64,
     /// Swivel flow [m3/s]: `t_pulsation * dbeta / |p_B - p_A|`, into the
@@ -347,6 +359,7 @@ impl Machine {
         if let Some(s) = &self.spring {
             let ks = s.mechanism.kinematics(beta);
             let force = self.scale[1] * s.k * (s.free_length - s.length(ks.x)).max(0.0);
+            f.f_spring = force;
             f.t_spring = force * ks.dx;
         }
         let (j_pg, t_pg) = self.group.inertia(beta, dbeta, phi, inp.w, 0.0);
@@ -356,14 +369,6 @@ impl Machine {
         f.t_pulsation = lever * (inp.pb - inp.pa).abs();
         f.q_swivel = lever * dbeta;
         f
-    }
-
-    /// Servo spring force [N] at `beta` (compression positive; 0 without).
-    fn spring_force(&self, beta: f64) -> f64 {
-        self.spring.as_ref().map_or(0.0, |s| {
-            let x = s.mechanism.kinematics(beta).x;
-            self.scale[1] * s.k * (s.free_length - s.length(x)).max(0.0)
-        })
     }
 
     /// The pumping pistons' axial force [N]: `z/2 A (|p_A - p_case| + |p_B -
@@ -377,12 +382,15 @@ impl Machine {
         a * ((inp.pa - inp.pcase).abs() + (inp.pb - inp.pcase).abs())
     }
 
-    /// Load on the swivel bearing [N] at swivel angle `beta` with the forces
-    /// `f`: the pumping pistons' axial force, the setting pistons' and the
-    /// servo spring's forces and the side moment `Mx` over the bearing span,
-    /// as magnitudes added (an upper bound: the directions are not
-    /// resolved).
-    pub fn bearing_load(&self, inp: &Inputs, beta: f64, f: &Forces) -> f64 {
+    /// Load on the swivel bearing [N] at swivel angle `_beta` [rad] with the
+    /// forces `f` computed there: the pumping pistons' axial force, the
+    /// setting pistons' and the servo spring's forces and the side moment
+    /// `Mx` over the bearing span, as magnitudes added (an upper bound: the
+    /// directions are not resolved). The angle is not read: everything that
+    /// depends on it comes with `f` (the spring force too, so that the load
+    /// costs no second spring kinematics); the parameter stays for the
+    /// callers.
+    pub fn bearing_load(&self, inp: &Inputs, _beta: f64, f: &Forces) -> f64 {
         let setting: f64 = f.pistons[..self.pistons.len()]
             .iter()
             .map(|p| p.force.abs())
@@ -392,16 +400,24 @@ impl Machine {
         } else {
             0.0
         };
-        self.pumping_force(inp, f).abs() + setting + self.spring_force(beta).abs() + side
+        self.pumping_force(inp, f).abs() + setting + f.f_spring.abs() + side
     }
 
-    /// The friction on the swivel at swivel angle `beta` with the forces
-    /// `f` (bearing under its load, seals under their pressures). Without
-    /// load or seal terms the levels are the constant ones, and the load is
-    /// not computed (the hot path).
+    /// The friction on the swivel at swivel angle `beta` [rad] with the
+    /// forces `f` computed there (bearing under its load, seals under their
+    /// pressures). Without load or seal terms the levels are the constant
+    /// ones of assembly ([`Machine::constant_friction`]), and the load is not
+    /// computed (the hot path).
     pub fn friction_at(&self, inp: &Inputs, beta: f64, f: &Forces) -> FrictionLevels {
-        if !self.friction_depends_on_state() {
-            return self.friction.levels(0.0, &[]);
+        // a stale `constant_friction` would silently keep the old levels
+        #[cfg(test)]
+        assert_eq!(
+            self.constant_friction,
+            self.constant_friction_now(),
+            "friction or a seal changed without Machine::refresh_friction"
+        );
+        if let Some(levels) = self.constant_friction {
+            return levels;
         }
         let mut seals = [(SealFriction::default(), 0.0, 0.0); 2];
         for (i, sp) in self.pistons.iter().enumerate() {
@@ -413,6 +429,18 @@ impl Machine {
         }
         let load = self.bearing_load(inp, beta, f);
         self.friction.levels(load, &seals[..self.pistons.len()])
+    }
+
+    /// Decide [`Machine::constant_friction`] from `friction` and the
+    /// pistons' seals: at assembly, and after any change of them.
+    pub fn refresh_friction(&mut self) {
+        self.constant_friction = self.constant_friction_now();
+    }
+
+    /// The constant friction levels, or `None` when they depend on the
+    /// operating point.
+    fn constant_friction_now(&self) -> Option<FrictionLevels> {
+        (!self.friction_depends_on_state()).then(|| self.friction.levels(0.0, &[]))
     }
 
     /// Whether the friction depends on the operating point (a load
@@ -481,13 +509,18 @@ impl Machine {
         let (Some(pump), Some(motor)) = (&self.tables.pump, &self.tables.motor) else {
             return 0.0;
         };
+        // one table for both: the operating mode (a displacement, a `tan`)
+        // is not needed
+        if Arc::ptr_eq(pump, motor) {
+            return self.table_lever(pump, inp, beta, phi);
+        }
         let sense = (self.group.displacement(beta) * (inp.pb - inp.pa)).signum();
         let s = if sense == 0.0 {
             1.0
         } else {
             (sense * inp.w / (0.02 * self.w_rated.max(1e-9))).clamp(-1.0, 1.0)
         };
-        if Arc::ptr_eq(pump, motor) || s >= 1.0 {
+        if s >= 1.0 {
             return self.table_lever(pump, inp, beta, phi);
         }
         if s <= -1.0 {
@@ -509,8 +542,12 @@ impl Machine {
         if let Some(g) = &tab.grid {
             // a derived grid holds the pistons' own moment: port A's reading
             // is half a turn on, negated (see `model::pulsation_derive`)
-            let mean = self.pulsation == PulsationMode::Mean;
-            let (_, m) = g.resultant(beta, inp.pb - inp.pa, inp.w, phi + half_turn, mean);
+            let dp = inp.pb - inp.pa;
+            let m = if self.pulsation == PulsationMode::Mean {
+                g.mean_moment_at(beta, dp, inp.w)
+            } else {
+                g.moment(beta, dp, inp.w, phi + half_turn)
+            };
             return self.scale[3] * if kidney_a { -m } else { m };
         }
         let sc = self.scale[3] / tab.dp_ref;

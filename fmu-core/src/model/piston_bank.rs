@@ -159,6 +159,30 @@ impl Machine {
         s
     }
 
+    /// The part of [`Machine::piston_sums`] a held swivel's event
+    /// functions read: the swivel moment, the axial force (the bearing's
+    /// load) and piston 0's pressure, term for term as there (the same
+    /// values), the other sums zero. Why: the chambers' orifice flows are
+    /// most of a piston's cost and move no held swivel.
+    pub fn piston_statics(&self, inp: &Inputs, beta: f64, phi: f64, zs: &[f64]) -> PistonSums {
+        if self.bank.is_none() {
+            return PistonSums::default();
+        }
+        let a = self.group.piston_area();
+        let mut s = PistonSums::default();
+        for (i, &z) in zs.iter().enumerate() {
+            let k = self.group.piston(beta, self.piston_angle(i, phi));
+            let p = self.fluid.pressure(z);
+            let fa = a * (p - inp.pcase);
+            s.moment += -fa * k.s_b;
+            s.axial_force += fa;
+            if i == 0 {
+                s.p0 = p;
+            }
+        }
+        s
+    }
+
     /// Start states of the chambers with piston 0 at `phi`: each at the
     /// pressure of the kidney its port opens onto more, the mean of the
     /// two where it is closed.

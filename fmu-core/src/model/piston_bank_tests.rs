@@ -76,6 +76,21 @@ fn moment_and_torque_are_the_virtual_work_of_the_chamber_pressures() {
                     "{file} beta {beta} phi {phi}: moment {} vs FD {fd_b}",
                     s.moment
                 );
+                // the held swivel's statics: the same moment (virtual
+                // work again), the axial force `A sum gauge`, equal to the
+                // full sums' terms (the event functions read these)
+                let st = m.piston_statics(&inp, beta, phi, &zs);
+                assert!(
+                    (st.moment - fd_b).abs() <= 1e-7 * scale,
+                    "{file} beta {beta} phi {phi}: statics moment {} vs FD {fd_b}",
+                    st.moment
+                );
+                let axial = a * gauge.iter().sum::<f64>();
+                assert!((st.axial_force - axial).abs() <= 1e-12 * axial.abs());
+                assert_eq!(
+                    (st.moment, st.axial_force, st.p0),
+                    (s.moment, s.axial_force, s.p0)
+                );
                 // the torque the shaft applies: -dW/dphi of the gauge work
                 assert!(
                     (s.torque + fd_p).abs() <= 1e-7 * scale.max(s.torque.abs()),

@@ -93,6 +93,30 @@ fn locate(axis: &[f64], x: f64) -> (usize, f64) {
     (i, (x - axis[i]) / (axis[i + 1] - axis[i]))
 }
 
+/// Where a shaft angle lies in the pitch: samples per pitch, the samples
+/// before and after it, and the weight of the one after.
+struct Pitch {
+    n: usize,
+    i0: usize,
+    i1: usize,
+    fr: f64,
+}
+
+/// The per-pascal samples `m` between two pressure nodes `(d0, d1, weight
+/// of d1)` of the node row starting at `row`, at the angle `p`. Why a
+/// function forced inline: as a closure called four times the compiler
+/// kept it out of line (a call with spills per use, callgrind).
+#[inline(always)]
+fn along_dp(m: &[f64], p: &Pitch, row: usize, (d0, d1, fd): (usize, usize, f64)) -> f64 {
+    let at = |node: usize| {
+        let base = node * p.n;
+        let (m0, m1) = (m[base + p.i0], m[base + p.i1]);
+        m0 + p.fr * (m1 - m0)
+    };
+    let lo = at(row + d0);
+    lo + fd * (at(row + d1) - lo)
+}
+
 impl PulsationGrid {
     fn node(&self, is: usize, ib: usize, id: usize) -> usize {
         (is * self.beta.len() + ib) * self.dp.len() + id
@@ -150,6 +174,58 @@ impl PulsationGrid {
             }
         }
         (f, m)
+    }
+
+    /// The swivel moment per pascal [N.m/Pa = m3/rad] alone, at swivel
+    /// angle `beta` [rad], pressure difference `dp` [Pa], speed `w` [rad/s]
+    /// (magnitudes are used) and shaft angle `phi` [rad]: the moment of
+    /// [`PulsationGrid::resultant`] (equal to rounding).
+    ///
+    /// Why a second lookup: `table` mode reads the grid at every
+    /// right-hand side and needs only the moment. Here the force is not
+    /// interpolated, the position in the pitch comes from one product and a
+    /// `floor` instead of `rem_euclid` (a library `fmod` call), and the
+    /// trilinear weights are nested lerps (pressure, then swivel angle, then
+    /// speed): under half the instructions of `resultant` (callgrind, see
+    /// docs/benchmarks.md).
+    #[inline]
+    pub fn moment(&self, beta: f64, dp: f64, w: f64, phi: f64) -> f64 {
+        let (ib, fb) = locate(&self.beta, beta.abs());
+        let (id, fd) = locate(&self.dp, dp.abs());
+        let (is, fs) = locate(&self.speed, w.abs());
+        let (nb, nd, ns) = (self.beta.len(), self.dp.len(), self.speed.len());
+        let n = self.points;
+        // samples from the pitch's start, wrapped into [0, n]; `n` itself
+        // (rounding) reads the last interval's end, which is sample 0
+        let pos = phi * (n as f64 * self.z as f64 / TAU);
+        let pos = pos - (pos / n as f64).floor() * n as f64;
+        // NaN casts to 0 (no panic; the NaN shows in the result)
+        let i0 = (pos as usize).min(n - 1);
+        let fr = pos - i0 as f64;
+        let i1 = if i0 + 1 == n { 0 } else { i0 + 1 };
+        let m = &self.moment;
+        let next = |i: usize, len: usize| (i + 1).min(len - 1);
+        let pitch = Pitch { n, i0, i1, fr };
+        let dps = (id, next(id, nd), fd);
+        let lo = along_dp(m, &pitch, (is * nb + ib) * nd, dps);
+        let hi = along_dp(m, &pitch, (is * nb + next(ib, nb)) * nd, dps);
+        let slow = lo + fb * (hi - lo);
+        let is1 = next(is, ns);
+        let lo = along_dp(m, &pitch, (is1 * nb + ib) * nd, dps);
+        let hi = along_dp(m, &pitch, (is1 * nb + next(ib, nb)) * nd, dps);
+        let fast = lo + fb * (hi - lo);
+        slow + fs * (fast - slow)
+    }
+
+    /// The pitch-mean swivel moment per pascal [m3/rad] at swivel angle
+    /// `beta` [rad], pressure difference `dp` [Pa] and speed `w` [rad/s]
+    /// (`mean` mode: the moment of [`PulsationGrid::resultant`] with
+    /// `mean`, without the force).
+    pub fn mean_moment_at(&self, beta: f64, dp: f64, w: f64) -> f64 {
+        self.corners(beta.abs(), dp.abs(), w.abs())
+            .iter()
+            .map(|&(node, wt)| wt * self.mean_moment[node])
+            .sum()
     }
 
     /// A grid from per-node samples over one pitch: `force[node][k]` [N]
@@ -343,6 +419,33 @@ mod tests {
         let want = per_pa(b, p, w, k);
         assert!((fx - want).abs() < 1e-9 * want, "{fx} vs {want}");
         assert!((mx - 0.01 * want).abs() < 1e-9 * want);
+        // the moment-only lookup of `table` mode, against the same function
+        let m_only = g.moment(b, p, w, k * pitch / points as f64);
+        assert!(
+            (m_only - 0.01 * want).abs() < 1e-9 * want,
+            "{m_only} vs {want}"
+        );
+        // negative angles and whole pitches away read the same place
+        let m_neg = g.moment(b, p, w, k * pitch / points as f64 - 5.0 * pitch);
+        assert!(
+            (m_neg - 0.01 * want).abs() < 1e-9 * want,
+            "{m_neg} vs {want}"
+        );
+        // between the last sample and the next pitch's first: linear in
+        // angle between them (the samples are periodic, not the function)
+        let last = (points - 1) as f64;
+        let wrap = 0.01 * (0.5 * per_pa(b, p, w, last) + 0.5 * per_pa(b, p, w, 0.0));
+        let m_wrap = g.moment(b, p, w, (last + 0.5) * pitch / points as f64);
+        assert!((m_wrap - wrap).abs() < 1e-9 * wrap, "{m_wrap} vs {wrap}");
+        // held at the ends in every axis (below the first speed node too)
+        let m_end = g.moment(0.5, 900e5, 20.0, 0.0);
+        let end = 0.01 * per_pa(0.35, 200e5, 50.0, 0.0);
+        assert!((m_end - end).abs() < 1e-9 * end, "{m_end} vs {end}");
+        // the pitch mean: per_pa's mean over the samples k = 0..points-1
+        let m_mean = g.mean_moment_at(b, p, w);
+        let mean = 0.01 * per_pa(b, p, w, last / 2.0);
+        assert!((m_mean - mean).abs() < 1e-9 * mean, "{m_mean} vs {mean}");
+        assert!(g.moment(b, p, w, f64::NAN).is_nan());
         // held at the ends: beyond the largest pressure the per-pascal values stay
         let (f_hi, _) = g.resultant(b, 900e5, w, 0.0, false);
         assert!((f_hi - per_pa(b, 200e5, w, 0.0)).abs() < 1e-9 * f_hi);

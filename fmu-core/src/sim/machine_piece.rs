@@ -94,17 +94,47 @@ impl<const N: usize> Piece<'_, N> {
         }
     }
 
+    /// The Jacobian of a machine without displacement chambers by forward
+    /// differences ([`fd_column`]) of only the columns of states the
+    /// right-hand side reads in this piece; the others are zero, as their
+    /// differences would be exactly (the same right-hand side at the same
+    /// state). Read: the setting-chamber states in valve mode only (else the
+    /// measured pressures stand in); the swivel rate and the shaft angle only
+    /// while the swivel is free (held, it has no rate, and the chamber
+    /// equations depend on neither); the swivel angle while free or in valve
+    /// mode (the chamber volumes). Why: a held swivel without valve mode then
+    /// costs no right-hand side per Jacobian, a free one three instead of
+    /// four (PVplus 360). Returns the right-hand sides it took.
+    fn read_columns(&self, y: &State<N>, f0: &State<N>, n: usize, j: &mut Matrix<N>) -> u64 {
+        let atol = self.atol();
+        let free = matches!(self.mode, SwivelMode::Free { .. });
+        let valve = self.m.valve_mode;
+        let mut evals = 0;
+        for c in 0..n {
+            let read = match c {
+                IB => free || valve,
+                IV | IPHI => free,
+                _ => valve,
+            };
+            if read {
+                fd_column(self, y, f0, (c, n), &atol, j);
+                evals += 1;
+            }
+        }
+        evals
+    }
+
     /// The piston columns of the Jacobian: chamber `i`'s rate depends on
     /// its own state only; the swivel acceleration and the delivered
     /// volumes on each (the arrow's border), all from one piston
-    /// evaluation each.
-    fn piston_columns(&self, y: &State<N>, j_eff: f64, j: &mut Matrix<N>) {
+    /// evaluation each. `j_eff`: the effective inertia [kg.m2] of a free
+    /// swivel (`None` when held: its row stays zero).
+    fn piston_columns(&self, y: &State<N>, j_eff: Option<f64>, j: &mut Matrix<N>) {
         let m = self.m;
         let Some(bank) = &m.bank else { return };
         let ch = m.chamber_model(bank);
         let (beta, dbeta) = self.motion(y);
         let op = operating_point(self.inp, beta);
-        let free = matches!(self.mode, SwivelMode::Free { .. });
         let atol = self.atol();
         for i in 0..piston_count(m) {
             let c = IPIST + i;
@@ -116,7 +146,7 @@ impl<const N: usize> Piece<'_, N> {
             j[c][c] = (t1.flows.dz - t0.flows.dz) / d;
             j[IQA][c] = (t1.flows.q_a - t0.flows.q_a) / d;
             j[IQB][c] = (t1.flows.q_b - t0.flows.q_b) / d;
-            if free {
+            if let Some(j_eff) = j_eff {
                 j[IV][c] = m.scale[3] * (t1.moment - t0.moment) / d / j_eff;
             }
         }
@@ -206,7 +236,7 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
 
     fn jacobian(&self, y: &State<N>, f0: &State<N>, n: usize, j: &mut Matrix<N>) -> Option<u64> {
         if piston_count(self.m) == 0 {
-            return None;
+            return Some(self.read_columns(y, f0, n, j));
         }
         let atol = self.atol();
         // the swivel, the shaft angle and the setting chambers: whole
@@ -214,12 +244,14 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
         for c in IB..IQA {
             fd_column(self, y, f0, (c, n), &atol, j);
         }
-        // the effective inertia does not depend on the chamber pressures
-        let (beta, dbeta) = self.motion(y);
-        let j_eff = self
-            .m
-            .forces(self.inp, beta, dbeta, y[IPHI], pstate(y))
-            .j_eff;
+        // the effective inertia does not depend on the chamber pressures;
+        // only a free swivel's row reads it (held: no forces evaluated)
+        let j_eff = matches!(self.mode, SwivelMode::Free { .. }).then(|| {
+            let (beta, dbeta) = self.motion(y);
+            self.m
+                .forces(self.inp, beta, dbeta, y[IPHI], pstate(y))
+                .j_eff
+        });
         self.piston_columns(y, j_eff, j);
         // five right-hand sides and two evaluations of every piston
         Some(7)
@@ -256,7 +288,7 @@ impl<const N: usize> Piece<'_, N> {
                 4
             }
             SwivelMode::Stuck => {
-                let f = self.forces_at(y, 0.0);
+                let f = self.held_forces(y);
                 let stiction = self.m.friction_at(self.inp, y[IB], &f).stiction;
                 let t = f.active();
                 g[0] = t - stiction;
@@ -264,14 +296,31 @@ impl<const N: usize> Piece<'_, N> {
                 2
             }
             SwivelMode::AtMax => {
-                g[0] = -self.forces_at(y, 0.0).active();
+                g[0] = -self.held_forces(y).active();
                 1
             }
             SwivelMode::AtMin => {
-                g[0] = self.forces_at(y, 0.0).active();
+                g[0] = self.held_forces(y).active();
                 1
             }
         }
+    }
+
+    /// The forces on the swivel held at `y` as its event functions need
+    /// them: [`forces_at`] with the swivel at rest, but in `pistons` mode
+    /// the pistons' sums from [`Machine::piston_statics`] (the active torque
+    /// and the bearing load the same, the chamber flows not computed: the
+    /// event functions run at every accepted step).
+    fn held_forces(&self, y: &State<N>) -> Forces {
+        let np = piston_count(self.m);
+        let mut f = self.m.forces(self.inp, y[IB], 0.0, y[IPHI], pstate(y));
+        if np > 0 {
+            let zs = &y[IPIST..IPIST + np];
+            f.bank = self.m.piston_statics(self.inp, y[IB], y[IPHI], zs);
+            // as in `Machine::forces_with_pistons`
+            f.t_pulsation = self.m.scale[3] * f.bank.moment;
+        }
+        f
     }
 
     /// Make the mode consistent with the current inputs (a held swivel may be

@@ -156,7 +156,12 @@ pub struct MachineModel {
     start: Values,
     values: Values,
     /// Shared so that the per-step code can hold it without copying.
+    /// Set through [`MachineModel::install`] only.
     machine: Option<Arc<Machine>>,
+    /// Setting piston A's stroke [m] of `machine` (the output
+    /// `setting_piston_A.stroke`): two closure solves, so computed once
+    /// per assembly rather than at every communication point.
+    stroke: f64,
     rtol: f64,
     start_time: f64,
     dynamic: Dynamic,
@@ -177,6 +182,7 @@ impl MachineModel {
             start: values.clone(),
             values,
             machine: None,
+            stroke: 0.0,
             rtol: DEFAULT_RTOL,
             start_time: 0.0,
             dynamic: Dynamic {
@@ -338,9 +344,15 @@ impl MachineModel {
         self.dynamic.integrator = Integrator::new(1e-3);
         self.dynamic.integrator_p = Integrator::new(1e-3);
         self.dynamic.last_h = 0.0;
-        self.machine = Some(Arc::new(m));
+        self.install(m);
         self.write_outputs_at(true);
         Ok(())
+    }
+
+    /// Make `m` the instance's machine, with what is derived from it once.
+    fn install(&mut self, m: Machine) {
+        self.stroke = m.stroke();
+        self.machine = Some(Arc::new(m));
     }
 
     /// Write the outputs at the current state and inputs (the step-mean
@@ -357,7 +369,8 @@ impl MachineModel {
             return;
         };
         let d = &self.dynamic;
-        let mut ctx = OutputCtx::new(&m, self.inputs(), d.y, d.mode, d.q_step);
+        let inp = self.inputs();
+        let mut ctx = OutputCtx::new(&m, inp, d.y, d.mode, d.q_step);
         if step_end {
             ctx.q_step = if piston_count(&m) > 0 && d.last_h > 0.0 {
                 [d.y[IQA] / d.last_h, d.y[IQB] / d.last_h]
@@ -369,10 +382,11 @@ impl MachineModel {
         let s = self.slots.clone();
         write_outputs(&ctx, &s.outputs, &mut self.values.reals);
         self.values.reals[s.displacement_max] = m.v_max;
-        self.values.reals[s.stroke] = m.stroke();
+        self.values.reals[s.stroke] = self.stroke;
         self.values.integers[s.swivel_state] = self.dynamic.mode.code();
-        let inp = self.inputs();
-        let hyd = m.steady_ports(&inp, self.dynamic.y[IB]).q_geo * (inp.pb - inp.pa);
+        // the geometric flow of the ports at this point (every mode's
+        // ports carry the steady operating point's `q_geo`)
+        let hyd = ctx.pr.q_geo * (inp.pb - inp.pa);
         self.values.integers[s.operating_mode] = if hyd > 0.0 {
             1
         } else if hyd < 0.0 {
@@ -553,7 +567,7 @@ impl SimModel for MachineModel {
     fn parameters_changed(&mut self, _log: &mut dyn Logger) -> Result<(), ModelError> {
         let m =
             Machine::from_values(&self.registry, &self.values, &self.tables).map_err(ModelError)?;
-        self.machine = Some(Arc::new(m));
+        self.install(m);
         self.write_outputs();
         Ok(())
     }
@@ -684,7 +698,7 @@ impl SimModel for MachineModel {
         self.dynamic.last_h = last_h;
         self.dynamic.q_step = [q_step[0], q_step[1]];
         self.dynamic.last_op_mode = op;
-        self.machine = Some(Arc::new(machine));
+        self.install(machine);
         Ok(())
     }
 }

@@ -463,6 +463,8 @@ impl Machine {
             beta_min,
             beta_max,
             j_swivel: sw.j,
+            // decided below, once the friction and the seals are in place
+            constant_friction: None,
             friction: {
                 let b = BearingFrictionParams::read(&lk, "");
                 Friction {
@@ -526,6 +528,7 @@ impl Machine {
         if uses_table {
             m.tables = tables.for_machine(&m)?;
         }
+        m.refresh_friction();
         Ok(m)
     }
 }

@@ -81,6 +81,7 @@ fn dragged_machine() -> Machine {
         stick_band: 1e-4 * DRAG,
         ..Friction::default()
     };
+    mach.refresh_friction();
     mach
 }
 
@@ -260,6 +261,7 @@ fn seal_friction_dissipates_what_the_seals_do() {
     for sp in &mut mach.pistons {
         sp.seal = seal;
     }
+    mach.refresh_friction();
     let inp = Inputs {
         w: 157.0,
         pa: 1e5,

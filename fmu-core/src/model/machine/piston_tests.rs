@@ -48,6 +48,7 @@ fn kinematic_machine(z: usize) -> Machine {
     mach.losses.k_int = 0.0;
     // held where it is put
     mach.friction.stiction = 1e12;
+    mach.refresh_friction();
     mach
 }
 
@@ -190,6 +191,7 @@ fn compressible_port_flow_has_lines_only_at_multiples_of_z_n() {
     let m = pvplus(4.0, 64e5, &[]);
     let mut mach = m.machine().unwrap().clone();
     mach.friction.stiction = 1e12;
+    mach.refresh_friction();
     let inp = Inputs {
         w: 157.08,
         pa: 1e5,
