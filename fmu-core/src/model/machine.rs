@@ -658,6 +658,8 @@ mod feedthrough_tests;
 #[cfg(test)]
 mod friction_tests;
 #[cfg(test)]
+mod jacobian_tests;
+#[cfg(test)]
 mod kidney_tests;
 #[cfg(test)]
 mod piston_tests;

@@ -94,26 +94,35 @@ impl<const N: usize> Piece<'_, N> {
         }
     }
 
-    /// The Jacobian of a machine without displacement chambers by forward
-    /// differences ([`fd_column`]) of only the columns of states the
-    /// right-hand side reads in this piece; the others are zero, as their
-    /// differences would be exactly (the same right-hand side at the same
-    /// state). Read: the setting-chamber states in valve mode only (else the
-    /// measured pressures stand in); the swivel rate and the shaft angle only
-    /// while the swivel is free (held, it has no rate, and the chamber
-    /// equations depend on neither); the swivel angle while free or in valve
-    /// mode (the chamber volumes). Why: a held swivel without valve mode then
-    /// costs no right-hand side per Jacobian, a free one three instead of
-    /// four (PVplus 360). Returns the right-hand sides it took.
-    fn read_columns(&self, y: &State<N>, f0: &State<N>, n: usize, j: &mut Matrix<N>) -> u64 {
+    /// The columns `cols` of the Jacobian by forward differences
+    /// ([`fd_column`]), of only the states the right-hand side reads in
+    /// this piece; the others are zero, as their differences would be
+    /// exactly (the same right-hand side at the same state). Read: the
+    /// setting-chamber states in valve mode only (else the measured
+    /// pressures stand in); the swivel rate only while the swivel is free
+    /// (held, it has no rate); the swivel and the shaft angle while free,
+    /// and held only by what still moves: the chamber volumes of valve
+    /// mode (the swivel angle) and the displacement chambers of `pistons`
+    /// mode (both). Why: a held swivel with measured pressures costs no
+    /// right-hand side per Jacobian, a free one three instead of four
+    /// (PVplus 360). Returns the right-hand sides it took.
+    fn read_columns(
+        &self,
+        y: &State<N>,
+        f0: &State<N>,
+        (cols, n): (std::ops::Range<usize>, usize),
+        j: &mut Matrix<N>,
+    ) -> u64 {
         let atol = self.atol();
         let free = matches!(self.mode, SwivelMode::Free { .. });
         let valve = self.m.valve_mode;
+        let pistons = piston_count(self.m) > 0;
         let mut evals = 0;
-        for c in 0..n {
+        for c in cols {
             let read = match c {
-                IB => free || valve,
-                IV | IPHI => free,
+                IB => free || valve || pistons,
+                IV => free,
+                IPHI => free || pistons,
                 _ => valve,
             };
             if read {
@@ -122,6 +131,26 @@ impl<const N: usize> Piece<'_, N> {
             }
         }
         evals
+    }
+
+    /// [`OdeSystem::rhs`] of a held swivel with measured chamber
+    /// pressures: nothing moves but the shaft and, in `pistons` mode, the
+    /// displacement chambers, whose rates and delivered flows are those of
+    /// [`Machine::piston_sums`] at rest (as `forces_with_pistons` gives
+    /// them). Why apart: the swivel's forces (the mechanisms' closures, the
+    /// pulsation lookup) would be computed for rates that are zero.
+    fn held_rhs(&self, y: &State<N>, dy: &mut State<N>) {
+        dy.fill(0.0);
+        dy[IPHI] = self.inp.w;
+        let np = piston_count(self.m);
+        if np > 0 {
+            let (zs, rates) = (&y[IPIST..IPIST + np], &mut dy[IPIST..IPIST + np]);
+            let s = self
+                .m
+                .piston_sums(self.inp, (y[IB], 0.0, y[IPHI]), zs, Some(rates));
+            dy[IQA] = s.q_a;
+            dy[IQB] = s.q_b;
+        }
     }
 
     /// The piston columns of the Jacobian: chamber `i`'s rate depends on
@@ -159,6 +188,9 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
     }
 
     fn rhs(&self, y: &State<N>, dy: &mut State<N>) {
+        if !self.m.valve_mode && !matches!(self.mode, SwivelMode::Free { .. }) {
+            return self.held_rhs(y, dy);
+        }
         let (beta, dbeta) = self.motion(y);
         let np = piston_count(self.m);
         let f = if np == 0 {
@@ -236,14 +268,11 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
 
     fn jacobian(&self, y: &State<N>, f0: &State<N>, n: usize, j: &mut Matrix<N>) -> Option<u64> {
         if piston_count(self.m) == 0 {
-            return Some(self.read_columns(y, f0, n, j));
+            return Some(self.read_columns(y, f0, (0..n, n), j));
         }
-        let atol = self.atol();
         // the swivel, the shaft angle and the setting chambers: whole
         // columns; nothing depends on the delivered volumes
-        for c in IB..IQA {
-            fd_column(self, y, f0, (c, n), &atol, j);
-        }
+        let evals = self.read_columns(y, f0, (IB..IQA, n), j);
         // the effective inertia does not depend on the chamber pressures;
         // only a free swivel's row reads it (held: no forces evaluated)
         let j_eff = matches!(self.mode, SwivelMode::Free { .. }).then(|| {
@@ -253,8 +282,8 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
                 .j_eff
         });
         self.piston_columns(y, j_eff, j);
-        // five right-hand sides and two evaluations of every piston
-        Some(7)
+        // and two evaluations of every piston
+        Some(evals + 2)
     }
 }
 

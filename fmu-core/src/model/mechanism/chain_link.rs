@@ -35,6 +35,11 @@ pub struct ChainLink {
     /// Angle at which x = 0 [rad].
     pub beta_ref: f64,
     u_ref: f64,
+    /// The piston axis' direction `(cos alpha, sin alpha)`, derived once:
+    /// `kinematics` runs at every right-hand side, and the two library
+    /// calls of the trigonometry cost as much as the closure itself
+    /// (callgrind). Like `u_ref`, it follows `alpha` as given to `new`.
+    e: [f64; 2],
 }
 
 impl ChainLink {
@@ -56,6 +61,7 @@ impl ChainLink {
             alpha,
             beta_ref,
             u_ref: 0.0,
+            e: [alpha.cos(), alpha.sin()],
         };
         c.u_ref = c.u(beta_ref).0;
         c
@@ -66,7 +72,7 @@ impl ChainLink {
     }
 
     fn e(&self) -> [f64; 2] {
-        [self.alpha.cos(), self.alpha.sin()]
+        self.e
     }
 
     fn u(&self, beta: f64) -> (f64, f64, f64, bool) {
