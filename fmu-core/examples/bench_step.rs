@@ -1,14 +1,14 @@
 //! Benchmark: microseconds per doStep and real-time factor of the PV 360
 //! step response (setting chamber pressure 30 -> 64 bar at 0.05 s, p_B = 200
 //! bar, 0.4 s, 1500 rpm), at communication steps 1e-4 s and 1e-3 s,
-//! pulsation table on and off, and the piston-resolved machine (`pistons`)
+//! pulsation table, off and its mean, and the piston-resolved machine (`pistons`)
 //! at 1e-4 s. Medians over repeated runs; the integrator's internal steps
 //! per shaft revolution and right-hand-side evaluations per internal step
 //! of the last run, and its final swivel angle (old and new builds compared
 //! side by side should agree to the integrator's tolerance).
 //!
 //! Run: `cargo run --release -p fmu-core --example bench_step [repeats]
-//! [pulsation] [step]`; the optional `pulsation` (`table`, `off`,
+//! [pulsation] [step]`; the optional `pulsation` (`table`, `off`, `mean`,
 //! `pistons`) and `step` [s] run one case only, so that callgrind can count
 //! each case in a process of its own (`--toggle-collect` sums over every
 //! `do_step` of the process).
@@ -44,9 +44,10 @@ fn main() {
         "rhs/step",
         "beta_end [deg]"
     );
-    let cases: [(i32, &str, &[f64]); 3] = [
+    let cases: [(i32, &str, &[f64]); 4] = [
         (3, "table", &[1e-4, 1e-3]),
         (1, "off", &[1e-4, 1e-3]),
+        (2, "mean", &[1e-4, 1e-3]),
         (4, "pistons", &[1e-4]),
     ];
     for (pulsation, label, steps) in cases {

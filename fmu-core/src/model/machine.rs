@@ -648,6 +648,8 @@ impl Machine {
 }
 
 #[cfg(test)]
+mod accuracy_tests;
+#[cfg(test)]
 mod breakaway_tests;
 #[cfg(test)]
 mod chamber_tests;
