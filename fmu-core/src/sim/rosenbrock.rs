@@ -128,15 +128,20 @@ fn first_crossing(g0: &[f64; NEVENT], g1: &[f64; NEVENT], ne: usize) -> Option<u
 
 /// LU factorisation with partial pivoting of the leading `n` x `n` block of
 /// a matrix (the states in use); the rest is never touched, so the cost
-/// follows the system's dimension, not `N`.
-struct Lu<const N: usize> {
-    a: M<N>,
+/// follows the system's dimension, not `N`. The factors overwrite the
+/// matrix they are formed from, which the factorisation borrows. Why in
+/// place: taken and returned by value, the `N` x `N` matrix was copied in
+/// and out at every step attempt (callgrind: with the Jacobian's copy per
+/// step, 5 % of a table-mode doStep in `memcpy`); the arithmetic is the
+/// same, so the results are bitwise those of the copies.
+struct Lu<'a, const N: usize> {
+    a: &'a M<N>,
     piv: [usize; N],
     n: usize,
 }
 
-impl<const N: usize> Lu<N> {
-    fn factor(mut a: M<N>, n: usize) -> Option<Lu<N>> {
+impl<'a, const N: usize> Lu<'a, N> {
+    fn factor(a: &'a mut M<N>, n: usize) -> Option<Lu<'a, N>> {
         let mut piv = [0usize; N];
         for k in 0..n {
             let mut p = k;
@@ -260,7 +265,7 @@ impl<const N: usize> Integrator<N> {
             }
             w[r][r] += 1.0;
         }
-        let lu = Lu::factor(w, n)?;
+        let lu = Lu::factor(&mut w, n)?;
         let k1 = lu.solve(f0);
         let mut y1 = *y;
         for i in 0..n {
@@ -353,33 +358,34 @@ impl<const N: usize> Integrator<N> {
         // The Jacobian is reused over a few accepted steps (the error
         // estimate still controls the step); it is formed afresh after a
         // rejection and at the start of every smooth piece.
-        let mut jac: Option<M<N>> = None;
+        // (held in place and lent to the step: copied out of an `Option` at
+        // every step it was, with the LU's copies, 5 % of a table-mode
+        // doStep, callgrind)
+        let mut jac: M<N> = [[0.0; N]; N];
+        let mut jac_stale = true;
         let mut jac_age = 0u32;
         while t < t_end {
             if self.steps - first_step >= max_steps {
                 return Ok((t, Advance::Budget));
             }
-            let j = match jac {
-                Some(j) if jac_age < JAC_REUSE => j,
-                _ => {
-                    let j = self.jacobian(sys, y, &f0, n);
-                    jac = Some(j);
-                    jac_age = 0;
-                    j
-                }
-            };
+            if jac_stale || jac_age >= JAC_REUSE {
+                jac = self.jacobian(sys, y, &f0, n);
+                jac_stale = false;
+                jac_age = 0;
+            }
+            let j = &jac;
             let mut h = self.h.min(self.h_max).min(t_end - t);
             let last = h >= t_end - t - 1e-15 * t_end.abs().max(1.0);
             if last {
                 h = t_end - t;
             }
-            let (ynew, err, fnew) = match self.attempt(sys, y, &f0, &j, h, rtol, n) {
+            let (ynew, err, fnew) = match self.attempt(sys, y, &f0, j, h, rtol, n) {
                 Some(r) => r,
                 None => {
                     n_fail += 1;
                     self.rejected += 1;
                     if jac_age > 0 {
-                        jac = None;
+                        jac_stale = true;
                         continue;
                     }
                     self.h = h * 0.25;
@@ -394,7 +400,7 @@ impl<const N: usize> Integrator<N> {
             if err > 1.0 {
                 self.rejected += 1;
                 if jac_age > 0 {
-                    jac = None;
+                    jac_stale = true;
                 }
                 self.h = h * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.5);
                 n_fail += 1;
@@ -413,7 +419,7 @@ impl<const N: usize> Integrator<N> {
                 let start = StepStart {
                     y: &*y,
                     f0: &f0,
-                    j: &j,
+                    j,
                     g0: &g0,
                     ne,
                     t,
