@@ -334,8 +334,10 @@ impl Machine {
         }
         let mut j_sp = 0.0;
         let p_bias = self.bias.at(inp.pa, inp.pb);
+        // one sincos for every mechanism and the pumping group
+        let sc = beta.sin_cos();
         for (i, sp) in self.pistons.iter().enumerate() {
-            let k = sp.mechanism.kinematics(beta);
+            let k = sp.mechanism.kinematics_sc(beta, sc);
             let p = match sp.pressure {
                 PistonPressure::Chamber(c) => f.p_ch[c],
                 PistonPressure::PortB => p_bias,
@@ -357,12 +359,12 @@ impl Machine {
             }
         }
         if let Some(s) = &self.spring {
-            let ks = s.mechanism.kinematics(beta);
+            let ks = s.mechanism.kinematics_sc(beta, sc);
             let force = self.scale[1] * s.k * (s.free_length - s.length(ks.x)).max(0.0);
             f.f_spring = force;
             f.t_spring = force * ks.dx;
         }
-        let (j_pg, t_pg) = self.group.inertia(beta, dbeta, phi, inp.w, 0.0);
+        let (j_pg, t_pg) = self.group.inertia_sc(beta, sc, dbeta, phi, inp.w, 0.0);
         f.t_group = self.scale[2] * t_pg;
         f.j_eff = self.j_swivel + j_sp + self.scale[2] * j_pg;
         let lever = self.pulsation_lever(inp, beta, phi);
@@ -657,6 +659,8 @@ mod chamber_tests;
 mod energy_tests;
 #[cfg(test)]
 mod feedthrough_tests;
+#[cfg(test)]
+mod forces_tests;
 #[cfg(test)]
 mod friction_tests;
 #[cfg(test)]

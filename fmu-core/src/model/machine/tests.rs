@@ -33,7 +33,7 @@ pub(super) fn load(name: &str) -> (Description, PathBuf) {
 }
 
 /// Every machine description in the library.
-fn machine_files() -> Vec<String> {
+pub(super) fn machine_files() -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(repo().join("machines"))
         .unwrap()
         .filter_map(|e| e.ok())

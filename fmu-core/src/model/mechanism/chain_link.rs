@@ -15,7 +15,7 @@
 //!   the piston extends towards the swash plate, which is the direction of its
 //!   pressure force (it destrokes the machine: `dx/dbeta < 0`).
 
-use super::geometry::slider;
+use super::geometry::slider_sc;
 use super::{Kinematics, Mechanism};
 
 #[derive(Debug, Clone)]
@@ -76,14 +76,12 @@ impl ChainLink {
     }
 
     fn u(&self, beta: f64) -> (f64, f64, f64, bool) {
-        slider(
-            self.p0(),
-            [0.0, self.lact],
-            self.e(),
-            self.lchain,
-            1.0,
-            beta,
-        )
+        self.u_sc(beta.sin_cos())
+    }
+
+    /// `u` from `beta.sin_cos()`.
+    fn u_sc(&self, sc: (f64, f64)) -> (f64, f64, f64, bool) {
+        slider_sc(self.p0(), [0.0, self.lact], self.e(), self.lchain, 1.0, sc)
     }
 }
 
@@ -93,7 +91,11 @@ impl Mechanism for ChainLink {
     }
 
     fn kinematics(&self, beta: f64) -> Kinematics {
-        let (u, du, ddu, valid) = self.u(beta);
+        self.kinematics_sc(beta, beta.sin_cos())
+    }
+
+    fn kinematics_sc(&self, _beta: f64, sc: (f64, f64)) -> Kinematics {
+        let (u, du, ddu, valid) = self.u_sc(sc);
         Kinematics::new(self.u_ref - u, -du, -ddu, valid)
     }
 

@@ -9,7 +9,13 @@
 /// first and second derivatives with respect to `beta`.
 #[inline]
 pub fn body_point(p0: [f64; 2], beta: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
-    let (s, c) = beta.sin_cos();
+    body_point_sc(p0, beta.sin_cos())
+}
+
+/// [`body_point`] from `beta.sin_cos()` (see
+/// [`super::Mechanism::kinematics_sc`] for why).
+#[inline]
+pub fn body_point_sc(p0: [f64; 2], (s, c): (f64, f64)) -> ([f64; 2], [f64; 2], [f64; 2]) {
     let p = [p0[0] * c + p0[1] * s, -p0[0] * s + p0[1] * c];
     let dp = [p[1], -p[0]];
     let ddp = [-p[0], -p[1]];
@@ -29,7 +35,21 @@ pub fn slider(
     branch: f64,
     beta: f64,
 ) -> (f64, f64, f64, bool) {
-    let (p, dp, ddp) = body_point(p0, beta);
+    slider_sc(p0, origin, e, link, branch, beta.sin_cos())
+}
+
+/// [`slider`] from `beta.sin_cos()` (see
+/// [`super::Mechanism::kinematics_sc`] for why).
+#[inline]
+pub fn slider_sc(
+    p0: [f64; 2],
+    origin: [f64; 2],
+    e: [f64; 2],
+    link: f64,
+    branch: f64,
+    sc: (f64, f64),
+) -> (f64, f64, f64, bool) {
+    let (p, dp, ddp) = body_point_sc(p0, sc);
     let d = [origin[0] - p[0], origin[1] - p[1]];
     let de = d[0] * e[0] + d[1] * e[1];
     let disc = de * de - (d[0] * d[0] + d[1] * d[1]) + link * link;

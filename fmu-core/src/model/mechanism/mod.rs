@@ -57,6 +57,15 @@ pub trait Mechanism: Send + Sync + std::fmt::Debug {
     fn kind(&self) -> &'static str;
     /// Kinematics at swivel angle `beta` [rad].
     fn kinematics(&self, beta: f64) -> Kinematics;
+    /// [`Mechanism::kinematics`] with `sc = beta.sin_cos()` given: bitwise
+    /// the same values (a module overriding it checks that in its tests).
+    /// Why: the machine's forces evaluate every mechanism and the pumping
+    /// group at one angle per right-hand side, and the library's `sincos`,
+    /// once for each of them, was 12 % of a table-mode doStep (callgrind).
+    /// Default: `kinematics(beta)`.
+    fn kinematics_sc(&self, beta: f64, _sc: (f64, f64)) -> Kinematics {
+        self.kinematics(beta)
+    }
     /// Named points [m] at `beta`, for drawings.
     fn points(&self, beta: f64) -> Vec<(&'static str, [f64; 2])>;
     /// An HTML fragment with the mechanism's equations.

@@ -18,7 +18,7 @@
 //! direction the spring force pushes; spring length `L = x0primespring +
 //! x0prime + x`.
 
-use super::geometry::slider;
+use super::geometry::slider_sc;
 use super::{Kinematics, Mechanism};
 
 #[derive(Debug, Clone)]
@@ -69,13 +69,18 @@ impl SpringPin {
     }
 
     fn u(&self, beta: f64) -> (f64, f64, f64, bool) {
-        slider(
+        self.u_sc(beta.sin_cos())
+    }
+
+    /// `u` from `beta.sin_cos()`.
+    fn u_sc(&self, sc: (f64, f64)) -> (f64, f64, f64, bool) {
+        slider_sc(
             self.q0(),
             [0.0, self.y_axis],
             [1.0, 0.0],
             self.lpinspring,
             1.0,
-            beta,
+            sc,
         )
     }
 
@@ -96,7 +101,11 @@ impl Mechanism for SpringPin {
     }
 
     fn kinematics(&self, beta: f64) -> Kinematics {
-        let (u, du, ddu, valid) = self.u(beta);
+        self.kinematics_sc(beta, beta.sin_cos())
+    }
+
+    fn kinematics_sc(&self, _beta: f64, sc: (f64, f64)) -> Kinematics {
+        let (u, du, ddu, valid) = self.u_sc(sc);
         Kinematics::new(-u, -du, -ddu, valid)
     }
 

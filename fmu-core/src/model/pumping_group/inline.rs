@@ -66,11 +66,22 @@ impl PumpingGroup for InlineGroup {
     /// sum sin cos = sum cos = sum sin = 0); falls back to the per-piston sum
     /// otherwise. The tests compare both.
     fn inertia(&self, beta: f64, dbeta: f64, phi: f64, w: f64, dw: f64) -> (f64, f64) {
+        self.inertia_sc(beta, beta.sin_cos(), dbeta, phi, w, dw)
+    }
+
+    fn inertia_sc(
+        &self,
+        beta: f64,
+        (sb, cb): (f64, f64),
+        dbeta: f64,
+        phi: f64,
+        w: f64,
+        dw: f64,
+    ) -> (f64, f64) {
         if self.z < 3 {
             return self.per_piston_inertia(beta, dbeta, phi, w, dw);
         }
         let z = self.z as f64;
-        let (sb, cb) = beta.sin_cos();
         let sec = 1.0 / cb;
         let tan = sb * sec;
         let (a, e, r, m) = (self.a, self.e, self.r, self.m);

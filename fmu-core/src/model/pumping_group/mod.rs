@@ -48,6 +48,20 @@ pub trait PumpingGroup: Send + Sync + std::fmt::Debug {
         let s = per_piston_sums(self, beta, dbeta, phi, w, dw);
         (s.j, s.torque)
     }
+    /// [`PumpingGroup::inertia`] with `sc = beta.sin_cos()` given: bitwise
+    /// the same values (see [`crate::model::mechanism::Mechanism::kinematics_sc`]
+    /// for why). Default: `inertia`.
+    fn inertia_sc(
+        &self,
+        beta: f64,
+        _sc: (f64, f64),
+        dbeta: f64,
+        phi: f64,
+        w: f64,
+        dw: f64,
+    ) -> (f64, f64) {
+        self.inertia(beta, dbeta, phi, w, dw)
+    }
     /// The pistons' inertia seen from the shaft: the cross inertia
     /// `sum m s_b s_p` [kg.m2] and the torque the shaft applies to the
     /// pistons' axial motion apart from the swivel acceleration,
