@@ -22,6 +22,7 @@ use crate::model::modules::Spring;
 use crate::model::piston_bank::{PistonBank, PistonSums};
 use crate::model::pulsation::{derived_difference, MadeFor, PulsationMode, PulsationTable};
 use crate::model::pulsation_derive::TableInputs;
+use crate::model::pulsation_grid::GridSlice;
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::swivel::{Friction, FrictionLevels, SealFriction};
 use crate::model::valve_plate::ValvePlate;
@@ -295,6 +296,31 @@ impl Forces {
     }
 }
 
+/// The pulsation lever of `table` mode over one communication step, its
+/// inputs held ([`Machine::lever_slice`]): the grid read at the held
+/// pressure difference and speed, with the sign and scale of
+/// [`Machine::pulsation_lever`].
+#[derive(Debug, Clone, Default)]
+pub struct LeverSlice {
+    pump: GridSlice,
+    /// The motor table's (unused when `one`).
+    motor: GridSlice,
+    /// One table for pump and motor.
+    one: bool,
+    /// `scale.pulsation`, negated when port A is pressurised.
+    scale: f64,
+    /// Half a turn when port A is pressurised (the mirror), else 0.
+    half_turn: f64,
+}
+
+impl LeverSlice {
+    /// [`Machine::table_lever`] of one table's slice `g`.
+    #[inline]
+    fn of(&self, g: &GridSlice, beta: f64, phi: f64) -> f64 {
+        self.scale * g.moment(beta, phi + self.half_turn)
+    }
+}
+
 impl Machine {
     /// Chamber pressures and torques at a state; `p_state` holds the chamber
     /// pressure states (valve mode).
@@ -305,6 +331,67 @@ impl Machine {
         dbeta: f64,
         phi: f64,
         p_state: [f64; 2],
+    ) -> Forces {
+        self.forces_sliced(inp, (beta, dbeta, phi), p_state, None)
+    }
+
+    /// Read `table` mode's lever for the held inputs `inp` into `out`
+    /// ([`LeverSlice`]); `false` (and `out` not to be used) unless the
+    /// machine is in `table` mode with derived grids for pump and motor,
+    /// the case the slice stands for.
+    pub fn lever_slice(&self, inp: &Inputs, out: &mut LeverSlice) -> bool {
+        if self.pulsation != PulsationMode::Table {
+            return false;
+        }
+        let (Some(pump), Some(motor)) = (&self.tables.pump, &self.tables.motor) else {
+            return false;
+        };
+        let (Some(gp), Some(gm)) = (&pump.grid, &motor.grid) else {
+            return false;
+        };
+        // as in `table_lever`
+        let kidney_a = inp.pb < inp.pa;
+        let dp = inp.pb - inp.pa;
+        gp.slice_into(dp, inp.w, &mut out.pump);
+        out.one = Arc::ptr_eq(pump, motor);
+        if !out.one {
+            gm.slice_into(dp, inp.w, &mut out.motor);
+        }
+        out.scale = if kidney_a {
+            -self.scale[3]
+        } else {
+            self.scale[3]
+        };
+        out.half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
+        true
+    }
+
+    /// [`Machine::pulsation_lever`] from the slice `sl` of the inputs
+    /// `inp` ([`Machine::lever_slice`]): the same choice and blend of pump
+    /// and motor table, each read from its slice.
+    pub fn sliced_lever(&self, sl: &LeverSlice, inp: &Inputs, beta: f64, phi: f64) -> f64 {
+        if sl.one {
+            return sl.of(&sl.pump, beta, phi);
+        }
+        let s = self.operating_blend(inp, beta);
+        if s >= 1.0 {
+            return sl.of(&sl.pump, beta, phi);
+        }
+        if s <= -1.0 {
+            return sl.of(&sl.motor, beta, phi);
+        }
+        let (lp, lm) = (sl.of(&sl.pump, beta, phi), sl.of(&sl.motor, beta, phi));
+        0.5 * (1.0 + s) * lp + 0.5 * (1.0 - s) * lm
+    }
+
+    /// [`Machine::forces`], the pulsation lever from `slice` when given
+    /// (made by [`Machine::lever_slice`] for `inp`): equal to rounding.
+    pub fn forces_sliced(
+        &self,
+        inp: &Inputs,
+        (beta, dbeta, phi): (f64, f64, f64),
+        p_state: [f64; 2],
+        slice: Option<&LeverSlice>,
     ) -> Forces {
         let mut f = Forces::default();
         for (c, ch) in self.chambers.iter().enumerate() {
@@ -367,7 +454,10 @@ impl Machine {
         let (j_pg, t_pg) = self.group.inertia_sc(beta, sc, dbeta, phi, inp.w, 0.0);
         f.t_group = self.scale[2] * t_pg;
         f.j_eff = self.j_swivel + j_sp + self.scale[2] * j_pg;
-        let lever = self.pulsation_lever(inp, beta, phi);
+        let lever = match slice {
+            Some(sl) => self.sliced_lever(sl, inp, beta, phi),
+            None => self.pulsation_lever(inp, beta, phi),
+        };
         f.t_pulsation = lever * (inp.pb - inp.pa).abs();
         f.q_swivel = lever * dbeta;
         f
@@ -516,12 +606,7 @@ impl Machine {
         if Arc::ptr_eq(pump, motor) {
             return self.table_lever(pump, inp, beta, phi);
         }
-        let sense = (self.group.displacement(beta) * (inp.pb - inp.pa)).signum();
-        let s = if sense == 0.0 {
-            1.0
-        } else {
-            (sense * inp.w / (0.02 * self.w_rated.max(1e-9))).clamp(-1.0, 1.0)
-        };
+        let s = self.operating_blend(inp, beta);
         if s >= 1.0 {
             return self.table_lever(pump, inp, beta, phi);
         }
@@ -533,6 +618,19 @@ impl Machine {
             self.table_lever(motor, inp, beta, phi),
         );
         0.5 * (1.0 + s) * lp + 0.5 * (1.0 - s) * lm
+    }
+
+    /// The share of the pump table in the pulsation lever, from -1 (the
+    /// motor table's alone) to 1 (the pump table's), see
+    /// [`Machine::pulsation_lever`].
+    #[inline]
+    fn operating_blend(&self, inp: &Inputs, beta: f64) -> f64 {
+        let sense = (self.group.displacement(beta) * (inp.pb - inp.pa)).signum();
+        if sense == 0.0 {
+            1.0
+        } else {
+            (sense * inp.w / (0.02 * self.w_rated.max(1e-9))).clamp(-1.0, 1.0)
+        }
     }
 
     /// The lever [m3/rad] of one table: read at the shaft angle (port B
@@ -671,6 +769,8 @@ mod kidney_tests;
 mod piston_tests;
 #[cfg(test)]
 mod shuttle_tests;
+#[cfg(test)]
+mod slice_tests;
 #[cfg(test)]
 mod table_tests;
 #[cfg(test)]

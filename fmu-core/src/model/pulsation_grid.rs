@@ -117,6 +117,45 @@ fn along_dp(m: &[f64], p: &Pitch, row: usize, (d0, d1, fd): (usize, usize, f64))
     lo + fd * (at(row + d1) - lo)
 }
 
+/// A [`PulsationGrid`] at one pressure difference and speed
+/// ([`PulsationGrid::slice_into`]): the moment per pascal over swivel angle
+/// and shaft angle. Equal to [`PulsationGrid::moment`] at that pressure
+/// difference and speed to rounding (the same linear interpolations in
+/// another order; tested to 1e-13 of the grid's largest moment).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct GridSlice {
+    beta: Vec<f64>,
+    /// Samples per pitch.
+    n: usize,
+    /// Samples per radian of shaft angle.
+    per_rad: f64,
+    /// Node-major: `moment[ib * n + k]`.
+    moment: Vec<f64>,
+}
+
+impl GridSlice {
+    /// The swivel moment per pascal [m3/rad] at swivel angle `beta` [rad]
+    /// (magnitude used) and shaft angle `phi` [rad].
+    #[inline]
+    pub fn moment(&self, beta: f64, phi: f64) -> f64 {
+        let (ib, fb) = locate(&self.beta, beta.abs());
+        let n = self.n;
+        // as in `PulsationGrid::moment`
+        let pos = phi * self.per_rad;
+        let pos = pos - (pos / n as f64).floor() * n as f64;
+        let i0 = (pos as usize).min(n - 1);
+        let fr = pos - i0 as f64;
+        let i1 = if i0 + 1 == n { 0 } else { i0 + 1 };
+        let at = |ib: usize| {
+            let (m0, m1) = (self.moment[ib * n + i0], self.moment[ib * n + i1]);
+            m0 + fr * (m1 - m0)
+        };
+        let lo = at(ib);
+        let hi = at((ib + 1).min(self.beta.len() - 1));
+        lo + fb * (hi - lo)
+    }
+}
+
 impl PulsationGrid {
     fn node(&self, is: usize, ib: usize, id: usize) -> usize {
         (is * self.beta.len() + ib) * self.dp.len() + id
@@ -215,6 +254,44 @@ impl PulsationGrid {
         let hi = along_dp(m, &pitch, (is1 * nb + next(ib, nb)) * nd, dps);
         let fast = lo + fb * (hi - lo);
         slow + fs * (fast - slow)
+    }
+
+    /// The grid read at a held pressure difference `dp` [Pa] and speed `w`
+    /// [rad/s] (magnitudes used) into `out`: one row per node swivel angle
+    /// over the pitch, for [`GridSlice::moment`]. Why: over a
+    /// communication step the inputs are held, so the pressure and speed
+    /// interpolation of [`PulsationGrid::moment`] is the same at every
+    /// right-hand side; done once per step, a right-hand side interpolates
+    /// in swivel angle and shaft angle only. `out`'s buffer is reused (no
+    /// allocation per step once it has grown).
+    pub fn slice_into(&self, dp: f64, w: f64, out: &mut GridSlice) {
+        let (id, fd) = locate(&self.dp, dp.abs());
+        let (is, fs) = locate(&self.speed, w.abs());
+        let (nb, nd, ns, n) = (
+            self.beta.len(),
+            self.dp.len(),
+            self.speed.len(),
+            self.points,
+        );
+        let next = |i: usize, len: usize| (i + 1).min(len - 1);
+        let (id1, is1) = (next(id, nd), next(is, ns));
+        out.beta.clear();
+        out.beta.extend_from_slice(&self.beta);
+        out.moment.clear();
+        out.n = n;
+        out.per_rad = n as f64 * self.z as f64 / TAU;
+        let m = &self.moment;
+        for ib in 0..nb {
+            let along_dp = |is: usize, k: usize| {
+                let row = (is * nb + ib) * nd;
+                let lo = m[(row + id) * n + k];
+                lo + fd * (m[(row + id1) * n + k] - lo)
+            };
+            out.moment.extend((0..n).map(|k| {
+                let slow = along_dp(is, k);
+                slow + fs * (along_dp(is1, k) - slow)
+            }));
+        }
     }
 
     /// The pitch-mean swivel moment per pascal [m3/rad] at swivel angle

@@ -177,6 +177,7 @@ impl<'a> CoupledSystem<'a> {
             inp,
             mode: cm.mode,
             rtol: self.rtol,
+            lever: None,
         }
     }
 }
@@ -430,6 +431,7 @@ impl<'a> Coupling<'a> {
             inp: &inp,
             mode: *mode,
             rtol: self.rtol,
+            lever: None,
         };
         f(&mut piece, ym);
         *mode = piece.mode;

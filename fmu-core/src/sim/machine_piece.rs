@@ -6,7 +6,7 @@
 
 use crate::error::{Category, Logger, Severity};
 use crate::model::fluid::EVENT_NAMES;
-use crate::model::machine::{Forces, Inputs, Machine};
+use crate::model::machine::{Forces, Inputs, LeverSlice, Machine};
 use crate::model::piston_bank::{operating_point, piston_terms, MAX_PISTONS};
 use crate::model::pulsation::PulsationMode;
 use crate::model::swivel::{at_rest_mode, reactions, SwivelMode, STOP_TOLERANCE};
@@ -41,6 +41,9 @@ pub(crate) struct Piece<'a, const N: usize = NMAX> {
     pub(crate) inp: &'a Inputs,
     pub(crate) mode: SwivelMode,
     pub(crate) rtol: f64,
+    /// `table` mode's lever read for `inp` ([`Machine::lever_slice`]), for
+    /// the right-hand side; `None`: looked up in the grid at each one.
+    pub(crate) lever: Option<&'a LeverSlice>,
 }
 
 /// Number of displacement-chamber states of `m` (0 unless `pistons`).
@@ -194,7 +197,9 @@ impl<const N: usize> OdeSystem<N> for Piece<'_, N> {
         let (beta, dbeta) = self.motion(y);
         let np = piston_count(self.m);
         let f = if np == 0 {
-            self.m.forces(self.inp, beta, dbeta, y[IPHI], pstate(y))
+            let motion = (beta, dbeta, y[IPHI]);
+            self.m
+                .forces_sliced(self.inp, motion, pstate(y), self.lever)
         } else {
             let (zs, rates) = (&y[IPIST..IPIST + np], &mut dy[IPIST..IPIST + np]);
             let motion = (beta, dbeta, y[IPHI]);

@@ -11,7 +11,7 @@ use crate::fmu::machine::build::{build, read_table, ValueLookup};
 use crate::fmu::machine::declarations::{
     output_names, parameter_specs, write_outputs, Choice, OutputCtx,
 };
-use crate::model::machine::{Inputs, Machine, Tables};
+use crate::model::machine::{Inputs, LeverSlice, Machine, Tables};
 use crate::model::swivel::{at_rest_mode, SwivelMode};
 use crate::registry::{Registry, Values};
 use crate::sim::coupled::CoupledMachineModel;
@@ -83,6 +83,9 @@ struct Dynamic {
     /// Low-pressure warning given for port A, port B (until it recovers).
     warned_low_pressure: [bool; 2],
     last_op_mode: i32,
+    /// `table` mode's lever for the current step's inputs (a buffer
+    /// reused from step to step; not state: remade at every step).
+    lever: LeverSlice,
 }
 
 /// Slots the hot path uses.
@@ -197,6 +200,7 @@ impl MachineModel {
                 warned_speed: false,
                 warned_low_pressure: [false; 2],
                 last_op_mode: 0,
+                lever: LeverSlice::default(),
             },
         };
         m.init_state().map_err(|e| e.0)?;
@@ -471,17 +475,22 @@ impl MachineModel {
                 inp,
                 mode: d.mode,
                 rtol,
+                lever: None,
             };
             let end =
                 communication_step(&mut piece, &mut d.y, &mut d.integrator_p, t, h, rtol, log);
             d.mode = piece.mode;
             return end;
         }
+        // the inputs are held over the step: table mode's lever is read
+        // at their pressure difference and speed once (`LeverSlice`)
+        let sliced = m.lever_slice(inp, &mut d.lever);
         let mut piece = Piece::<NMAX> {
             m,
             inp,
             mode: d.mode,
             rtol,
+            lever: sliced.then_some(&d.lever),
         };
         let mut y = [0.0; NMAX];
         y.copy_from_slice(&d.y[..NMAX]);

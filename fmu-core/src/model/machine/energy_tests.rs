@@ -90,6 +90,7 @@ fn evaluate(m: &Machine, inp: &Inputs, y: &State) -> (State, Powers) {
         inp,
         mode,
         rtol: 1e-9,
+        lever: None,
     };
     let mut dy = [0.0; crate::sim::NMAX];
     piece.rhs(y, &mut dy);

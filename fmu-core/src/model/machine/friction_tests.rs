@@ -158,6 +158,7 @@ fn dragged_spring_stick_slip_matches_closed_form() {
             inp: &inp,
             mode,
             rtol: 1e-9,
+            lever: None,
         };
         communication_step(&mut piece, &mut y, &mut integ, t, h, 1e-9, &mut log);
         mode = piece.mode;

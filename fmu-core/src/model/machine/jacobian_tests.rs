@@ -115,6 +115,7 @@ fn check<const N: usize>(m: &Machine, label: &str) {
             inp: &inp,
             mode,
             rtol: 1e-6,
+            lever: None,
         };
         let n = p.dim();
         let mut f0 = [0.0; N];
@@ -174,6 +175,7 @@ fn held_right_hand_side_is_the_free_one_at_rest() {
             inp: &inp,
             mode,
             rtol: 1e-6,
+            lever: None,
         };
         let (mut held, mut free) = ([f64::NAN; NP], [f64::NAN; NP]);
         piece(SwivelMode::Stuck).rhs(&y, &mut held);

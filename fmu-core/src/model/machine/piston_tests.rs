@@ -74,6 +74,7 @@ fn held_run(
         inp,
         mode: SwivelMode::Stuck,
         rtol: RTOL_K,
+        lever: None,
     };
     let mut integ = Integrator::<NP>::new(h);
     let mut log = VecLogger::default();
