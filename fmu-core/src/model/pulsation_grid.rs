@@ -280,17 +280,20 @@ impl PulsationGrid {
         out.moment.clear();
         out.n = n;
         out.per_rad = n as f64 * self.z as f64 / TAU;
-        let m = &self.moment;
+        // the four node rows around (dp, w) of each node swivel angle, as
+        // slices zipped (no bounds check per sample: indexed, the loop cost
+        // 70 instructions a sample, callgrind)
+        let row = |is: usize, ib: usize, id: usize| {
+            let start = ((is * nb + ib) * nd + id) * n;
+            &self.moment[start..start + n]
+        };
         for ib in 0..nb {
-            let along_dp = |is: usize, k: usize| {
-                let row = (is * nb + ib) * nd;
-                let lo = m[(row + id) * n + k];
-                lo + fd * (m[(row + id1) * n + k] - lo)
-            };
-            out.moment.extend((0..n).map(|k| {
-                let slow = along_dp(is, k);
-                slow + fs * (along_dp(is1, k) - slow)
-            }));
+            let (a0, a1) = (row(is, ib, id), row(is, ib, id1));
+            let (b0, b1) = (row(is1, ib, id), row(is1, ib, id1));
+            let slow = a0.iter().zip(a1).map(|(&lo, &hi)| lo + fd * (hi - lo));
+            let fast = b0.iter().zip(b1).map(|(&lo, &hi)| lo + fd * (hi - lo));
+            out.moment
+                .extend(slow.zip(fast).map(|(slow, fast)| slow + fs * (fast - slow)));
         }
     }
 
