@@ -22,6 +22,7 @@ use crate::model::modules::Spring;
 use crate::model::piston_bank::{PistonBank, PistonSums};
 use crate::model::pulsation::{derived_difference, MadeFor, PulsationMode, PulsationTable};
 use crate::model::pulsation_derive::TableInputs;
+use crate::model::pulsation_grid::GridSlice;
 use crate::model::pumping_group::PumpingGroup;
 use crate::model::swivel::{Friction, FrictionLevels, SealFriction};
 use crate::model::valve_plate::ValvePlate;
@@ -163,6 +164,14 @@ pub struct Machine {
     pub beta_max: f64,
     pub j_swivel: f64,
     pub friction: Friction,
+    /// The friction levels when they do not depend on the operating point
+    /// (no load coefficient, no seal), decided at assembly; `None`: they do
+    /// ([`Machine::friction_at`]). Why stored: the right-hand side of the
+    /// free swivel asks for the friction at every evaluation. Whoever changes
+    /// `friction` or a piston's `seal` afterwards calls
+    /// [`Machine::refresh_friction`] (in the crate's tests `friction_at`
+    /// checks that it was).
+    pub constant_friction: Option<FrictionLevels>,
     pub pistons: Vec<SettingPiston>,
     pub chambers: Vec<ChamberData>,
     pub spring: Option<Spring>,
@@ -255,6 +264,10 @@ pub struct PistonState {
 pub struct Forces {
     pub t_setting: f64,
     pub t_spring: f64,
+    /// Servo spring force [N] (compression positive; 0 without): kept for
+    /// the bearing load, which would otherwise evaluate the spring's
+    /// kinematics again.
+    pub f_spring: f64,
     pub t_group: f64,
     pub t_pulsation: f64,
     /// Swivel flow [m3/s]: `t_pulsation * dbeta / |p_B - p_A|`, into the
@@ -283,6 +296,31 @@ impl Forces {
     }
 }
 
+/// The pulsation lever of `table` mode over one communication step, its
+/// inputs held ([`Machine::lever_slice`]): the grid read at the held
+/// pressure difference and speed, with the sign and scale of
+/// [`Machine::pulsation_lever`].
+#[derive(Debug, Clone, Default)]
+pub struct LeverSlice {
+    pump: GridSlice,
+    /// The motor table's (unused when `one`).
+    motor: GridSlice,
+    /// One table for pump and motor.
+    one: bool,
+    /// `scale.pulsation`, negated when port A is pressurised.
+    scale: f64,
+    /// Half a turn when port A is pressurised (the mirror), else 0.
+    half_turn: f64,
+}
+
+impl LeverSlice {
+    /// [`Machine::table_lever`] of one table's slice `g`.
+    #[inline]
+    fn of(&self, g: &GridSlice, beta: f64, phi: f64) -> f64 {
+        self.scale * g.moment(beta, phi + self.half_turn)
+    }
+}
+
 impl Machine {
     /// Chamber pressures and torques at a state; `p_state` holds the chamber
     /// pressure states (valve mode).
@@ -293,6 +331,67 @@ impl Machine {
         dbeta: f64,
         phi: f64,
         p_state: [f64; 2],
+    ) -> Forces {
+        self.forces_sliced(inp, (beta, dbeta, phi), p_state, None)
+    }
+
+    /// Read `table` mode's lever for the held inputs `inp` into `out`
+    /// ([`LeverSlice`]); `false` (and `out` not to be used) unless the
+    /// machine is in `table` mode with derived grids for pump and motor,
+    /// the case the slice stands for.
+    pub fn lever_slice(&self, inp: &Inputs, out: &mut LeverSlice) -> bool {
+        if self.pulsation != PulsationMode::Table {
+            return false;
+        }
+        let (Some(pump), Some(motor)) = (&self.tables.pump, &self.tables.motor) else {
+            return false;
+        };
+        let (Some(gp), Some(gm)) = (&pump.grid, &motor.grid) else {
+            return false;
+        };
+        // as in `table_lever`
+        let kidney_a = inp.pb < inp.pa;
+        let dp = inp.pb - inp.pa;
+        gp.slice_into(dp, inp.w, &mut out.pump);
+        out.one = Arc::ptr_eq(pump, motor);
+        if !out.one {
+            gm.slice_into(dp, inp.w, &mut out.motor);
+        }
+        out.scale = if kidney_a {
+            -self.scale[3]
+        } else {
+            self.scale[3]
+        };
+        out.half_turn = if kidney_a { std::f64::consts::PI } else { 0.0 };
+        true
+    }
+
+    /// [`Machine::pulsation_lever`] from the slice `sl` of the inputs
+    /// `inp` ([`Machine::lever_slice`]): the same choice and blend of pump
+    /// and motor table, each read from its slice.
+    pub fn sliced_lever(&self, sl: &LeverSlice, inp: &Inputs, beta: f64, phi: f64) -> f64 {
+        if sl.one {
+            return sl.of(&sl.pump, beta, phi);
+        }
+        let s = self.operating_blend(inp, beta);
+        if s >= 1.0 {
+            return sl.of(&sl.pump, beta, phi);
+        }
+        if s <= -1.0 {
+            return sl.of(&sl.motor, beta, phi);
+        }
+        let (lp, lm) = (sl.of(&sl.pump, beta, phi), sl.of(&sl.motor, beta, phi));
+        0.5 * (1.0 + s) * lp + 0.5 * (1.0 - s) * lm
+    }
+
+    /// [`Machine::forces`], the pulsation lever from `slice` when given
+    /// (made by [`Machine::lever_slice`] for `inp`): equal to rounding.
+    pub fn forces_sliced(
+        &self,
+        inp: &Inputs,
+        (beta, dbeta, phi): (f64, f64, f64),
+        p_state: [f64; 2],
+        slice: Option<&LeverSlice>,
     ) -> Forces {
         let mut f = Forces::default();
         for (c, ch) in self.chambers.iter().enumerate() {
@@ -322,8 +421,10 @@ impl Machine {
         }
         let mut j_sp = 0.0;
         let p_bias = self.bias.at(inp.pa, inp.pb);
+        // one sincos for every mechanism and the pumping group
+        let sc = beta.sin_cos();
         for (i, sp) in self.pistons.iter().enumerate() {
-            let k = sp.mechanism.kinematics(beta);
+            let k = sp.mechanism.kinematics_sc(beta, sc);
             let p = match sp.pressure {
                 PistonPressure::Chamber(c) => f.p_ch[c],
                 PistonPressure::PortB => p_bias,
@@ -345,25 +446,21 @@ impl Machine {
             }
         }
         if let Some(s) = &self.spring {
-            let ks = s.mechanism.kinematics(beta);
+            let ks = s.mechanism.kinematics_sc(beta, sc);
             let force = self.scale[1] * s.k * (s.free_length - s.length(ks.x)).max(0.0);
+            f.f_spring = force;
             f.t_spring = force * ks.dx;
         }
-        let (j_pg, t_pg) = self.group.inertia(beta, dbeta, phi, inp.w, 0.0);
+        let (j_pg, t_pg) = self.group.inertia_sc(beta, sc, dbeta, phi, inp.w, 0.0);
         f.t_group = self.scale[2] * t_pg;
         f.j_eff = self.j_swivel + j_sp + self.scale[2] * j_pg;
-        let lever = self.pulsation_lever(inp, beta, phi);
+        let lever = match slice {
+            Some(sl) => self.sliced_lever(sl, inp, beta, phi),
+            None => self.pulsation_lever(inp, beta, phi),
+        };
         f.t_pulsation = lever * (inp.pb - inp.pa).abs();
         f.q_swivel = lever * dbeta;
         f
-    }
-
-    /// Servo spring force [N] at `beta` (compression positive; 0 without).
-    fn spring_force(&self, beta: f64) -> f64 {
-        self.spring.as_ref().map_or(0.0, |s| {
-            let x = s.mechanism.kinematics(beta).x;
-            self.scale[1] * s.k * (s.free_length - s.length(x)).max(0.0)
-        })
     }
 
     /// The pumping pistons' axial force [N]: `z/2 A (|p_A - p_case| + |p_B -
@@ -377,12 +474,15 @@ impl Machine {
         a * ((inp.pa - inp.pcase).abs() + (inp.pb - inp.pcase).abs())
     }
 
-    /// Load on the swivel bearing [N] at swivel angle `beta` with the forces
-    /// `f`: the pumping pistons' axial force, the setting pistons' and the
-    /// servo spring's forces and the side moment `Mx` over the bearing span,
-    /// as magnitudes added (an upper bound: the directions are not
-    /// resolved).
-    pub fn bearing_load(&self, inp: &Inputs, beta: f64, f: &Forces) -> f64 {
+    /// Load on the swivel bearing [N] at swivel angle `_beta` [rad] with the
+    /// forces `f` computed there: the pumping pistons' axial force, the
+    /// setting pistons' and the servo spring's forces and the side moment
+    /// `Mx` over the bearing span, as magnitudes added (an upper bound: the
+    /// directions are not resolved). The angle is not read: everything that
+    /// depends on it comes with `f` (the spring force too, so that the load
+    /// costs no second spring kinematics); the parameter stays for the
+    /// callers.
+    pub fn bearing_load(&self, inp: &Inputs, _beta: f64, f: &Forces) -> f64 {
         let setting: f64 = f.pistons[..self.pistons.len()]
             .iter()
             .map(|p| p.force.abs())
@@ -392,16 +492,24 @@ impl Machine {
         } else {
             0.0
         };
-        self.pumping_force(inp, f).abs() + setting + self.spring_force(beta).abs() + side
+        self.pumping_force(inp, f).abs() + setting + f.f_spring.abs() + side
     }
 
-    /// The friction on the swivel at swivel angle `beta` with the forces
-    /// `f` (bearing under its load, seals under their pressures). Without
-    /// load or seal terms the levels are the constant ones, and the load is
-    /// not computed (the hot path).
+    /// The friction on the swivel at swivel angle `beta` [rad] with the
+    /// forces `f` computed there (bearing under its load, seals under their
+    /// pressures). Without load or seal terms the levels are the constant
+    /// ones of assembly ([`Machine::constant_friction`]), and the load is not
+    /// computed (the hot path).
     pub fn friction_at(&self, inp: &Inputs, beta: f64, f: &Forces) -> FrictionLevels {
-        if !self.friction_depends_on_state() {
-            return self.friction.levels(0.0, &[]);
+        // a stale `constant_friction` would silently keep the old levels
+        #[cfg(test)]
+        assert_eq!(
+            self.constant_friction,
+            self.constant_friction_now(),
+            "friction or a seal changed without Machine::refresh_friction"
+        );
+        if let Some(levels) = self.constant_friction {
+            return levels;
         }
         let mut seals = [(SealFriction::default(), 0.0, 0.0); 2];
         for (i, sp) in self.pistons.iter().enumerate() {
@@ -413,6 +521,18 @@ impl Machine {
         }
         let load = self.bearing_load(inp, beta, f);
         self.friction.levels(load, &seals[..self.pistons.len()])
+    }
+
+    /// Decide [`Machine::constant_friction`] from `friction` and the
+    /// pistons' seals: at assembly, and after any change of them.
+    pub fn refresh_friction(&mut self) {
+        self.constant_friction = self.constant_friction_now();
+    }
+
+    /// The constant friction levels, or `None` when they depend on the
+    /// operating point.
+    fn constant_friction_now(&self) -> Option<FrictionLevels> {
+        (!self.friction_depends_on_state()).then(|| self.friction.levels(0.0, &[]))
     }
 
     /// Whether the friction depends on the operating point (a load
@@ -481,13 +601,13 @@ impl Machine {
         let (Some(pump), Some(motor)) = (&self.tables.pump, &self.tables.motor) else {
             return 0.0;
         };
-        let sense = (self.group.displacement(beta) * (inp.pb - inp.pa)).signum();
-        let s = if sense == 0.0 {
-            1.0
-        } else {
-            (sense * inp.w / (0.02 * self.w_rated.max(1e-9))).clamp(-1.0, 1.0)
-        };
-        if Arc::ptr_eq(pump, motor) || s >= 1.0 {
+        // one table for both: the operating mode (a displacement, a `tan`)
+        // is not needed
+        if Arc::ptr_eq(pump, motor) {
+            return self.table_lever(pump, inp, beta, phi);
+        }
+        let s = self.operating_blend(inp, beta);
+        if s >= 1.0 {
             return self.table_lever(pump, inp, beta, phi);
         }
         if s <= -1.0 {
@@ -500,6 +620,19 @@ impl Machine {
         0.5 * (1.0 + s) * lp + 0.5 * (1.0 - s) * lm
     }
 
+    /// The share of the pump table in the pulsation lever, from -1 (the
+    /// motor table's alone) to 1 (the pump table's), see
+    /// [`Machine::pulsation_lever`].
+    #[inline]
+    fn operating_blend(&self, inp: &Inputs, beta: f64) -> f64 {
+        let sense = (self.group.displacement(beta) * (inp.pb - inp.pa)).signum();
+        if sense == 0.0 {
+            1.0
+        } else {
+            (sense * inp.w / (0.02 * self.w_rated.max(1e-9))).clamp(-1.0, 1.0)
+        }
+    }
+
     /// The lever [m3/rad] of one table: read at the shaft angle (port B
     /// pressurised) or half a turn on (port A pressurised), see
     /// [`Machine::pulsation_lever`].
@@ -509,8 +642,12 @@ impl Machine {
         if let Some(g) = &tab.grid {
             // a derived grid holds the pistons' own moment: port A's reading
             // is half a turn on, negated (see `model::pulsation_derive`)
-            let mean = self.pulsation == PulsationMode::Mean;
-            let (_, m) = g.resultant(beta, inp.pb - inp.pa, inp.w, phi + half_turn, mean);
+            let dp = inp.pb - inp.pa;
+            let m = if self.pulsation == PulsationMode::Mean {
+                g.mean_moment_at(beta, dp, inp.w)
+            } else {
+                g.moment(beta, dp, inp.w, phi + half_turn)
+            };
             return self.scale[3] * if kidney_a { -m } else { m };
         }
         let sc = self.scale[3] / tab.dp_ref;
@@ -611,6 +748,8 @@ impl Machine {
 }
 
 #[cfg(test)]
+mod accuracy_tests;
+#[cfg(test)]
 mod breakaway_tests;
 #[cfg(test)]
 mod chamber_tests;
@@ -619,13 +758,19 @@ mod energy_tests;
 #[cfg(test)]
 mod feedthrough_tests;
 #[cfg(test)]
+mod forces_tests;
+#[cfg(test)]
 mod friction_tests;
+#[cfg(test)]
+mod jacobian_tests;
 #[cfg(test)]
 mod kidney_tests;
 #[cfg(test)]
 mod piston_tests;
 #[cfg(test)]
 mod shuttle_tests;
+#[cfg(test)]
+mod slice_tests;
 #[cfg(test)]
 mod table_tests;
 #[cfg(test)]

@@ -180,6 +180,7 @@ impl<'a> CoupledSystem<'a> {
             inp,
             mode: cm.mode,
             rtol: self.rtol,
+            lever: None,
         }
     }
 }
@@ -434,6 +435,7 @@ impl<'a> Coupling<'a> {
             inp: &inp,
             mode: *mode,
             rtol: self.rtol,
+            lever: None,
         };
         f(&mut piece, ym);
         *mode = piece.mode;

@@ -11,7 +11,7 @@ use crate::fmu::machine::build::{build, read_table, ValueLookup};
 use crate::fmu::machine::declarations::{
     output_names, parameter_specs, write_outputs, Choice, OutputCtx,
 };
-use crate::model::machine::{Inputs, Machine, Tables};
+use crate::model::machine::{Inputs, LeverSlice, Machine, Tables};
 use crate::model::swivel::{at_rest_mode, SwivelMode};
 use crate::registry::{Registry, Values};
 use crate::sim::coupled::CoupledMachineModel;
@@ -83,6 +83,9 @@ struct Dynamic {
     /// Low-pressure warning given for port A, port B (until it recovers).
     warned_low_pressure: [bool; 2],
     last_op_mode: i32,
+    /// `table` mode's lever for the current step's inputs (a buffer
+    /// reused from step to step; not state: remade at every step).
+    lever: LeverSlice,
 }
 
 /// Slots the hot path uses.
@@ -156,7 +159,12 @@ pub struct MachineModel {
     start: Values,
     values: Values,
     /// Shared so that the per-step code can hold it without copying.
+    /// Set through [`MachineModel::install`] only.
     machine: Option<Arc<Machine>>,
+    /// Setting piston A's stroke [m] of `machine` (the output
+    /// `setting_piston_A.stroke`): two closure solves, so computed once
+    /// per assembly rather than at every communication point.
+    stroke: f64,
     rtol: f64,
     start_time: f64,
     dynamic: Dynamic,
@@ -177,6 +185,7 @@ impl MachineModel {
             start: values.clone(),
             values,
             machine: None,
+            stroke: 0.0,
             rtol: DEFAULT_RTOL,
             start_time: 0.0,
             dynamic: Dynamic {
@@ -191,6 +200,7 @@ impl MachineModel {
                 warned_speed: false,
                 warned_low_pressure: [false; 2],
                 last_op_mode: 0,
+                lever: LeverSlice::default(),
             },
         };
         m.init_state().map_err(|e| e.0)?;
@@ -338,9 +348,15 @@ impl MachineModel {
         self.dynamic.integrator = Integrator::new(1e-3);
         self.dynamic.integrator_p = Integrator::new(1e-3);
         self.dynamic.last_h = 0.0;
-        self.machine = Some(Arc::new(m));
+        self.install(m);
         self.write_outputs_at(true);
         Ok(())
+    }
+
+    /// Make `m` the instance's machine, with what is derived from it once.
+    fn install(&mut self, m: Machine) {
+        self.stroke = m.stroke();
+        self.machine = Some(Arc::new(m));
     }
 
     /// Write the outputs at the current state and inputs (the step-mean
@@ -357,7 +373,8 @@ impl MachineModel {
             return;
         };
         let d = &self.dynamic;
-        let mut ctx = OutputCtx::new(&m, self.inputs(), d.y, d.mode, d.q_step);
+        let inp = self.inputs();
+        let mut ctx = OutputCtx::new(&m, inp, d.y, d.mode, d.q_step);
         if step_end {
             ctx.q_step = if piston_count(&m) > 0 && d.last_h > 0.0 {
                 [d.y[IQA] / d.last_h, d.y[IQB] / d.last_h]
@@ -369,10 +386,11 @@ impl MachineModel {
         let s = self.slots.clone();
         write_outputs(&ctx, &s.outputs, &mut self.values.reals);
         self.values.reals[s.displacement_max] = m.v_max;
-        self.values.reals[s.stroke] = m.stroke();
+        self.values.reals[s.stroke] = self.stroke;
         self.values.integers[s.swivel_state] = self.dynamic.mode.code();
-        let inp = self.inputs();
-        let hyd = m.steady_ports(&inp, self.dynamic.y[IB]).q_geo * (inp.pb - inp.pa);
+        // the geometric flow of the ports at this point (every mode's
+        // ports carry the steady operating point's `q_geo`)
+        let hyd = ctx.pr.q_geo * (inp.pb - inp.pa);
         self.values.integers[s.operating_mode] = if hyd > 0.0 {
             1
         } else if hyd < 0.0 {
@@ -457,17 +475,22 @@ impl MachineModel {
                 inp,
                 mode: d.mode,
                 rtol,
+                lever: None,
             };
             let end =
                 communication_step(&mut piece, &mut d.y, &mut d.integrator_p, t, h, rtol, log);
             d.mode = piece.mode;
             return end;
         }
+        // the inputs are held over the step: table mode's lever is read
+        // at their pressure difference and speed once (`LeverSlice`)
+        let sliced = m.lever_slice(inp, &mut d.lever);
         let mut piece = Piece::<NMAX> {
             m,
             inp,
             mode: d.mode,
             rtol,
+            lever: sliced.then_some(&d.lever),
         };
         let mut y = [0.0; NMAX];
         y.copy_from_slice(&d.y[..NMAX]);
@@ -553,7 +576,7 @@ impl SimModel for MachineModel {
     fn parameters_changed(&mut self, _log: &mut dyn Logger) -> Result<(), ModelError> {
         let m =
             Machine::from_values(&self.registry, &self.values, &self.tables).map_err(ModelError)?;
-        self.machine = Some(Arc::new(m));
+        self.install(m);
         self.write_outputs();
         Ok(())
     }
@@ -684,7 +707,7 @@ impl SimModel for MachineModel {
         self.dynamic.last_h = last_h;
         self.dynamic.q_step = [q_step[0], q_step[1]];
         self.dynamic.last_op_mode = op;
-        self.machine = Some(Arc::new(machine));
+        self.install(machine);
         Ok(())
     }
 }

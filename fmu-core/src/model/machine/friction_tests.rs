@@ -81,6 +81,7 @@ fn dragged_machine() -> Machine {
         stick_band: 1e-4 * DRAG,
         ..Friction::default()
     };
+    mach.refresh_friction();
     mach
 }
 
@@ -157,6 +158,7 @@ fn dragged_spring_stick_slip_matches_closed_form() {
             inp: &inp,
             mode,
             rtol: 1e-9,
+            lever: None,
         };
         communication_step(&mut piece, &mut y, &mut integ, t, h, 1e-9, &mut log);
         mode = piece.mode;
@@ -260,6 +262,7 @@ fn seal_friction_dissipates_what_the_seals_do() {
     for sp in &mut mach.pistons {
         sp.seal = seal;
     }
+    mach.refresh_friction();
     let inp = Inputs {
         w: 157.0,
         pa: 1e5,

@@ -15,7 +15,7 @@
 //!   the piston extends towards the swash plate, which is the direction of its
 //!   pressure force (it destrokes the machine: `dx/dbeta < 0`).
 
-use super::geometry::slider;
+use super::geometry::slider_sc;
 use super::{Kinematics, Mechanism};
 
 #[derive(Debug, Clone)]
@@ -35,6 +35,11 @@ pub struct ChainLink {
     /// Angle at which x = 0 [rad].
     pub beta_ref: f64,
     u_ref: f64,
+    /// The piston axis' direction `(cos alpha, sin alpha)`, derived once:
+    /// `kinematics` runs at every right-hand side, and the two library
+    /// calls of the trigonometry cost as much as the closure itself
+    /// (callgrind). Like `u_ref`, it follows `alpha` as given to `new`.
+    e: [f64; 2],
 }
 
 impl ChainLink {
@@ -56,6 +61,7 @@ impl ChainLink {
             alpha,
             beta_ref,
             u_ref: 0.0,
+            e: [alpha.cos(), alpha.sin()],
         };
         c.u_ref = c.u(beta_ref).0;
         c
@@ -66,18 +72,16 @@ impl ChainLink {
     }
 
     fn e(&self) -> [f64; 2] {
-        [self.alpha.cos(), self.alpha.sin()]
+        self.e
     }
 
     fn u(&self, beta: f64) -> (f64, f64, f64, bool) {
-        slider(
-            self.p0(),
-            [0.0, self.lact],
-            self.e(),
-            self.lchain,
-            1.0,
-            beta,
-        )
+        self.u_sc(beta.sin_cos())
+    }
+
+    /// `u` from `beta.sin_cos()`.
+    fn u_sc(&self, sc: (f64, f64)) -> (f64, f64, f64, bool) {
+        slider_sc(self.p0(), [0.0, self.lact], self.e(), self.lchain, 1.0, sc)
     }
 }
 
@@ -87,7 +91,11 @@ impl Mechanism for ChainLink {
     }
 
     fn kinematics(&self, beta: f64) -> Kinematics {
-        let (u, du, ddu, valid) = self.u(beta);
+        self.kinematics_sc(beta, beta.sin_cos())
+    }
+
+    fn kinematics_sc(&self, _beta: f64, sc: (f64, f64)) -> Kinematics {
+        let (u, du, ddu, valid) = self.u_sc(sc);
         Kinematics::new(self.u_ref - u, -du, -ddu, valid)
     }
 
