@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="C24-195" guid="{27460a4e-711a-3683-5b77-3b928ecd2fe0}" description="Bent-axis pump-motor C24-195: setting pistons A and B on ball joints in 3D, bent-axis pumping group; goes over centre (motor at positive, pump at negative swivel angle)." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="C24-195" guid="{293e006a-9e3d-44ef-bd3a-e39698bed128}" description="Bent-axis pump-motor C24-195: setting pistons A and B on ball joints in 3D, bent-axis pumping group; goes over centre (motor at positive, pump at negative swivel angle)." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="C24_195" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -515,7 +515,7 @@
     </ScalarVariable>
     <!-- Index 92 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="91" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="2200.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 93 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="92" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
@@ -531,7 +531,7 @@
     </ScalarVariable>
     <!-- Index 96 -->
     <ScalarVariable name="setting_piston_B.seal_viscous" valueReference="95" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="2200.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 97 -->
     <ScalarVariable name="setting_piston_B.seal_pressure" valueReference="96" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Generic axial piston machine" guid="{e9dbfcbb-0bb4-a0c2-f15d-9f07ce7ea2ca}" description="Generic machine: every module&apos;s parameters are in the FMU; the module.* Enumeration parameters choose the mechanisms at initialization (starts as a PVplus 360)." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Generic axial piston machine" guid="{9535c9fd-f725-760d-e9fe-d4169b6016cd}" description="Generic machine: every module&apos;s parameters are in the FMU; the module.* Enumeration parameters choose the mechanisms at initialization (starts as a PVplus 360)." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Generic" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -475,7 +475,7 @@
     </ScalarVariable>
     <!-- Index 81 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="80" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="2000.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 82 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="81" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
@@ -539,7 +539,7 @@
     </ScalarVariable>
     <!-- Index 97 -->
     <ScalarVariable name="setting_piston_B.seal_viscous" valueReference="96" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="600.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 98 -->
     <ScalarVariable name="setting_piston_B.seal_pressure" valueReference="97" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="P2 060" guid="{aa379101-c226-786a-aa24-8db085b1880d}" description="Variable inline axial piston pump P2 060 (mobile): chain link to an inclined setting piston, inclined servo spring, inline pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="P2 060" guid="{e8438827-61d7-b011-f27c-4ae031f74844}" description="Variable inline axial piston pump P2 060 (mobile): chain link to an inclined setting piston, inclined servo spring, inline pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="P2_060" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -487,7 +487,7 @@
     </ScalarVariable>
     <!-- Index 84 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="83" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="654.181" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="84" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

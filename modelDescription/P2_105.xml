@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="P2 105" guid="{ab76e0ba-3098-c49d-e265-b62ee3dddec3}" description="Variable inline axial piston pump P2 105 (mobile): chain link to an inclined setting piston, inclined servo spring, inline pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="P2 105" guid="{2e2845fc-e402-37aa-4bd0-6135cb6e167c}" description="Variable inline axial piston pump P2 105 (mobile): chain link to an inclined setting piston, inclined servo spring, inline pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="P2_105" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -487,7 +487,7 @@
     </ScalarVariable>
     <!-- Index 84 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="83" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="950.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="84" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

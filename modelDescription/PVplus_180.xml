@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PVplus 180" guid="{46ad4ade-efe1-b81b-791b-bddc47fa7ad3}" description="Variable inline axial piston pump PVplus 180 (industrial): chain-link setting piston, servo spring on a pin, inline pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PVplus 180" guid="{13256735-a6b0-e3c6-9760-7fd9b8b65a83}" description="Variable inline axial piston pump PVplus 180 (industrial): chain-link setting piston, servo spring on a pin, inline pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PVplus_180" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -475,7 +475,7 @@
     </ScalarVariable>
     <!-- Index 81 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="80" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="1259.92" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 82 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="81" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="V12 080" guid="{51f20be0-ac45-9d0d-66d2-281947d1a583}" description="Bent-axis variable motor V12-080: setting piston acting through a pin on the yoke at angle thetas, bent-axis pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="V12 080" guid="{696feb59-50e6-521d-fd64-9ceb8cac4507}" description="Bent-axis variable motor V12-080: setting piston acting through a pin on the yoke at angle thetas, bent-axis pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="V12_080" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -451,7 +451,7 @@
     </ScalarVariable>
     <!-- Index 76 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="75" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="1041.82" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 77 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="76" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="V14-110" guid="{fece3e9e-724e-65f5-3d82-bc03bcddcc34}" description="Bent-axis variable motor V14-110: setting piston acting through a pin on the yoke, bent-axis pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="V14-110" guid="{3f9939af-2255-523b-9764-d64a9479b28c}" description="Bent-axis variable motor V14-110: setting piston acting through a pin on the yoke, bent-axis pumping group." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="V14_110" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -451,7 +451,7 @@
     </ScalarVariable>
     <!-- Index 76 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="75" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="1400.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 77 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="76" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VP1 110" guid="{6993d320-b599-0906-6365-b682117e8d60}" description="Variable inline axial piston pump VP1 110 (truck): upper and lower setting pistons acting directly on the swash plate, double servo spring, inline pumping group with barrel axis offset." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VP1 110" guid="{1510c7df-33c3-ba35-30bc-0eccdd7f1d4b}" description="Variable inline axial piston pump VP1 110 (truck): upper and lower setting pistons acting directly on the swash plate, double servo spring, inline pumping group with barrel axis offset." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VP1_110" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -487,7 +487,7 @@
     </ScalarVariable>
     <!-- Index 84 -->
     <ScalarVariable name="setting_piston_A.seal_viscous" valueReference="83" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="820.788" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 85 -->
     <ScalarVariable name="setting_piston_A.seal_pressure" valueReference="84" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
@@ -503,7 +503,7 @@
     </ScalarVariable>
     <!-- Index 88 -->
     <ScalarVariable name="setting_piston_B.seal_viscous" valueReference="87" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="820.788" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 89 -->
     <ScalarVariable name="setting_piston_B.seal_pressure" valueReference="88" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -198,6 +198,12 @@ pub static UNITS: &[Unit] = &[
         displays: &[du("mA", 1e3)],
         default_display: Some("mA"),
     },
+    Unit {
+        name: "Pa.s",
+        base: [1, -1, -1, 0, 0, 0, 0, 0],
+        displays: &[du("mPa.s", 1e3)],
+        default_display: None,
+    },
 ];
 
 /// Look up an SI unit by name.

@@ -117,6 +117,11 @@ class Sweep:
     q_supply_dead: float  # control oil drawn by the valve at deadhead [m3/s]
     disp_dead: float  # displacement fraction at deadhead
 
+    @property
+    def chamber_peak(self) -> float:
+        """Highest setting-chamber pressure of the run [Pa]."""
+        return float(self.data["pump.chamber_A.pressure"].max())
+
 
 def sweep(
     p_set: float,
@@ -127,6 +132,7 @@ def sweep(
     t_rise: float = 0.6,
     t_close: float = 1.5,
     t_hold: float = 0.3,
+    extra: dict | None = None,
 ) -> Sweep:
     """Close the load orifice slowly: pressure ramp at full flow from 0.3 to
     0.97 p_set, then the area falls linearly to zero, then deadhead."""
@@ -145,7 +151,7 @@ def sweep(
             return a1 * (t2 - t) / t_close
         return 0.0
 
-    with circuit(p_set, step, pulsation, fmu_dir, area0=a0) as sim:
+    with circuit(p_set, step, pulsation, fmu_dir, area0=a0, extra=extra) as sim:
         r = _arrays(sim.run(t2 + t_hold, RECORD, inputs={"load.area": area}))
         w = sim.get("pump.shaft_speed")
         vmax = sim.get("pump.machine.displacement_max")
@@ -189,6 +195,11 @@ class Steps:
     settle_down: float
 
     @property
+    def chamber_peak(self) -> float:
+        """Highest setting-chamber pressure of the run [Pa]."""
+        return float(self.data["pump.chamber_A.pressure"].max())
+
+    @property
     def undershoot(self) -> float:
         return self.p_before - self.p_min_up
 
@@ -219,6 +230,7 @@ def steps(
     q_high: float = 350 * LPM,
     t_up: float = 0.35,
     t_hold: float = 0.35,
+    extra: dict | None = None,
 ) -> Steps:
     """Load-orifice steps: flow q_low -> q_high at t_up (upstroke) and back
     at t_up + t_hold (downstroke); areas sized for the flows at p_set."""
@@ -226,7 +238,7 @@ def steps(
     t_dn = t_up + t_hold
     t_end = t_dn + t_hold
     area = piecewise_linear([(0, a_lo), (t_up, a_lo), (t_up, a_hi), (t_dn, a_hi), (t_dn, a_lo)])
-    with circuit(p_set, step, pulsation, fmu_dir, area0=a_lo) as sim:
+    with circuit(p_set, step, pulsation, fmu_dir, area0=a_lo, extra=extra) as sim:
         r = _arrays(sim.run(t_end, RECORD, inputs={"load.area": area}))
     t, p = r["time"], r["line.pressure"]
     win = 0.05
@@ -333,22 +345,31 @@ def main(argv: list[str] | None = None) -> int:
         help="also run the steps with communication step H2 and print the differences",
     )
     ap.add_argument("--out", type=Path, default=OUT_DIR, help="folder for the PNG plots")
+    ap.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="INST.NAME=SI",
+        help="parameter override in SI units, e.g. --set mmc.spool.damping=150 (repeatable)",
+    )
     a = ap.parse_args(argv)
+    extra = {k: float(v) for k, v in (it.split("=", 1) for it in a.set)}
     settings = [float(x) * BAR for x in a.settings.split(",")]
-    sw = [sweep(p, a.step, a.pulsation, a.fmus) for p in settings]
-    st = [steps(p, a.step, a.pulsation, a.fmus) for p in settings]
-    print(f"communication step {a.step:g} s, pulsation {a.pulsation}")
+    sw = [sweep(p, a.step, a.pulsation, a.fmus, extra=extra) for p in settings]
+    st = [steps(p, a.step, a.pulsation, a.fmus, extra=extra) for p in settings]
+    print(f"communication step {a.step:g} s, pulsation {a.pulsation}" + (f", set {extra}" if extra else ""))
     print("\n(a) flow vs pressure (load orifice closing slowly)")
     print(
         f"{'setting':>8} {'full flow':>10} {'flatness':>9} {'cut-off':>9} {'error':>7} {'deadhead p':>11} "
-        f"{'span':>13} {'disp':>6} {'Q_geo':>7} {'leak+ctrl':>9}"
+        f"{'span':>13} {'disp':>6} {'Q_geo':>7} {'leak+ctrl':>9} {'chamber peak':>13}"
     )
     for s in sw:
         print(
             f"{s.p_set / BAR:7.0f}b {s.q_full / LPM:8.1f}Lm {100 * s.flatness:8.2f}% {s.p_cut / BAR:8.2f}b "
             f"{(s.p_cut - s.p_set) / BAR:+6.2f}b {s.p_dead / BAR:10.2f}b "
             f"{s.p_dead_span[0] / BAR:6.2f}-{s.p_dead_span[1] / BAR:6.2f} {100 * s.disp_dead:5.2f}% "
-            f"{s.q_geo_dead / LPM:6.2f} {(s.q_geo_dead + s.q_b_dead) / LPM:6.2f}+{s.q_supply_dead / LPM:.2f}"
+            f"{s.q_geo_dead / LPM:6.2f} {(s.q_geo_dead + s.q_b_dead) / LPM:6.2f}+{s.q_supply_dead / LPM:.2f} "
+            f"{s.chamber_peak / BAR:7.1f}b {s.chamber_peak / s.p_set:4.2f}x"
         )
     print(
         "    (Q_geo: displacement flow at deadhead [L/min]; leak+ctrl: leakage Q_geo + Q_B and control oil drawn by the MMC)"
@@ -356,11 +377,13 @@ def main(argv: list[str] | None = None) -> int:
     print(f"\n(b) load steps 100 -> 350 -> 100 L/min; settling into +/-{100 * SETTLING_BAND:.0f} % of the setting")
     print(
         f"{'setting':>8} {'undershoot':>11} {'settle up':>10} {'overshoot':>10} {'settle down':>12} {'final up':>9} {'final down':>11}"
+        f" {'chamber peak':>13}"
     )
     for s in st:
         print(
             f"{s.p_set / BAR:7.0f}b {s.undershoot / BAR:9.1f}b {1e3 * s.settle_up:8.1f}ms {s.overshoot / BAR:8.1f}b "
             f"{1e3 * s.settle_down:10.1f}ms {s.p_up_final / BAR:8.2f}b {s.p_down_final / BAR:10.2f}b"
+            f" {s.chamber_peak / BAR:7.1f}b {s.chamber_peak / s.p_set:4.2f}x"
         )
     if a.compare_step:
         print(f"\nsame steps with communication step {a.compare_step:g} s (difference to {a.step:g} s)")

@@ -3,8 +3,11 @@ geometric similarity, marking every scaled value `derived`.
 
 Rules (domain brief): lengths ~ V^(1/3), areas ~ V^(2/3), masses and torques
 ~ V, inertias ~ V^(5/3), spring rates ~ V^(1/3) (force ~ area, deflection ~
-length), gap leakage coefficients ~ V^(1/3); angles, pressures, speeds,
-coefficients without dimension unchanged.
+length), gap leakage coefficients ~ V^(1/3), seal viscous coefficients
+[N.s/m] ~ V^(2/3) (keeps the damping ratio of the setting chamber-swivel
+resonance: k ~ V, J ~ V^(5/3), lever ~ V^(1/3), so c = 2 zeta sqrt(k J) /
+lever^2 ~ V^(2/3); the film shear mu pi d L / h with the film h held alike);
+angles, pressures, speeds, coefficients without dimension unchanged.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ EXPONENT = {
     "kg.m2": 5 / 3,
     "N.m": 1.0,
     "N.m.s/rad": 1.0,
+    "N.s/m": 2 / 3,
     "N/m": 1 / 3,
     "N/mm": 1 / 3,
     "m3/(s.Pa)": 1 / 3,

@@ -47,7 +47,11 @@ pub struct Mmc {
     /// Measuring area of the spool [m2].
     pub a_s: f64,
     pub mass: f64,
+    /// Viscous damping of the spool, the clearance shear plus
+    /// `spool.damping` [N.s/m].
     pub damping: f64,
+    /// Its clearance-shear part, `mu pi d L / h` [N.s/m].
+    pub damping_shear: f64,
     /// Travel from the neutral stop to the far stop [m].
     pub stroke: f64,
     pub k1: f64,
@@ -66,6 +70,11 @@ pub struct Mmc {
     pub leak: f64,
     pub cos_jet: f64,
     pub flow_force_scale: f64,
+    /// Damping length of the transient flow force of the P->A edge [m]
+    /// (positive: the force opposes the spool velocity).
+    pub damping_length_pa: f64,
+    /// The same of the A->T edge [m].
+    pub damping_length_at: f64,
     pub cd: f64,
     pub rho: f64,
     pub dp_t: f64,
@@ -81,7 +90,10 @@ pub struct SpoolForces {
     pub hydraulic: f64,
     pub spring: f64,
     pub damping: f64,
+    /// Steady plus transient flow force.
     pub flow: f64,
+    /// Its transient part, `-rho L_d dQ/dt` at the spool velocity.
+    pub flow_transient: f64,
     pub stop: f64,
     /// Dissipated power of the stop contact damping [W].
     pub stop_loss: f64,
@@ -96,6 +108,9 @@ impl SpoolForces {
 }
 
 impl Mmc {
+    /// Number of the MMC's outputs (the length of the `y` that
+    /// [`Component::outputs_at`] fills).
+    pub const N_OUTPUTS: usize = 13;
     /// Spring-chamber pressure: fed from P, limited to `p_ref - dp` by the
     /// pilot stage, never below tank.
     pub fn p_spring(&self, u: &[f64]) -> f64 {
@@ -132,18 +147,50 @@ impl Mmc {
         let p_a = u[U_CHAMBER].max(0.0);
         let f_pa = -two_cd_cos * a_pa * (u[U_SYS] - p_a).abs();
         let f_at = two_cd_cos * a_at * (p_a - u[U_TANK]).abs();
+        let f_tr = -self.transient_damping(u, x) * v;
         let (stop, stop_loss) = stop_contact(x, v, 0.0, self.stroke, self.k_stop, self.c_stop);
         SpoolForces {
             p_spring,
             hydraulic: (u[U_SYS] - p_spring) * self.a_s,
             spring: self.spring_force(x),
             damping: -self.damping * v,
-            flow: f_pa + f_at,
+            flow: f_pa + f_at + f_tr,
+            flow_transient: f_tr,
             stop,
             stop_loss,
             area_pa_geo: a_pa,
             area_at_geo: a_at,
         }
+    }
+
+    /// Damping coefficient of the transient flow forces at spool position
+    /// `x` [N.s/m] (negative: the forces feed the motion): an edge inside
+    /// its metering range passes `Q = Cd A sqrt(2/rho) dp / (dp^2 +
+    /// dp_t^2)^(1/4)` (the machine's orifice law), so a spool velocity `v`
+    /// changes it at `dQ/dt = Cd w v sqrt(2/rho) |dp| / (dp^2 +
+    /// dp_t^2)^(1/4)` (the pressures held); the oil column of length `L`
+    /// between the edge and its port, accelerated, pushes the spool with
+    /// `rho L |dQ/dt|` against the velocity when the oil flows towards the
+    /// edge (out of the annulus: `L > 0`) and with it when the oil enters
+    /// the annulus through the edge (`L < 0`). Per edge:
+    /// `c = rho L Cd w sqrt(2/rho) |dp| / (dp^2 + dp_t^2)^(1/4)`.
+    pub fn transient_damping(&self, u: &[f64], x: f64) -> f64 {
+        if self.damping_length_pa == 0.0 && self.damping_length_at == 0.0 {
+            return 0.0;
+        }
+        let (a_pa, a_at) = self.areas_geo(x);
+        let p_a = u[U_CHAMBER].max(0.0);
+        let edge = |a: f64, w: f64, dp: f64| {
+            if a > 0.0 && a < self.area_max {
+                let dpt2 = self.dp_t * self.dp_t;
+                w * dp.abs() / (dp * dp + dpt2).sqrt().sqrt()
+            } else {
+                0.0
+            }
+        };
+        let g = self.damping_length_pa * edge(a_pa, self.w_pa, u[U_SYS] - p_a)
+            + self.damping_length_at * edge(a_at, self.w_at, p_a - u[U_TANK]);
+        self.rho * self.cd * (2.0 / self.rho).sqrt() * g
     }
 
     /// Potential energy of the springs and the stop contact [J].
@@ -190,7 +237,7 @@ declare_params! {
     pub struct MmcParams {
         d: "spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)".range(1e-3, 0.1);
         mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses".range(1e-4, 10.0);
-        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool (clearance shear, damping orifice of the spring chamber)".range(0.0, 1e5).tunable();
+        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool beyond the shear in its clearance (spool.damping_shear), e.g. a damping orifice of the spring chamber".range(0.0, 1e5).tunable();
         stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop".range(1e-4, 0.05);
         x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time, at most spool.stroke; negative: at rest in equilibrium with the start inputs".range(-1e-3, 0.05).default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
         k1: "spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)".range(1.0, 1e8);
@@ -206,6 +253,11 @@ declare_params! {
         flow_force_scale: "flow_force.scale", "1", G_LEAK, "Scaling factor of the steady flow forces (0: off)".range(0.0, 3.0).tunable().default(1.0, Provenance::Assumed, "no scaling");
         fluid: FluidParams(G_FLUID);
         stop: StopParams(G_STOP, 3e3, "about critical for the default mass and stiffness");
+        land_length: "spool.land_length", "m", G_SPOOL, "Length of the spool lands sliding in the bore (the length of the sheared clearance)".range(0.0, 0.5).default(24e-3, Provenance::Assumed, "three fifths of a 40 mm spool");
+        clearance: "spool.clearance", "m", G_SPOOL, "Radial clearance between the lands and the bore".range(1e-7, 1e-3).default(8e-6, Provenance::Assumed, "a fine spool fit");
+        damping_length_pa: "flow_force.damping_length_PA", "m", G_LEAK, "Damping length of the transient flow force of the P->A edge: the axial length of the oil column in the spool annulus between the edge and the port it flows to; negative where the oil enters the annulus through the edge (the force then feeds the spool motion), positive where it flows towards the edge (it damps); 0: off".range(-0.1, 0.1).default(0.0, Provenance::Assumed, "transient flow forces off");
+        damping_length_at: "flow_force.damping_length_AT", "m", G_LEAK, "Damping length of the transient flow force of the A->T edge (as flow_force.damping_length_PA; the oil leaving the annulus through the edge: positive, it damps)".range(-0.1, 0.1).default(0.0, Provenance::Assumed, "transient flow forces off");
+        mu: "fluid.mu", "Pa.s", G_FLUID, "Dynamic viscosity of the oil in the spool clearance".range(1e-4, 10.0).default(0.04, Provenance::Assumed, "ISO VG 46 at 40 C (46 mm2/s, 870 kg/m3)");
     }
 }
 
@@ -244,6 +296,7 @@ impl Component for Mmc {
             "energy.stored", "J", "Kinetic energy of the spool plus the energy of the springs and the stop contact", &[];
             "power.hydraulic", "W", "Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v",
                 &["p_sys", "p_ref", "p_tank", "p_A"];
+            "force.flow_transient", "N", "Transient flow force of the metering edges (part of force.flow), -rho L_d dQ/dt at the spool velocity", pr;
         ]
     }
 
@@ -258,6 +311,8 @@ impl Component for Mmc {
             "spool.x_control", "m", "Control position: travel to the second spring, x_c = (dp A_s - F1) / k1", &[];
             "control.regulation_offset", "Pa", "Static offset of the regulated pressure above p_ref at the opening point of P->A, (k1 + k2) u / A_s", &[];
             "control.p_band", "Pa", "Pressure rise from the opening point of P->A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s", &[];
+            "spool.damping_shear", "N.s/m", "Viscous damping of the shear in the spool clearance, mu pi d L / h (fluid.mu, spool.d, spool.land_length, spool.clearance)", &[];
+            "spool.damping_total", "N.s/m", "Viscous damping of the spool: spool.damping_shear + spool.damping", &[];
         ]
     }
 
@@ -269,7 +324,10 @@ impl Component for Mmc {
         "<h2>Equations</h2>\
          <p>Spool position <code>x</code> from the neutral stop, positive towards opening P&rarr;A. \
          <code>m x&#776; = (p_sys - p_spring) A_s - F1 - k1 x - k2 max(0, x - x_c) - c x&#775; + F_flow + F_stop</code>, \
-         <code>A_s = &pi; d&sup2;/4</code>. Spring chamber: fed from P through the pilot orifice and held at <code>p_ref - dp</code> by the \
+         <code>A_s = &pi; d&sup2;/4</code>. Damping <code>c = &mu; &pi; d L / h + c_extra</code>: the Couette shear of the oil film over the lands \
+         (length <code>L</code> = <code>spool.land_length</code>, radial clearance <code>h</code> = <code>spool.clearance</code>, viscosity \
+         <code>fluid.mu</code>; calculated parameter <code>spool.damping_shear</code>) plus <code>spool.damping</code> for what a drawing would add \
+         (a damping orifice of the spring chamber); the total is <code>spool.damping_total</code>. Spring chamber: fed from P through the pilot orifice and held at <code>p_ref - dp</code> by the \
          remote pilot stage (ideal, no pilot flow modelled): <code>p_spring = min(p_sys, max(p_ref - dp, p_tank))</code>.</p>\
          <h3>Control position from the force balance</h3>\
          <p>At the control position the spool just touches the second spring and is at rest with <code>p_sys = p_ref</code>: \
@@ -285,7 +343,12 @@ impl Component for Mmc {
          it is sent as the area that gives exactly <code>G &Delta;p</code> under the machine's orifice law: \
          <code>A_leak(&Delta;p) = G (&Delta;p&sup2; + &Delta;p_t&sup2;)^(1/4) sqrt(&rho;/2)/Cd</code>, so <code>fluid.*</code> must equal the machine's \
          <code>chamber.Cd</code>, <code>fluid.rho</code>, <code>chamber.dp_transition</code>. Steady flow force on each open edge, towards closing it: \
-         <code>F = 2 Cd A |&Delta;p| cos &theta;</code> (&theta; the jet angle, about 69&deg;); transient flow forces are neglected. \
+         <code>F = 2 Cd A |&Delta;p| cos &theta;</code> (&theta; the jet angle, about 69&deg;). Transient flow force of an edge inside its \
+         metering range: <code>F_t = -&rho; L |dQ/dt| sign(x&#775;)</code> with <code>|dQ/dt| = Cd w |x&#775;| sqrt(2/&rho;) |&Delta;p|/(&Delta;p&sup2; + &Delta;p_t&sup2;)^(1/4)</code> \
+         (the pressures held; <code>L</code> = <code>flow_force.damping_length_PA</code>, <code>_AT</code>: the oil column in the annulus between the edge and its port, \
+         positive where the oil flows towards the edge and leaves through it (the force damps), negative where it enters through the edge (Merritt, \
+         <i>Hydraulic Control Systems</i>, 1967, sec. 5.4)), a damping that grows with the square root of the pressure drop; output \
+         <code>force.flow_transient</code>, part of <code>force.flow</code>. \
          End stops: contact spring and damper (one-sided).</p>\
          <h3>Energy</h3><p><code>power.hydraulic = power.loss + d energy.stored/dt</code> with <code>power.loss = c x&#775;&sup2;</code> (+ stop damping) \
          and <code>energy.stored = m x&#775;&sup2;/2 + (F1 + k1 x)&sup2;/(2 k1) + k2 max(0, x - x_c)&sup2;/2</code> (+ stop contact). \
@@ -296,13 +359,16 @@ impl Component for Mmc {
     fn build(p: &ParamValues) -> Result<Self, String> {
         let q = MmcParams::read(p, "");
         let a_s = std::f64::consts::PI * q.d * q.d / 4.0;
+        // Couette shear of the oil film over the lands: F = mu (pi d L) v / h
+        let damping_shear = q.mu * std::f64::consts::PI * q.d * q.land_length / q.clearance;
         let (k1, f1, dp) = (q.k1, q.f1, q.dp);
         let x_c = (dp * a_s - f1) / k1;
         let (stroke, overlap) = (q.stroke, q.overlap);
         let m = Mmc {
             a_s,
             mass: q.mass,
-            damping: q.damping,
+            damping: damping_shear + q.damping,
+            damping_shear,
             stroke,
             k1,
             f1,
@@ -316,6 +382,8 @@ impl Component for Mmc {
             leak: q.leak,
             cos_jet: q.jet_angle.cos(),
             flow_force_scale: q.flow_force_scale,
+            damping_length_pa: q.damping_length_pa,
+            damping_length_at: q.damping_length_at,
             cd: q.fluid.cd,
             rho: q.fluid.rho,
             dp_t: q.fluid.dp_t,
@@ -363,7 +431,14 @@ impl Component for Mmc {
     }
 
     fn calculated(&self) -> Vec<f64> {
-        vec![self.a_s, self.x_c, self.regulation_offset(), self.p_band()]
+        vec![
+            self.a_s,
+            self.x_c,
+            self.regulation_offset(),
+            self.p_band(),
+            self.damping_shear,
+            self.damping,
+        ]
     }
 
     fn init(&self, u: &[f64], x: &mut [f64]) {
@@ -393,6 +468,7 @@ impl Component for Mmc {
         y[9] = self.damping * v * v + f.stop_loss;
         y[10] = 0.5 * self.mass * v * v + self.potential(xs);
         y[11] = (f.hydraulic + f.flow) * v;
+        y[12] = f.flow_transient;
     }
 
     fn state_scale(&self, i: usize) -> f64 {

@@ -27,6 +27,8 @@ pub mod signal_source;
 pub mod volume;
 
 #[cfg(test)]
+mod mmc_tests;
+#[cfg(test)]
 pub(crate) mod tests;
 
 pub use framework::{Component, ComponentModel, ParamValues};

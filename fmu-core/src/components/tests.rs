@@ -23,7 +23,7 @@ fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-fn desc(file: &str) -> Description {
+pub(super) fn desc(file: &str) -> Description {
     let p = repo().join("machines").join(file);
     Description::parse(&std::fs::read_to_string(&p).unwrap()).unwrap()
 }
@@ -45,7 +45,7 @@ pub(crate) fn component_files() -> Vec<(String, Description)> {
     v
 }
 
-fn set<C: Component>(m: &mut ComponentModel<C>, name: &str, x: f64) {
+pub(super) fn set<C: Component>(m: &mut ComponentModel<C>, name: &str, x: f64) {
     let v = m
         .registry()
         .by_name(name)
@@ -58,7 +58,7 @@ fn set<C: Component>(m: &mut ComponentModel<C>, name: &str, x: f64) {
     }
 }
 
-fn get(m: &(impl SimModel + ?Sized), name: &str) -> f64 {
+pub(super) fn get(m: &(impl SimModel + ?Sized), name: &str) -> f64 {
     let v = m
         .registry()
         .by_name(name)
@@ -68,7 +68,7 @@ fn get(m: &(impl SimModel + ?Sized), name: &str) -> f64 {
 
 /// A component model from a library description, parameters and input
 /// start values set, initialized.
-fn model<C: Component>(file: &str, values: &[(&str, f64)]) -> ComponentModel<C> {
+pub(super) fn model<C: Component>(file: &str, values: &[(&str, f64)]) -> ComponentModel<C> {
     let mut m = ComponentModel::<C>::new(&desc(file)).unwrap();
     m.setup_experiment(Some(1e-8), 0.0);
     for (n, x) in values {
@@ -80,7 +80,7 @@ fn model<C: Component>(file: &str, values: &[(&str, f64)]) -> ComponentModel<C> 
 
 /// Step to `t_end` with communication step `h`, inputs held; returns the
 /// sample times and the given outputs after every step (and at the start).
-fn run<C: Component>(
+pub(super) fn run<C: Component>(
     m: &mut ComponentModel<C>,
     t0: f64,
     t_end: f64,
@@ -104,7 +104,7 @@ fn run<C: Component>(
 }
 
 /// Trapezoidal integral of column `i`.
-fn trapz(ts: &[f64], ys: &[Vec<f64>], i: usize) -> f64 {
+pub(super) fn trapz(ts: &[f64], ys: &[Vec<f64>], i: usize) -> f64 {
     ts.windows(2)
         .zip(ys.windows(2))
         .map(|(t, y)| 0.5 * (t[1] - t[0]) * (y[0][i] + y[1][i]))
@@ -112,13 +112,13 @@ fn trapz(ts: &[f64], ys: &[Vec<f64>], i: usize) -> f64 {
 }
 
 /// Change of column `i` over a run: last sample minus first.
-fn change(ys: &[Vec<f64>], i: usize) -> f64 {
+pub(super) fn change(ys: &[Vec<f64>], i: usize) -> f64 {
     ys.last().unwrap()[i] - ys[0][i]
 }
 
 /// Energy balance of a transient [J]: the work put in equals the energy
 /// lost plus the change of the stored energy, within 1e-3 of the work in.
-fn assert_energy_balance(w_in: f64, w_loss: f64, de: f64) {
+pub(super) fn assert_energy_balance(w_in: f64, w_loss: f64, de: f64) {
     assert!(
         (w_in - w_loss - de).abs() < 1e-3 * w_in,
         "in {w_in} J, loss {w_loss} J, stored {de} J"
@@ -336,131 +336,6 @@ fn orifice_follows_the_orifice_law_and_dissipates() {
 }
 
 // ------------------------------------------------------------------- MMC
-
-/// The MMC of the library with flow forces and leakage off (statics in
-/// closed form).
-fn mmc_ideal() -> Mmc {
-    let mut c = model::<Mmc>(
-        "mmc.json",
-        &[("flow_force.scale", 0.0), ("leak.conductance", 0.0)],
-    )
-    .component()
-    .unwrap()
-    .clone();
-    c.flow_force_scale = 0.0;
-    c
-}
-
-#[test]
-fn mmc_control_position_follows_from_the_force_balance() {
-    let c = mmc_ideal();
-    let (d, dp, f1, k1) = (10e-3, 15e5, 40.0, 30e3);
-    let a_s = std::f64::consts::PI * d * d / 4.0;
-    let x_c = (dp * a_s - f1) / k1;
-    assert!((c.x_c - x_c).abs() < 1e-15, "{} vs {x_c}", c.x_c);
-    assert!(
-        c.x_c > 2e-3 && c.x_c < 3e-3,
-        "a plausible travel: {} mm",
-        c.x_c * 1e3
-    );
-    // at rest at x_c the forces balance with p_sys = p_ref (any setting)
-    for p_ref in [100e5, 200e5, 300e5] {
-        let u = [p_ref, p_ref, 1e5, 50e5];
-        let f = c.forces(&u, c.x_c, 0.0);
-        assert!(f.total().abs() < 1e-9, "p_ref {p_ref}: {}", f.total());
-        assert!((c.equilibrium(&u) - c.x_c).abs() < 1e-9);
-        // the spool leaves the neutral stop at p_ref - dp + F1/A_s
-        let p_crack = p_ref - dp + f1 / a_s;
-        assert!(c.equilibrium(&[p_crack - 0.2e5, p_ref, 1e5, 1e5]) < 1e-6);
-        assert!(c.equilibrium(&[p_crack + 0.2e5, p_ref, 1e5, 1e5]) > 1e-5);
-        // above p_ref both springs: A_s / (k1 + k2) per Pa
-        let x = c.equilibrium(&[p_ref + 3e5, p_ref, 1e5, 1e5]);
-        let slope = a_s / (k1 + 150e3);
-        assert!((x - c.x_c - 3e5 * slope).abs() < 1e-9, "{x}");
-    }
-}
-
-#[test]
-fn mmc_metering_vents_below_and_feeds_above_the_setting() {
-    let mut m = model::<Mmc>("mmc.json", &[("p_sys", 150e5), ("p_A", 20e5)]);
-    let c = m.component().unwrap().clone();
-    // well below: spool on the neutral stop, A->T fully open, P->A leakage only
-    assert!(get(&m, "spool.position").abs() < 1e-6);
-    assert!((get(&m, "valve.area_AT") - c.area_max - c.leak_area(19e5)).abs() < 1e-12);
-    assert!((get(&m, "valve.area_PA") - c.leak_area(130e5)).abs() < 1e-15);
-    assert!(get(&m, "valve.area_PA") < 1e-8);
-    // 5 bar above the setting: P->A opens, A->T closed
-    set(&mut m, "p_sys", 205e5);
-    run(&mut m, 0.0, 0.05, 1e-4, &[]);
-    let x = get(&m, "spool.position");
-    assert!(x > c.x_c + c.overlap, "{x}");
-    assert!(get(&m, "valve.area_PA") > 1e-6);
-    assert!(get(&m, "valve.area_AT") < 1e-8);
-    assert!(get(&m, "spool.velocity").abs() < 1e-6, "settled");
-    // regulated pressure offset of the calculated parameters
-    let off = get(&m, "control.regulation_offset");
-    assert!(
-        (off - (30e3 + 150e3) * 0.02e-3 / c.a_s).abs() < 1e-6 && off < 1e5,
-        "{off}"
-    );
-    assert_eq!(get(&m, "spool.x_control"), c.x_c);
-}
-
-#[test]
-fn mmc_leak_area_gives_the_laminar_leakage_under_the_machine_orifice_law() {
-    let c = model::<Mmc>("mmc.json", &[]).component().unwrap().clone();
-    assert!(c.leak > 0.0);
-    for dp in [-3e7, -1e5, -10.0, 0.0, 1.0, 1e3, 2e4, 1e6, 3e7] {
-        let q = orifice_flow(c.leak_area(dp), dp, c.cd, c.rho, c.dp_t);
-        assert!(
-            (q - c.leak * dp).abs() <= 1e-12 * (c.leak * dp).abs() + 1e-30,
-            "dp {dp}: {q} vs {}",
-            c.leak * dp
-        );
-    }
-}
-
-#[test]
-fn mmc_spool_energy_balance_in_a_transient() {
-    // a step from 150 to 215 bar: the spool travels through both springs
-    // and hits the far stop region; flow forces on (p_A held)
-    let mut m = model::<Mmc>("mmc.json", &[("p_sys", 150e5), ("p_A", 80e5)]);
-    set(&mut m, "p_sys", 230e5);
-    let (ts, ys) = run(
-        &mut m,
-        0.0,
-        0.03,
-        2e-6,
-        &[
-            "power.hydraulic",
-            "power.loss",
-            "energy.stored",
-            "spool.position",
-        ],
-    );
-    let w_in = trapz(&ts, &ys, 0);
-    let w_loss = trapz(&ts, &ys, 1);
-    assert!(w_in > 0.01, "the spool moved against the springs: {w_in} J");
-    assert!(w_loss > 0.0);
-    assert_energy_balance(w_in, w_loss, change(&ys, 2));
-    let xmax = ys.iter().map(|y| y[3]).fold(0.0, f64::max);
-    assert!(xmax > m.component().unwrap().x_c, "{xmax}");
-}
-
-#[test]
-fn mmc_inconsistent_springs_are_named() {
-    let mut d = desc("mmc.json");
-    d.parameters.get_mut("spring1.preload").unwrap().value = serde_json::json!(500.0);
-    let e = super::registry(&d, None).unwrap_err().to_string();
-    assert!(
-        e.contains("spring1.preload") && e.contains("control position"),
-        "{e}"
-    );
-    let mut d = desc("mmc.json");
-    d.parameters.get_mut("spool.stroke").unwrap().value = serde_json::json!(2.0);
-    let e = super::registry(&d, None).unwrap_err().to_string();
-    assert!(e.contains("spool.stroke"), "{e}");
-}
 
 // ------------------------------------------------------ other components
 

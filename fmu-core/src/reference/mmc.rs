@@ -64,7 +64,7 @@ impl Circuit for MmcCircuit {
     fn machine_inputs(&self, _k: usize, base: &Inputs, x: &[f64], v: &[MachineView]) -> Inputs {
         let m = &v[0];
         let p = self.volume.pressure(x[0]);
-        let mut y = [0.0; 12];
+        let mut y = [0.0; Mmc::N_OUTPUTS];
         self.mmc
             .outputs_at(&self.mmc_inputs(p, m.p_chamber[0]), &x[1..3], &mut y);
         let mut inp = *base;
@@ -109,7 +109,21 @@ pub fn mmc_load_steps(
     stop: Option<f64>,
     rtol: f64,
 ) -> Result<Vec<Row>, String> {
-    let st = Study::load(root, "mmc_load_steps", MMC_CONNECTIONS)?;
+    mmc_load_steps_with(root, dt, stop, rtol, &[])
+}
+
+/// [`mmc_load_steps`] with study parameters overridden or added by `set`
+/// (`inst.var`, SI; module choices by their number), e.g.
+/// `("pump.module.pulsation", 3.0)`.
+pub fn mmc_load_steps_with(
+    root: &Path,
+    dt: f64,
+    stop: Option<f64>,
+    rtol: f64,
+    set: &[(&str, f64)],
+) -> Result<Vec<Row>, String> {
+    let mut st = Study::load(root, "mmc_load_steps", MMC_CONNECTIONS)?;
+    st.set(set);
     let mut pump = st.machine("pump", rtol)?;
     let (volume, x_vol) = st.component::<Volume>("line", &[], rtol)?;
     let (orifice, _) = st.component::<Orifice>("load", &[], rtol)?;

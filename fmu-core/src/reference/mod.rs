@@ -17,9 +17,11 @@ mod regeneration;
 mod study;
 
 #[cfg(test)]
+mod damping_tests;
+#[cfg(test)]
 mod tests;
 
 pub use c24::{c24_over_centre, C24Circuit, C24_RECORD};
-pub use mmc::{mmc_load_steps, MmcCircuit, MMC_RECORD};
+pub use mmc::{mmc_load_steps, mmc_load_steps_with, MmcCircuit, MMC_RECORD};
 pub use regeneration::{regeneration, RegenerationCircuit, REGEN_RECORD};
 pub use study::{signal_at, Row};

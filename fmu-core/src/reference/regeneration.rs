@@ -132,7 +132,7 @@ impl Circuit for RegenerationCircuit {
         let mut inp = *base;
         inp.p_sup = p;
         if k == 0 {
-            let mut y = [0.0; 12];
+            let mut y = [0.0; Mmc::N_OUTPUTS];
             self.mmc.outputs_at(
                 &self.mmc_inputs(p, v[0].p_chamber[0]),
                 &x[RX_MMC..RX_MMC + 2],

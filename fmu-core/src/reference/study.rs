@@ -139,6 +139,14 @@ impl Study {
         })
     }
 
+    /// Override or add study parameters (`inst.var`, SI; Integer variables
+    /// by their number).
+    pub(super) fn set(&mut self, set: &[(&str, f64)]) {
+        for (n, v) in set {
+            self.s.parameters.insert((*n).to_string(), *v);
+        }
+    }
+
     fn id(&self, inst: &str) -> Result<String, String> {
         self.s
             .components

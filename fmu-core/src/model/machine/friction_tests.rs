@@ -64,6 +64,8 @@ fn dragged_machine() -> Machine {
     sp.mechanism = Arc::new(Linear { r: 0.05 });
     sp.mass = 0.0;
     sp.a_bias = 0.0;
+    // the closed form has no viscous friction: the seal's off too
+    sp.seal = SealFriction::default();
     // compression 0.01 m + 0.05 beta: torque -0.05 k (0.01 + 0.05 beta)
     let (r_s, k) = (-0.05, K_BETA / 0.0025);
     mach.spring = Some(Spring {

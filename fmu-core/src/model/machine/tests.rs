@@ -844,6 +844,9 @@ fn end_stop_chatter_stays_bounded() {
             ("chamber_A.p_measured", lo),
             ("friction.stiction", 0.0),
             ("friction.coulomb", 0.0),
+            // the seal's viscous friction damps the ripple response off
+            // the stop: off, so the swivel returns to it often
+            ("setting_piston_A.seal_viscous", 0.0),
         ],
     );
     let mut log = VecLogger::default();
