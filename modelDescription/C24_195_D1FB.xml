@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="C24-195 with its D1FB valve and swivel-angle controller (one FMU)" guid="{aaad548b-6dd2-0fda-0069-4bdc532b75a0}" description="The C24-195 and its displacement control integrated in one solver: the D1FB proportional valve meters both setting chambers from the servo supply, and a PID swivel-angle controller drives the valve&apos;s command from the angle set point. Set the swivel-angle set point, the shaft speed, the port, case and servo-supply pressures. Both controllers are sized (tuned) for the C24-195 (their description files). The pulsation is &apos;mean&apos; (the over-centre swing in valve mode with the table is the open part of the setting-circuit issue); module.pulsation is a parameter." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="C24-195 with its D1FB valve and swivel-angle controller (one FMU)" guid="{e229f875-bb6e-d532-026f-4c52be84837a}" description="The C24-195 and its displacement control integrated in one solver: the D1FB proportional valve meters both setting chambers from the servo supply, and a PID swivel-angle controller drives the valve&apos;s command from the angle set point. Set the swivel-angle set point, the shaft speed, the port, case and servo-supply pressures. Both controllers are sized (tuned) for the C24-195 (their description files). The pulsation is &apos;mean&apos; (the over-centre swing in valve mode with the table is the open part of the setting-circuit issue); module.pulsation is a parameter." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="C24_195_D1FB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -546,7 +546,7 @@
     </ScalarVariable>
     <!-- Index 97 -->
     <ScalarVariable name="c24.setting_piston_A.seal_viscous" valueReference="96" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="2200.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 98 -->
     <ScalarVariable name="c24.setting_piston_A.seal_pressure" valueReference="97" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">
@@ -562,7 +562,7 @@
     </ScalarVariable>
     <!-- Index 101 -->
     <ScalarVariable name="c24.setting_piston_B.seal_viscous" valueReference="100" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="2200.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 102 -->
     <ScalarVariable name="c24.setting_piston_B.seal_pressure" valueReference="101" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MMC constant-pressure compensator (PVplus)" guid="{bf73348f-28c1-152c-f56e-05aedd50179b}" description="Remote pressure compensator of the PVplus pumps (thesis 6.1): spool against a small spring, a second larger spring from the control position, differential pressure 15 bar; outputs the P-&gt;A and A-&gt;T metering areas for the machine&apos;s control_mode = valve. Sized for the PVplus 360." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MMC constant-pressure compensator (PVplus)" guid="{8a98123f-0442-32b1-6e5e-a5e67993a403}" description="Remote pressure compensator of the PVplus pumps (thesis 6.1): spool against a small spring, a second larger spring from the control position, differential pressure 15 bar; outputs the P-&gt;A and A-&gt;T metering areas for the machine&apos;s control_mode = valve. Sized for the PVplus 360." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MMC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -88,7 +88,7 @@
       <Real unit="kg" start="0.025" min="0.0001" max="10.0"/>
     </ScalarVariable>
     <!-- Index 3 -->
-    <ScalarVariable name="spool.damping" valueReference="2" description="Viscous damping of the spool beyond the shear in its clearance (spool.damping_shear), e.g. a damping orifice of the spring chamber" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="spool.damping" valueReference="2" description="Viscous damping of the spool beyond the shear in its clearance (spool.damping_shear) and its damping orifice (spool.damping_orifice)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 4 -->
@@ -168,154 +168,167 @@
       <Real unit="m" displayUnit="mm" start="0.024" min="0.0" max="0.5"/>
     </ScalarVariable>
     <!-- Index 23 -->
-    <ScalarVariable name="spool.clearance" valueReference="22" description="Radial clearance between the lands and the bore" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="8e-6" min="1e-7" max="0.001"/>
+    <ScalarVariable name="damping_orifice.d" valueReference="22" description="Diameter of the damping bore through which the spring chamber exchanges the oil the spool displaces with the pilot line (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.0012" min="0.0" max="0.005"/>
     </ScalarVariable>
     <!-- Index 24 -->
-    <ScalarVariable name="flow_force.damping_length_PA" valueReference="23" description="Damping length of the transient flow force of the P-&gt;A edge: the axial length of the oil column in the spool annulus between the edge and the port it flows to; negative where the oil enters the annulus through the edge (the force then feeds the spool motion), positive where it flows towards the edge (it damps); 0: off" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.008" min="-0.1" max="0.1"/>
+    <ScalarVariable name="damping_orifice.length" valueReference="23" description="Length of the damping bore (laminar: Hagen-Poiseuille)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.005" min="0.0001" max="0.05"/>
     </ScalarVariable>
     <!-- Index 25 -->
-    <ScalarVariable name="flow_force.damping_length_AT" valueReference="24" description="Damping length of the transient flow force of the A-&gt;T edge (as flow_force.damping_length_PA; the oil leaving the annulus through the edge: positive, it damps)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="-0.003" min="-0.1" max="0.1"/>
+    <ScalarVariable name="spool.clearance" valueReference="24" description="Radial clearance between the lands and the bore" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="8e-6" min="1e-7" max="0.001"/>
     </ScalarVariable>
     <!-- Index 26 -->
-    <ScalarVariable name="fluid.mu" valueReference="25" description="Dynamic viscosity of the oil in the spool clearance" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa.s" start="0.04" min="0.0001" max="10.0"/>
+    <ScalarVariable name="flow_force.damping_length_PA" valueReference="25" description="Damping length of the transient flow force of the P-&gt;A edge: the axial length of the oil column in the spool annulus between the edge and the port it flows to; negative where the oil enters the annulus through the edge (the force then feeds the spool motion), positive where it flows towards the edge (it damps); 0: off" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.008" min="-0.1" max="0.1"/>
     </ScalarVariable>
     <!-- Index 27 -->
-    <ScalarVariable name="spool.area" valueReference="26" description="Measuring area A_s = pi d^2 / 4" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m2" displayUnit="mm2"/>
+    <ScalarVariable name="flow_force.damping_length_AT" valueReference="26" description="Damping length of the transient flow force of the A-&gt;T edge (as flow_force.damping_length_PA; the oil leaving the annulus through the edge: positive, it damps)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="-0.003" min="-0.1" max="0.1"/>
     </ScalarVariable>
     <!-- Index 28 -->
-    <ScalarVariable name="spool.x_control" valueReference="27" description="Control position: travel to the second spring, x_c = (dp A_s - F1) / k1" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="fluid.mu" valueReference="27" description="Dynamic viscosity of the oil in the spool clearance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" start="0.04" min="0.0001" max="10.0"/>
     </ScalarVariable>
     <!-- Index 29 -->
-    <ScalarVariable name="control.regulation_offset" valueReference="28" description="Static offset of the regulated pressure above p_ref at the opening point of P-&gt;A, (k1 + k2) u / A_s" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="spool.area" valueReference="28" description="Measuring area A_s = pi d^2 / 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m2" displayUnit="mm2"/>
     </ScalarVariable>
     <!-- Index 30 -->
-    <ScalarVariable name="control.p_band" valueReference="29" description="Pressure rise from the opening point of P-&gt;A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+    <ScalarVariable name="spool.x_control" valueReference="29" description="Control position: travel to the second spring, x_c = (dp A_s - F1) / k1" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 31 -->
-    <ScalarVariable name="spool.damping_shear" valueReference="30" description="Viscous damping of the shear in the spool clearance, mu pi d L / h (fluid.mu, spool.d, spool.land_length, spool.clearance)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.s/m"/>
-    </ScalarVariable>
-    <!-- Index 32 -->
-    <ScalarVariable name="spool.damping_total" valueReference="31" description="Viscous damping of the spool: spool.damping_shear + spool.damping" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.s/m"/>
-    </ScalarVariable>
-    <!-- Index 33 -->
-    <ScalarVariable name="p_sys" valueReference="32" description="System pressure at the pump outlet (absolute), on the measuring face and at port P" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 34 -->
-    <ScalarVariable name="p_ref" valueReference="33" description="Pressure setting (absolute): the system pressure at which the spool reaches the control position" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="20000000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 35 -->
-    <ScalarVariable name="p_tank" valueReference="34" description="Tank pressure at port T (absolute)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 36 -->
-    <ScalarVariable name="p_A" valueReference="35" description="Setting chamber pressure at port A (the machine&apos;s chamber_A.pressure), for the flow forces and the leakage; values below 0 (a machine&apos;s emptied chamber can report a few Pa below zero) are taken as 0" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="100000.0" min="-100000.0" max="1000000000.0"/>
-    </ScalarVariable>
-    <!-- Index 37 -->
-    <ScalarVariable name="valve.area_PA" valueReference="36" description="Open area P-&gt;A into the setting chamber (metering plus leakage equivalent); to the machine&apos;s valve.area_PA" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2" displayUnit="mm2"/>
-    </ScalarVariable>
-    <!-- Index 38 -->
-    <ScalarVariable name="valve.area_AT" valueReference="37" description="Open area A-&gt;T from the setting chamber (metering plus leakage equivalent); to the machine&apos;s valve.area_AT" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2" displayUnit="mm2"/>
-    </ScalarVariable>
-    <!-- Index 39 -->
-    <ScalarVariable name="spool.position" valueReference="38" description="Spool travel from the neutral stop" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- Index 40 -->
-    <ScalarVariable name="spool.velocity" valueReference="39" description="Spool velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s"/>
-    </ScalarVariable>
-    <!-- Index 41 -->
-    <ScalarVariable name="spool.opening_PA" valueReference="40" description="Opening of the P-&gt;A edge (negative: A-&gt;T side, overlap subtracted)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- Index 42 -->
-    <ScalarVariable name="p_spring" valueReference="41" description="Spring-chamber pressure, min(p_sys, max(p_ref - dp, p_tank))" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="control.regulation_offset" valueReference="30" description="Static offset of the regulated pressure above p_ref at the opening point of P-&gt;A, (k1 + k2) u / A_s" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
+    <!-- Index 32 -->
+    <ScalarVariable name="control.p_band" valueReference="31" description="Pressure rise from the opening point of P-&gt;A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <!-- Index 33 -->
+    <ScalarVariable name="spool.damping_shear" valueReference="32" description="Viscous damping of the shear in the spool clearance, mu pi d L / h (fluid.mu, spool.d, spool.land_length, spool.clearance)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- Index 34 -->
+    <ScalarVariable name="spool.damping_orifice" valueReference="33" description="Viscous damping of the spring chamber&apos;s damping bore: the spool displaces A_s v through it, laminar, so A_s^2 128 mu l / (pi d^4) (damping_orifice.d, .length, fluid.mu)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- Index 35 -->
+    <ScalarVariable name="spool.damping_total" valueReference="34" description="Viscous damping of the spool: spool.damping_shear + spool.damping_orifice + spool.damping" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- Index 36 -->
+    <ScalarVariable name="p_sys" valueReference="35" description="System pressure at the pump outlet (absolute), on the measuring face and at port P" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 37 -->
+    <ScalarVariable name="p_ref" valueReference="36" description="Pressure setting (absolute): the system pressure at which the spool reaches the control position" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="20000000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 38 -->
+    <ScalarVariable name="p_tank" valueReference="37" description="Tank pressure at port T (absolute)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 39 -->
+    <ScalarVariable name="p_A" valueReference="38" description="Setting chamber pressure at port A (the machine&apos;s chamber_A.pressure), for the flow forces and the leakage; values below 0 (a machine&apos;s emptied chamber can report a few Pa below zero) are taken as 0" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="100000.0" min="-100000.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- Index 40 -->
+    <ScalarVariable name="valve.area_PA" valueReference="39" description="Open area P-&gt;A into the setting chamber (metering plus leakage equivalent); to the machine&apos;s valve.area_PA" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2" displayUnit="mm2"/>
+    </ScalarVariable>
+    <!-- Index 41 -->
+    <ScalarVariable name="valve.area_AT" valueReference="40" description="Open area A-&gt;T from the setting chamber (metering plus leakage equivalent); to the machine&apos;s valve.area_AT" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2" displayUnit="mm2"/>
+    </ScalarVariable>
+    <!-- Index 42 -->
+    <ScalarVariable name="spool.position" valueReference="41" description="Spool travel from the neutral stop" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="force.hydraulic" valueReference="42" description="Pressure force on the spool, (p_sys - p_spring) A_s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="spool.velocity" valueReference="42" description="Spool velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="force.spring" valueReference="43" description="Force of the two springs (negative: towards neutral)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="spool.opening_PA" valueReference="43" description="Opening of the P-&gt;A edge (negative: A-&gt;T side, overlap subtracted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="force.flow" valueReference="44" description="Steady flow force of the metering edges" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="p_spring" valueReference="44" description="Spring-chamber pressure, min(p_sys, max(p_ref - dp, p_tank))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
     </ScalarVariable>
     <!-- Index 46 -->
-    <ScalarVariable name="power.loss" valueReference="45" description="Power dissipated by the spool damping and the stop contact" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
-    </ScalarVariable>
-    <!-- Index 47 -->
-    <ScalarVariable name="energy.stored" valueReference="46" description="Kinetic energy of the spool plus the energy of the springs and the stop contact" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- Index 48 -->
-    <ScalarVariable name="power.hydraulic" valueReference="47" description="Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
-    </ScalarVariable>
-    <!-- Index 49 -->
-    <ScalarVariable name="force.flow_transient" valueReference="48" description="Transient flow force of the metering edges (part of force.flow), -rho L_d dQ/dt at the spool velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="force.hydraulic" valueReference="45" description="Pressure force on the spool, (p_sys - p_spring) A_s" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- Index 47 -->
+    <ScalarVariable name="force.spring" valueReference="46" description="Force of the two springs (negative: towards neutral)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 48 -->
+    <ScalarVariable name="force.flow" valueReference="47" description="Steady flow force of the metering edges" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 49 -->
+    <ScalarVariable name="power.loss" valueReference="48" description="Power dissipated by the spool damping and the stop contact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="fmu.input_range" valueReference="49" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="energy.stored" valueReference="49" description="Kinetic energy of the spool plus the energy of the springs and the stop contact" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- Index 51 -->
+    <ScalarVariable name="power.hydraulic" valueReference="50" description="Power of the pressure and flow forces on the spool, (force.hydraulic + force.flow) v" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- Index 52 -->
+    <ScalarVariable name="force.flow_transient" valueReference="51" description="Transient flow force of the metering edges (part of force.flow), -rho L_d dQ/dt at the spool velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 53 -->
+    <ScalarVariable name="fmu.input_range" valueReference="52" description="What an input set outside its declared min/max does: error (the call fails, fmi2Error) or clamp (the input takes the nearest bound, fmi2Warning, logged once per input until it is back in range); NaN is always an error" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="InputRangePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37" dependencies="33 35 36"/>
-      <Unknown index="38" dependencies="33 35 36"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies="33 34 35"/>
-      <Unknown index="43" dependencies="33 34 35"/>
+      <Unknown index="40" dependencies="36 38 39"/>
+      <Unknown index="41" dependencies="36 38 39"/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="33 35 36"/>
-      <Unknown index="46" dependencies=""/>
+      <Unknown index="45" dependencies="36 37 38"/>
+      <Unknown index="46" dependencies="36 37 38"/>
       <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies="33 34 35 36"/>
-      <Unknown index="49" dependencies="33 35 36"/>
+      <Unknown index="48" dependencies="36 38 39"/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies="36 37 38 39"/>
+      <Unknown index="52" dependencies="36 38 39"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 50"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 50"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 50"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 50"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 50"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 50"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 33 34 35 36 50"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 53"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 36 37 38 39 53"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="V12-060 with its HP hydraulic proportional control (one FMU)" guid="{a6e7fadd-2a6e-4d7a-14b4-f2318cfad222}" description="The motor and its HP displacement control integrated in one solver: set the pilot pressure (a difference above the case), the shaft speed and the port and case pressures; the HP spool meters the setting chamber against its feedback spring, moved by the setting piston. Port A is the servo supply (the high-pressure side of a motor). The pulsation is &apos;mean&apos;; module.pulsation is a parameter." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="V12-060 with its HP hydraulic proportional control (one FMU)" guid="{130b3da5-b71c-9b55-8f35-7ed6169d8111}" description="The motor and its HP displacement control integrated in one solver: set the pilot pressure (a difference above the case), the shaft speed and the port and case pressures; the HP spool meters the setting chamber against its feedback spring, moved by the setting piston. Port A is the servo supply (the high-pressure side of a motor). The pulsation is &apos;mean&apos;; module.pulsation is a parameter." author="the axial-piston-fmu contributors" version="0.1.0" copyright="Copyright (c) 2026 the axial-piston-fmu contributors" license="MIT OR Apache-2.0" generationTool="axial-piston-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="V12_060_HP" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Pa">
@@ -475,7 +475,7 @@
     </ScalarVariable>
     <!-- Index 80 -->
     <ScalarVariable name="motor.setting_piston_A.seal_viscous" valueReference="79" description="Viscous friction coefficient of the setting piston&apos;s seal and guide" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="0.0" min="0.0" max="1000000.0"/>
+      <Real unit="N.s/m" start="860.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 81 -->
     <ScalarVariable name="motor.setting_piston_A.seal_pressure" valueReference="80" description="Growth of the seal&apos;s Coulomb and stiction force per pascal it holds (piston pressure minus case)" causality="parameter" variability="fixed" initial="exact">

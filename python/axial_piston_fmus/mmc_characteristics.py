@@ -334,7 +334,7 @@ def main(argv: list[str] | None = None) -> int:
         choices=sorted(PULSATION),
         default="mean",
         help="the machine's module.pulsation: off, mean (default; the period-mean pulsation torque) or table "
-        "(the full table: its ripple excites the lightly damped setting-chamber resonance at small angles)",
+        "(the full table: its 450 Hz ripple drives the setting chamber-swivel resonance, damped by the seal friction)",
     )
     ap.add_argument("--settings", default=",".join(map(str, SETTINGS_BAR)), help="settings [bar], comma-separated")
     ap.add_argument(

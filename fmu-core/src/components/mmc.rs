@@ -52,6 +52,8 @@ pub struct Mmc {
     pub damping: f64,
     /// Its clearance-shear part, `mu pi d L / h` [N.s/m].
     pub damping_shear: f64,
+    /// Its damping-orifice part, `A_s^2 128 mu l / (pi d_o^4)` [N.s/m].
+    pub damping_orifice: f64,
     /// Travel from the neutral stop to the far stop [m].
     pub stroke: f64,
     pub k1: f64,
@@ -237,7 +239,7 @@ declare_params! {
     pub struct MmcParams {
         d: "spool.d", "m", G_SPOOL, "Spool diameter (measuring face under system pressure)".range(1e-3, 0.1);
         mass: "spool.mass", "kg", G_SPOOL, "Moving mass: spool plus a third of the spring masses".range(1e-4, 10.0);
-        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool beyond the shear in its clearance (spool.damping_shear), e.g. a damping orifice of the spring chamber".range(0.0, 1e5).tunable();
+        damping: "spool.damping", "N.s/m", G_SPOOL, "Viscous damping of the spool beyond the shear in its clearance (spool.damping_shear) and its damping orifice (spool.damping_orifice)".range(0.0, 1e5).tunable();
         stroke: "spool.stroke", "m", G_SPOOL, "Spool travel from the neutral stop to the far stop".range(1e-4, 0.05);
         x_start: "spool.x_start", "m", G_SPOOL, "Spool position at the start time, at most spool.stroke; negative: at rest in equilibrium with the start inputs".range(-1e-3, 0.05).default(-1e-3, Provenance::Assumed, "start at rest in equilibrium");
         k1: "spring1.k", "N/m", G_SPRING, "Rate of the small spring (acts over the whole travel)".range(1.0, 1e8);
@@ -254,6 +256,8 @@ declare_params! {
         fluid: FluidParams(G_FLUID);
         stop: StopParams(G_STOP, 3e3, "about critical for the default mass and stiffness");
         land_length: "spool.land_length", "m", G_SPOOL, "Length of the spool lands sliding in the bore (the length of the sheared clearance)".range(0.0, 0.5).default(24e-3, Provenance::Assumed, "three fifths of a 40 mm spool");
+        orifice_d: "damping_orifice.d", "m", G_SPOOL, "Diameter of the damping bore through which the spring chamber exchanges the oil the spool displaces with the pilot line (0: none)".range(0.0, 5e-3).default(0.0, Provenance::Assumed, "no damping bore");
+        orifice_l: "damping_orifice.length", "m", G_SPOOL, "Length of the damping bore (laminar: Hagen-Poiseuille)".range(1e-4, 0.05).default(5e-3, Provenance::Assumed, "a short bore");
         clearance: "spool.clearance", "m", G_SPOOL, "Radial clearance between the lands and the bore".range(1e-7, 1e-3).default(8e-6, Provenance::Assumed, "a fine spool fit");
         damping_length_pa: "flow_force.damping_length_PA", "m", G_LEAK, "Damping length of the transient flow force of the P->A edge: the axial length of the oil column in the spool annulus between the edge and the port it flows to; negative where the oil enters the annulus through the edge (the force then feeds the spool motion), positive where it flows towards the edge (it damps); 0: off".range(-0.1, 0.1).default(0.0, Provenance::Assumed, "transient flow forces off");
         damping_length_at: "flow_force.damping_length_AT", "m", G_LEAK, "Damping length of the transient flow force of the A->T edge (as flow_force.damping_length_PA; the oil leaving the annulus through the edge: positive, it damps)".range(-0.1, 0.1).default(0.0, Provenance::Assumed, "transient flow forces off");
@@ -312,7 +316,8 @@ impl Component for Mmc {
             "control.regulation_offset", "Pa", "Static offset of the regulated pressure above p_ref at the opening point of P->A, (k1 + k2) u / A_s", &[];
             "control.p_band", "Pa", "Pressure rise from the opening point of P->A to full spool travel, (k1 + k2)(stroke - x_c - u) / A_s", &[];
             "spool.damping_shear", "N.s/m", "Viscous damping of the shear in the spool clearance, mu pi d L / h (fluid.mu, spool.d, spool.land_length, spool.clearance)", &[];
-            "spool.damping_total", "N.s/m", "Viscous damping of the spool: spool.damping_shear + spool.damping", &[];
+            "spool.damping_orifice", "N.s/m", "Viscous damping of the spring chamber's damping bore: the spool displaces A_s v through it, laminar, so A_s^2 128 mu l / (pi d^4) (damping_orifice.d, .length, fluid.mu)", &[];
+            "spool.damping_total", "N.s/m", "Viscous damping of the spool: spool.damping_shear + spool.damping_orifice + spool.damping", &[];
         ]
     }
 
@@ -324,10 +329,12 @@ impl Component for Mmc {
         "<h2>Equations</h2>\
          <p>Spool position <code>x</code> from the neutral stop, positive towards opening P&rarr;A. \
          <code>m x&#776; = (p_sys - p_spring) A_s - F1 - k1 x - k2 max(0, x - x_c) - c x&#775; + F_flow + F_stop</code>, \
-         <code>A_s = &pi; d&sup2;/4</code>. Damping <code>c = &mu; &pi; d L / h + c_extra</code>: the Couette shear of the oil film over the lands \
+         <code>A_s = &pi; d&sup2;/4</code>. Damping <code>c = &mu; &pi; d L / h + c_orifice + c_extra</code>: the Couette shear of the oil film over the lands \
          (length <code>L</code> = <code>spool.land_length</code>, radial clearance <code>h</code> = <code>spool.clearance</code>, viscosity \
-         <code>fluid.mu</code>; calculated parameter <code>spool.damping_shear</code>) plus <code>spool.damping</code> for what a drawing would add \
-         (a damping orifice of the spring chamber); the total is <code>spool.damping_total</code>. Spring chamber: fed from P through the pilot orifice and held at <code>p_ref - dp</code> by the \
+         <code>fluid.mu</code>; calculated parameter <code>spool.damping_shear</code>), plus the laminar damping bore of the spring chamber, \
+         through which the spool displaces <code>A_s x&#775;</code>: <code>A_s&sup2; 128 &mu; l / (&pi; d_o&sup4;)</code> (<code>damping_orifice.d</code>, \
+         <code>.length</code>; calculated parameter <code>spool.damping_orifice</code>), plus <code>spool.damping</code> for anything else; \
+         the total is <code>spool.damping_total</code>. Spring chamber: fed from P through the pilot orifice and held at <code>p_ref - dp</code> by the \
          remote pilot stage (ideal, no pilot flow modelled): <code>p_spring = min(p_sys, max(p_ref - dp, p_tank))</code>.</p>\
          <h3>Control position from the force balance</h3>\
          <p>At the control position the spool just touches the second spring and is at rest with <code>p_sys = p_ref</code>: \
@@ -361,14 +368,22 @@ impl Component for Mmc {
         let a_s = std::f64::consts::PI * q.d * q.d / 4.0;
         // Couette shear of the oil film over the lands: F = mu (pi d L) v / h
         let damping_shear = q.mu * std::f64::consts::PI * q.d * q.land_length / q.clearance;
+        // laminar damping bore (Hagen-Poiseuille): dp = 128 mu l Q / (pi d^4)
+        // with Q = A_s v acts on A_s
+        let damping_orifice = if q.orifice_d > 0.0 {
+            a_s * a_s * 128.0 * q.mu * q.orifice_l / (std::f64::consts::PI * q.orifice_d.powi(4))
+        } else {
+            0.0
+        };
         let (k1, f1, dp) = (q.k1, q.f1, q.dp);
         let x_c = (dp * a_s - f1) / k1;
         let (stroke, overlap) = (q.stroke, q.overlap);
         let m = Mmc {
             a_s,
             mass: q.mass,
-            damping: damping_shear + q.damping,
+            damping: damping_shear + damping_orifice + q.damping,
             damping_shear,
+            damping_orifice,
             stroke,
             k1,
             f1,
@@ -437,6 +452,7 @@ impl Component for Mmc {
             self.regulation_offset(),
             self.p_band(),
             self.damping_shear,
+            self.damping_orifice,
             self.damping,
         ]
     }

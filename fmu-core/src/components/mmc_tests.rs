@@ -91,30 +91,44 @@ fn mmc_leak_area_gives_the_laminar_leakage_under_the_machine_orifice_law() {
 }
 
 #[test]
-fn mmc_damping_is_the_clearance_shear_plus_the_extra_damping() {
-    // machines/mmc.json: mu 0.04 Pa.s, d 10 mm, lands 24 mm, clearance 8 um,
-    // no extra damping: mu pi d L / h written out
+fn mmc_damping_is_the_clearance_shear_plus_the_damping_bore_plus_the_extra() {
+    // machines/mmc.json: mu 0.04 Pa.s, d 10 mm, lands 24 mm, clearance 8 um:
+    // Couette shear mu pi d L / h written out; damping bore 1.2 mm x 5 mm:
+    // Hagen-Poiseuille dp = 128 mu l Q / (pi d^4) with Q = A_s v on A_s
     let m = model::<Mmc>("mmc.json", &[]);
-    let shear = 0.04 * std::f64::consts::PI * 10e-3 * 24e-3 / 8e-6;
+    let pi = std::f64::consts::PI;
+    let shear = 0.04 * pi * 10e-3 * 24e-3 / 8e-6;
+    let a_s = pi * 0.01f64.powi(2) / 4.0;
+    let bore = a_s * a_s * 128.0 * 0.04 * 5e-3 / (pi * 1.2e-3f64.powi(4));
     assert!((shear - 3.7699).abs() < 1e-4, "{shear}");
+    assert!((bore - 24.2407).abs() < 1e-4, "{bore}");
     assert!((get(&m, "spool.damping_shear") - shear).abs() < 1e-12);
-    assert!((get(&m, "spool.damping_total") - shear).abs() < 1e-12);
-    // halving the clearance doubles the shear; the extra damping adds
+    assert!((get(&m, "spool.damping_orifice") - bore).abs() < 1e-9);
+    assert!((get(&m, "spool.damping_total") - shear - bore).abs() < 1e-9);
+    // halving the clearance doubles the shear, doubling the bore length
+    // doubles its part, 20 % more bore diameter divides it by 1.2^4; the
+    // extra damping adds
     let m = model::<Mmc>(
         "mmc.json",
-        &[("spool.clearance", 4e-6), ("spool.damping", 10.0)],
+        &[
+            ("spool.clearance", 4e-6),
+            ("damping_orifice.length", 10e-3),
+            ("spool.damping", 10.0),
+        ],
     );
     assert!((get(&m, "spool.damping_shear") - 2.0 * shear).abs() < 1e-9);
-    assert!((get(&m, "spool.damping_total") - 2.0 * shear - 10.0).abs() < 1e-9);
+    assert!((get(&m, "spool.damping_orifice") - 2.0 * bore).abs() < 1e-9);
+    let total = 2.0 * shear + 2.0 * bore + 10.0;
+    assert!((get(&m, "spool.damping_total") - total).abs() < 1e-9);
+    let wide = model::<Mmc>("mmc.json", &[("damping_orifice.d", 1.44e-3)]);
+    assert!((get(&wide, "spool.damping_orifice") * 1.2f64.powi(4) - bore).abs() < 1e-9);
+    let none = model::<Mmc>("mmc.json", &[("damping_orifice.d", 0.0)]);
+    assert_eq!(get(&none, "spool.damping_orifice"), 0.0);
     // the total is what the spool feels: the damping force at a velocity
     let c = m.component().unwrap();
     let u = [150e5, 200e5, 1e5, 50e5];
     let f = c.forces(&u, 0.5e-3, 0.1);
-    assert!(
-        (f.damping + 0.1 * (2.0 * shear + 10.0)).abs() < 1e-9,
-        "{}",
-        f.damping
-    );
+    assert!((f.damping + 0.1 * total).abs() < 1e-9, "{}", f.damping);
 }
 
 #[test]

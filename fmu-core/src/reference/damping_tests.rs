@@ -1,6 +1,7 @@
 //! The PVplus 360 under its MMC with the full pulsation table (`module.
 //! pulsation = table`): the setting loop damped by physics (seal friction,
-//! clearance shear, transient flow forces), no artificial spool damping.
+//! clearance shear, damping bore, transient flow forces), no artificial
+//! spool damping.
 //!
 //! The criterion for "no limit cycle" is independent of the model: a
 //! response forced by the pulsation alone is periodic with the piston pitch
@@ -67,10 +68,17 @@ fn judge(p_ref: f64, set: &[(&str, f64)]) -> Judged {
 fn pvplus_360_under_the_mmc_with_the_pulsation_table_has_no_limit_cycle() {
     // the study's load steps (100 -> 350 -> 100 L/min at 200 bar) at the
     // settings 100, 200, 300 bar, the library's parameters (MMC spool
-    // damping: the clearance shear only)
+    // damping: the clearance shear and the damping bore)
     for p_ref in [100e5, 200e5, 300e5] {
         let j = judge(p_ref, &[]);
-        // measured 0.15 / 0.03 / 0.03; a limit cycle gives 0.8 .. 0.96
+        eprintln!(
+            "{:.0} bar: once-per-pitch spread {:.3}, chamber peak {:.1} bar (after 0.1 s {:.1} bar)",
+            p_ref * 1e-5,
+            j.strobe_ratio,
+            j.chamber_peak * 1e-5,
+            j.chamber_peak_late * 1e-5
+        );
+        // a limit cycle gives 0.8 .. 0.96 (docs/controllers.md)
         assert!(
             j.strobe_ratio < 0.25,
             "{} bar: once-per-pitch spread {:.3} of the ripple",
@@ -93,15 +101,21 @@ fn pvplus_360_under_the_mmc_with_the_pulsation_table_has_no_limit_cycle() {
             peak * 1e-5
         );
     }
-    // the criterion can fail: without the seal's viscous friction and the
-    // transient flow forces the spool, chamber and swivel limit-cycle
+    // the criterion can fail: without the seal's viscous friction, the
+    // damping bore and the transient flow forces the spool, chamber and
+    // swivel limit-cycle
     let j = judge(
         300e5,
         &[
             ("pump.setting_piston_A.seal_viscous", 0.0),
             ("mmc.flow_force.damping_length_PA", 0.0),
             ("mmc.flow_force.damping_length_AT", 0.0),
+            ("mmc.damping_orifice.d", 0.0),
         ],
+    );
+    eprintln!(
+        "300 bar undamped: once-per-pitch spread {:.3}",
+        j.strobe_ratio
     );
     assert!(j.strobe_ratio > 0.5, "{:.3}", j.strobe_ratio);
 }

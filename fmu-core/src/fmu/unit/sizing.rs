@@ -127,7 +127,7 @@ fn pvplus_mmc(m: &Description) -> Value {
     json!({
         "kind": "unit",
         "title": format!("{} with its MMC pressure compensator (one FMU)", m.title),
-        "description": "The pump and its MMC constant-pressure compensator integrated in one solver: set the pressure setting (a difference above the case drain), the shaft speed and the port and case pressures; the compensator meters the setting chamber and the pump strokes to hold the outlet pressure at the setting. The pulsation is 'mean' (the setting circuit under the MMC with the pulsation table is the open part of the setting-circuit issue); module.pulsation is a parameter.",
+        "description": "The pump and its MMC constant-pressure compensator integrated in one solver: set the pressure setting (a difference above the case drain), the shaft speed and the port and case pressures; the compensator meters the setting chamber and the pump strokes to hold the outlet pressure at the setting. The pulsation is 'mean'; module.pulsation is a parameter ('table', the full ripple, settles at 100 to 300 bar with the setting circuit's physical damping: seal friction, spool clearance shear, damping bore, transient flow forces).",
         "parts": {
             "pump": {"model": m.model_identifier, "modules": {"control_mode": "valve", "pulsation": "mean"}},
             "mmc": {"model": "MMC"}

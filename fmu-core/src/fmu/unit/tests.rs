@@ -81,7 +81,7 @@ impl Circuit for PvMmc {
         Mmc::n_states()
     }
     fn machine_inputs(&self, _k: usize, base: &Inputs, x: &[f64], v: &[MachineView]) -> Inputs {
-        let mut y = [0.0; 12];
+        let mut y = [0.0; Mmc::N_OUTPUTS];
         self.mmc.outputs_at(&self.u(v[0].p_chamber[0]), x, &mut y);
         let mut inp = *base;
         inp.a_p[0] = y[0];
@@ -575,4 +575,116 @@ fn unit_state_round_trip_continues_identically() {
     u.deserialize_state(&bytes).unwrap();
     assert_eq!(run(&mut u), a);
     assert!(u.deserialize_state(&bytes[..bytes.len() - 3]).is_err());
+}
+
+/// Set an Integer variable (a module choice) by name.
+fn set_integer(m: &mut dyn SimModel, name: &str, v: i32) {
+    let s = m
+        .registry()
+        .by_name(name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .slot;
+    m.values_mut().integers[s] = v;
+}
+
+/// The PVplus 360 + MMC unit with `module.pulsation = table` feeding a
+/// 10 L line and a load orifice passing 200 L/min at the setting (both
+/// written out here: `dp/dt = K (Q_in - Q_out) / V`, explicit at the
+/// communication step, which is 1/40 of the piston pitch, far below the
+/// line's time constant of about 0.1 s), extra `params` on the unit.
+/// Returns the once-per-pitch spread of the swivel angle over the last
+/// 0.1 s divided by its peak-to-peak there, and the highest chamber
+/// pressure after the start-up (t > 0.1 s) [Pa].
+fn unit_with_line(setting: f64, params: &[(&str, f64)]) -> (f64, f64) {
+    // z = 9 pistons at 1500 rpm (the unit's shaft_speed start)
+    let pitch = 60.0 / 1500.0 / 9.0;
+    let (per_pitch, pitches) = (40usize, 22usize);
+    let h = pitch / per_pitch as f64;
+    let (volume, k_oil, cd, rho) = (10e-3, 1.6e9, 0.7, 870.0);
+    let p_case = 1e5;
+    let p_set = setting + p_case;
+    let q_load = 200.0 / 60_000.0;
+    let area = q_load / (cd * (2.0 * (p_set - p_case) / rho).sqrt());
+    let (d, res) = unit_description("pvplus_360_mmc.json");
+    let mut u = UnitModel::new(&d, Some(&res)).unwrap();
+    u.setup_experiment(None, 0.0);
+    set_integer(&mut u, "pump.module.pulsation", 3); // table
+    for (n, v) in params {
+        set(&mut u, n, *v);
+    }
+    set(&mut u, "pressure_setting", setting);
+    set(&mut u, "p_case", p_case);
+    let mut p = p_set - 5e5;
+    set(&mut u, "p_B", p);
+    u.exit_initialization(&mut NullLogger).unwrap();
+    assert_eq!(
+        get(&u, "shaft_speed"),
+        1500.0 * std::f64::consts::TAU / 60.0
+    );
+    let stop = 0.6;
+    let n = (stop / h).round() as usize;
+    let (mut beta, mut peak) = (Vec::new(), f64::MIN);
+    for k in 0..n {
+        let t = k as f64 * h;
+        set(&mut u, "p_B", p);
+        u.do_step(t, h, &mut NullLogger).unwrap();
+        // flows into the machine are positive: the delivery is -Q_B_step
+        let q_in = -get(&u, "pump.Q_B_step") - get(&u, "pump.valve.Q_supply");
+        let q_out = cd * area * (2.0 * (p - p_case).max(0.0) / rho).sqrt();
+        p += k_oil * (q_in - q_out) / volume * h;
+        beta.push(get(&u, "pump.swivel_angle"));
+        if t > 0.1 {
+            peak = peak.max(get(&u, "pump.chamber_A.pressure"));
+        }
+    }
+    let m = beta.len();
+    let span = |v: &mut dyn Iterator<Item = f64>| {
+        let (lo, hi) = v.fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
+        hi - lo
+    };
+    let strobe = span(&mut (0..pitches).map(|k| beta[m - 1 - per_pitch * k]));
+    let window = span(&mut beta[m - per_pitch * pitches..].iter().copied());
+    (strobe / window, peak)
+}
+
+/// Issue 18 part 1 with the setting circuit's physical damping: the PVplus
+/// 360 + MMC unit settles without a limit cycle at 100, 200 and 300 bar
+/// with the full pulsation table. Criterion independent of the model: a
+/// response forced by the pulsation alone repeats every piston pitch (the
+/// table's period), so once-per-pitch samples of the swivel angle are
+/// constant; a limit cycle or an unsettled transient spreads them. The
+/// criterion is shown to fail on the loop without its damping.
+#[test]
+fn pvplus_360_unit_with_the_pulsation_table_settles_without_a_limit_cycle() {
+    for setting in [100e5, 200e5, 300e5] {
+        let (ratio, peak) = unit_with_line(setting, &[]);
+        eprintln!(
+            "unit {:.0} bar: once-per-pitch spread {ratio:.4}, chamber peak {:.1} bar",
+            setting * 1e-5,
+            peak * 1e-5
+        );
+        assert!(
+            ratio < 0.25,
+            "{} bar: once-per-pitch spread {ratio:.3} of the ripple",
+            setting * 1e-5
+        );
+        // issue 17: the chamber stays below 1.2 x the setting
+        assert!(
+            peak <= 1.2 * (setting + 1e5),
+            "{} bar: chamber peak {} bar",
+            setting * 1e-5,
+            peak * 1e-5
+        );
+    }
+    let (ratio, _) = unit_with_line(
+        300e5,
+        &[
+            ("pump.setting_piston_A.seal_viscous", 0.0),
+            ("mmc.flow_force.damping_length_PA", 0.0),
+            ("mmc.flow_force.damping_length_AT", 0.0),
+            ("mmc.damping_orifice.d", 0.0),
+        ],
+    );
+    eprintln!("unit 300 bar undamped: once-per-pitch spread {ratio:.3}");
+    assert!(ratio > 0.5, "without the damping: {ratio:.3}");
 }
