@@ -88,7 +88,10 @@ PVPLUS = Preset(
     sensor=Sensor(kind="lvdt", gain=1.0, offset=0.0, delay=0.0, time_constant=0.0),
     step_channel="p_control",
     high_pressure_port="B",
-    start_values={"module.control_mode": 1},
+    # the thesis's setup: no seal friction on the setting piston; its viscous
+    # part (the library's 2000 N.s/m, set by the seal-damping rule of
+    # docs/machines.md) is lumped into the tuned friction.viscous
+    start_values={"module.control_mode": 1, "setting_piston_A.seal_viscous": 0.0},
 )
 
 C24_D1FB = Preset(

@@ -76,7 +76,7 @@ def simulate_truth(
         output_interval=dt,
         input=full,
         relative_tolerance=1e-6,
-        start_values={"module.pulsation": pulsation, **params},
+        start_values={"module.pulsation": pulsation, **PVPLUS.start_values, **params},
         output=["swivel_angle", "setting_piston_A.position", "swivel_state"],
         validate=False,
     )
