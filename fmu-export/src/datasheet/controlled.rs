@@ -186,6 +186,16 @@ fn responses(desc: &Description, res_dir: &Path) -> Result<(Command, [Step; 2]),
     Ok((c, [a, b]))
 }
 
+/// One decimal, without a minus sign on a value that rounds to zero.
+fn d1(x: f64) -> String {
+    let s = format!("{x:.1}");
+    if s == "-0.0" {
+        "0.0".into()
+    } else {
+        s
+    }
+}
+
 fn ms(t: Option<f64>) -> String {
     t.map_or_else(|| "not reached".into(), |t| format!("{:.1}", t * 1e3))
 }
@@ -279,13 +289,13 @@ fn table(c: &Command, steps: &[Step; 2]) -> String {
         let rise = s.t90.zip(s.t10).map(|(a, b)| a - b);
         let _ = writeln!(
             h,
-            "<tr><td>{}</td><td class=\"num\">{:.1} &rarr; {:.1}</td><td class=\"num\">{:.1} &rarr; {:.1}</td>\
+            "<tr><td>{}</td><td class=\"num\">{} &rarr; {}</td><td class=\"num\">{} &rarr; {}</td>\
              <td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>",
             kind(s),
-            s.from * c.scale,
-            s.to * c.scale,
-            s.beta_from.to_degrees(),
-            s.beta_to.to_degrees(),
+            d1(s.from * c.scale),
+            d1(s.to * c.scale),
+            d1(s.beta_from.to_degrees()),
+            d1(s.beta_to.to_degrees()),
             ms(s.t10),
             ms(s.t90),
             ms(rise)
