@@ -68,8 +68,10 @@ fn benchmark_rows_agree_with_a_tight_tolerance_run() {
         } else {
             // the step must move the swivel, and it must come to float
             // inside the range (at a stop there would be no ripple)
+            // (with the setting pistons' seal friction the swivel moves
+            // 3.4 deg within the run; 5.2 deg before it was added)
             assert!(
-                reference[0] - last > 0.2 * range,
+                reference[0] - last > 0.1 * range,
                 "{name}: moved too little"
             );
             assert!(last > 2.0 * DEG && last < 18.0 * DEG, "{name}: {last} rad");
