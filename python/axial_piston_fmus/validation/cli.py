@@ -79,9 +79,10 @@ def add_data_options(ap: argparse.ArgumentParser) -> None:
     )
     ap.add_argument(
         "--pulsation",
-        choices=["off", "mean", "table"],
+        choices=["off", "mean", "table", "pistons"],
         default="mean",
-        help="pulsation torque module: 'mean' (period mean, fast; default) or the full 'table'",
+        help="pulsation torque module: 'mean' (period mean, fast; default), the full 'table', or 'pistons' "
+        "(every displacement chamber resolved; some 10x slower than mean)",
     )
     ap.add_argument("--tolerance", type=float, default=1e-6, help="FMU relative tolerance (default 1e-6)")
     ap.add_argument(

@@ -43,7 +43,7 @@ TORQUES = [
     "torque.stop_reaction",
     "torque.resultant",
 ]
-PULSATION = {"off": 1, "mean": 2, "table": 3}
+PULSATION = {"off": 1, "mean": 2, "table": 3, "pistons": 4}
 
 
 class SimulationError(RuntimeError):

@@ -41,6 +41,91 @@ def pvplus_test1_profile(t_end: float = 2.4, ramp: float = 0.012) -> tuple[np.nd
     return t, p
 
 
+_ANCHORS: dict[tuple[str, float, float], tuple[float, float]] = {}
+
+
+def compensator_anchors(fmu: str | Path, p_high: float, speed: float = 1500 * RPM) -> tuple[float, float]:
+    """(p_leave, p_low_angle) [Pa]: the compensator pressures at which the swivel leaves the max stop
+    and reaches 2 deg, at high pressure ``p_high``, from a slow friction-free ramp (8 s, 20 -> 140
+    bar; quasi-static: the swivel follows the force balance). Cached per FMU, pressure and speed."""
+    key = (str(fmu), float(p_high), float(speed))
+    if key in _ANCHORS:
+        return _ANCHORS[key]
+    from fmpy import read_model_description, simulate_fmu
+
+    from .simulate import full_input_array
+
+    t = np.array([0.0, 8.0])
+    sig = full_input_array(
+        read_model_description(str(fmu)),
+        t,
+        {
+            "chamber_A.p_measured": np.array([20.0, 140.0]) * BAR,
+            "p_B": np.full(2, p_high),
+            "shaft_speed": np.full(2, speed),
+        },
+    )
+    r = simulate_fmu(
+        str(fmu),
+        stop_time=t[-1],
+        output_interval=2e-3,
+        input=sig,
+        start_values={
+            **PVPLUS.start_values,
+            "module.pulsation": 2,
+            "friction.coulomb": 0.0,
+            "friction.stiction": 0.0,
+            "friction.mu_coulomb": 0.0,
+            "friction.mu_stiction": 0.0,
+        },
+        output=["swivel_angle", "chamber_A.p_measured"],
+        validate=False,
+    )
+    a, p = r["swivel_angle"], r["chamber_A.p_measured"]
+    leave = np.flatnonzero(a < a.max() - np.radians(0.05))
+    low = np.flatnonzero(a < np.radians(2.0))
+    if not leave.size or not low.size:
+        raise RuntimeError(f"{fmu}: the ramp 20 -> 140 bar at {p_high / BAR:g} bar does not stroke the swivel to 2 deg")
+    _ANCHORS[key] = (float(p[leave[0]]), float(p[low[0]]))
+    return _ANCHORS[key]
+
+
+# Compensator levels of ``scaled_profile``: (start time [s], level, transition time [s]), the level a
+# fraction of the span between leaving the max stop (0) and 2 deg (1), quasi-static and friction-free.
+# Start at max; steps down (12 ms: viscous and Coulomb friction), holds where the swivel sticks, and
+# slow ramps in both directions after a hold, the last ones reversing the motion (breakaway: what
+# makes the stiction visible). Assumed, like the test-1-like profile above.
+SCALED_LEVELS = [
+    (0.00, -0.6, 0.0),
+    (0.15, 0.35, 0.012),
+    (0.40, 0.65, 0.012),
+    (0.65, 0.95, 0.15),
+    (1.00, 0.55, 0.012),
+    (1.25, 0.30, 0.20),
+    (1.65, 0.75, 0.20),
+    (2.05, 0.15, 0.25),
+]
+
+
+def scaled_profile(
+    fmu: str | Path, p_high: float, speed: float = 1500 * RPM, t_end: float = 2.4
+) -> tuple[np.ndarray, np.ndarray]:
+    """Compensator pressure (t, p) points at any high pressure: the levels ``SCALED_LEVELS`` mapped
+    through this machine's ``compensator_anchors`` at ``p_high``, so the swivel strokes over the same
+    angles at every pressure level."""
+    p0, p1 = compensator_anchors(fmu, p_high, speed)
+    pts: list[tuple[float, float]] = []
+    prev = None
+    for t0, f, ramp in SCALED_LEVELS:
+        p = p0 + f * (p1 - p0)
+        if prev is not None:
+            pts.append((t0, prev))
+        pts.append((t0 + ramp, p))
+        prev = p
+    pts.append((t_end, prev))
+    return np.array([q[0] for q in pts]), np.array([q[1] for q in pts])
+
+
 def simulate_truth(
     fmu: str | Path,
     params: dict[str, float],
@@ -49,12 +134,16 @@ def simulate_truth(
     p_high: float = 200 * BAR,
     speed: float = 1500 * RPM,
     pulsation: int = 2,
+    profile: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
+    """The model's response to a compensator profile ((t, p) points; default the test-1-like profile
+    at 200 bar) with ``params`` set (start values over the preset's); ``pulsation`` is the
+    ``module.pulsation`` value (1 off, 2 mean, 3 table, 4 pistons)."""
     from fmpy import read_model_description, simulate_fmu
 
     from .simulate import full_input_array
 
-    tp, pp = pvplus_test1_profile(t_end)
+    tp, pp = pvplus_test1_profile(t_end) if profile is None else profile
     t = np.arange(0.0, t_end + dt / 2, dt)
     sig = np.zeros(
         len(t),
@@ -102,11 +191,15 @@ def make_pvplus_test(
     p_high: float = 200 * BAR,
     delay_p_control: float = 0.0,
     label: str = "synthetic PVplus 360 test-1-like profile",
+    pulsation: int = 2,
+    profile: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> Path:
-    """Write a synthetic measured-data file: model output read by the LVDT model + noise."""
+    """Write a synthetic measured-data file: model output read by the LVDT model + noise.
+    ``pulsation`` and ``profile`` as in ``simulate_truth`` (the file's metadata names the
+    pulsation module that made it)."""
     params = dict(TRUE_FRICTION if params is None else params)
     sensor = sensor or Sensor("lvdt", gain=1.02, offset=0.4e-3, delay=2e-3, time_constant=1.5e-3)
-    r = simulate_truth(fmu, params, dt=dt, t_end=t_end, p_high=p_high)
+    r = simulate_truth(fmu, params, dt=dt, t_end=t_end, p_high=p_high, pulsation=pulsation, profile=profile)
     rng = np.random.default_rng(seed)
     t = r["time"]
     n = len(t)
@@ -123,7 +216,7 @@ def make_pvplus_test(
     meta = {
         "test": label,
         "synthetic": f"yes - generated by the model with {', '.join(f'{k}={v:g}' for k, v in params.items())} "
-        f"(SI), noise seed {seed}; NOT rig data",
+        f"(SI), module.pulsation {pulsation}, noise seed {seed}; NOT rig data",
         "source": "axial_piston_fmus.validation.synthetic",
         "sensor.lvdt.gain": f"{sensor.gain:g}",
         "sensor.lvdt.offset": f"{sensor.offset * 1e3:g} mm",
