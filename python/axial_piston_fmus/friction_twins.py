@@ -324,6 +324,67 @@ def run_model_form(fmu: Path, out: Path, workers: int = 2) -> dict:
     return rep
 
 
+def ripple_effects(fmu: Path, p_control: float = 64 * BAR, p_high: float = MODEL_FORM_PRESSURE) -> dict:
+    """What the fast model leaves out, measured: (1) the time the swivel sticks in the model-form
+    twin's data in ``mean`` and in ``pistons`` (same swivel friction, no seal); (2) the period mean of
+    the pulsation torque and the swivel angle at a constant compensator pressure, dry friction off,
+    with the swivel free (viscous 3 N.m.s/rad) and held back by a large viscous friction (1000), in
+    ``mean`` and ``pistons`` (means over the last 0.4 s of 1.5 s), and the ripple's peak to peak."""
+    from fmpy import read_model_description, simulate_fmu
+
+    from .units import RPM
+    from .validation.presets import PVPLUS
+    from .validation.simulate import full_input_array
+    from .validation.synthetic import simulate_truth
+
+    out: dict = {"stuck_s": {}, "hold": []}
+    prof = scaled_profile(fmu, p_high)
+    for lab, pul in (("mean", 2), ("pistons", 4)):
+        r = simulate_truth(fmu, MODEL_FORM_SWIVEL, p_high=p_high, pulsation=pul, profile=prof)
+        out["stuck_s"][lab] = float(np.sum(r["swivel_state"] == 1) * np.diff(r["time"]).mean())
+    md = read_model_description(str(fmu), validate=False)
+    t = np.array([0.0, 1.5])
+    sig = full_input_array(
+        md,
+        t,
+        {
+            "chamber_A.p_measured": np.full(2, p_control),
+            "p_B": np.full(2, p_high),
+            "shaft_speed": np.full(2, 1500 * RPM),
+        },
+    )
+    for visc in (3.0, 1000.0):
+        for lab, pul in (("mean", 2), ("pistons", 4)):
+            r = simulate_fmu(
+                str(fmu),
+                stop_time=t[-1],
+                output_interval=2e-4,
+                input=sig,
+                start_values={
+                    **PVPLUS.start_values,
+                    "module.pulsation": pul,
+                    "friction.coulomb": 0.0,
+                    "friction.stiction": 0.0,
+                    "friction.viscous": visc,
+                },
+                output=["swivel_angle", "swivel_velocity", "torque.pulsation"],
+                validate=False,
+            )
+            m = r["time"] > 1.1
+            out["hold"].append(
+                {
+                    "viscous": visc,
+                    "pulsation": lab,
+                    "angle_deg": float(np.degrees(r["swivel_angle"][m].mean())),
+                    "angle_pp_deg": float(np.degrees(np.ptp(r["swivel_angle"][m]))),
+                    "velocity_rms": float(np.sqrt(np.mean(r["swivel_velocity"][m] ** 2))),
+                    "moment_mean": float(r["torque.pulsation"][m].mean()),
+                    "moment_pp": float(np.ptp(r["torque.pulsation"][m])),
+                }
+            )
+    return out
+
+
 # ----------------------------------------------------------------- plots
 def plot_valley(path: Path, shifts: np.ndarray, curves: dict, load: float, r_b: float, p_one: float) -> None:
     import matplotlib
@@ -412,7 +473,12 @@ def main(argv: list[str] | None = None) -> None:
         "pressure levels, tuned back; one level vs two) and 'model-form' (data from the pistons model with seal "
         "friction, tuned fast model). Synthetic data only; writes PNG, a Markdown table and JSON into --out.",
     )
-    ap.add_argument("which", choices=["operating", "model-form", "all"], help="which twin to run")
+    ap.add_argument(
+        "which",
+        choices=["operating", "model-form", "ripple", "all"],
+        help="which twin to run; 'ripple' measures what the fast model leaves out of the pistons model "
+        "(stick time, the period-mean swivel moment with the swivel free and held back)",
+    )
     ap.add_argument("--fmu", type=Path, default=None, help="PVplus_360.fmu (default: FMU_DIR/PVplus_360.fmu)")
     ap.add_argument("--out", type=Path, default=BUILD_DIR / "friction_twins", help="output folder")
     ap.add_argument("--workers", type=int, default=2, help="dask worker processes (default 2)")
@@ -444,6 +510,23 @@ def main(argv: list[str] | None = None) -> None:
         (a.out / "model_form.md").write_text(md + "\n")
         print(md)
         print(f"wall time {rep['wall_s']:.0f} s")
+    if a.which in ("ripple", "all"):
+        rep = ripple_effects(fmu)
+        (a.out / "ripple.json").write_text(json.dumps(rep, indent=1))
+        print(
+            f"stuck time in the model-form data: mean {rep['stuck_s']['mean']:.3f} s, "
+            f"pistons {rep['stuck_s']['pistons']:.3f} s (of 2.4 s)"
+        )
+        print(
+            "| swivel viscous [N.m.s/rad] | pulsation | angle [deg] | angle p-p [deg] | swivel rate RMS [rad/s] "
+            "| mean pulsation torque [N.m] | its p-p [N.m] |"
+        )
+        print("|---|---|---|---|---|---|---|")
+        for h in rep["hold"]:
+            print(
+                f"| {h['viscous']:g} | {h['pulsation']} | {h['angle_deg']:.2f} | {h['angle_pp_deg']:.3f} | "
+                f"{h['velocity_rms']:.3f} | {h['moment_mean']:.1f} | {h['moment_pp']:.0f} |"
+            )
 
 
 if __name__ == "__main__":

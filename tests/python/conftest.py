@@ -56,6 +56,8 @@ SLOW_FIRST = [
     "test_validation_twin.py",
     "test_ssp.py",
     "test_validation_joint.py",
+    "test_validation_twin_model_form.py",
+    "test_validation_twin_operating.py",
     "test_hp.py",
     "test_regeneration.py",
     "test_fmus.py",
