@@ -80,8 +80,8 @@ OPERATING_START = {
 
 # Seal friction of the richer model (provenance: seal_viscous is the library's value of
 # machines/pvplus_360.json, read from the FMU's start value; the Coulomb and stiction forces are
-# assumed: about 0.5 % and 0.8 % of the setting piston's force near the compensator's range, where
-# the library has 0 until measured)
+# assumed, no data (the library has 0 until measured): through the setting piston's lever of about
+# 0.12 m/rad 150 N gives 18 N.m on the swivel, of the order of the swivel's own Coulomb friction)
 SEAL_COULOMB = 150.0  # N
 SEAL_STICTION = 250.0  # N
 # Swivel friction of the richer model: the constant-friction twin's known values (assumed)

@@ -21,8 +21,8 @@ the machine's travel-angle map (a slow friction-free stroke: geometry, not the f
 noise floor from a separate run of the fast model at its own data. Not independent of the model's
 physics (the same FMU in both roles).
 
-Runtime (measured on the shared 2-core machine, load average about 4): about 70 s for the file
-(the pistons run that generates the data about 13 s of it).
+Runtime (measured on the shared 2-core machine with the other validation test files beside it, load
+average 7-12): 75 s for the file (data 41 s, most of it the pistons run; trf 25 s and under 9 s).
 """
 
 from __future__ import annotations

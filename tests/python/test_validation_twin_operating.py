@@ -13,7 +13,8 @@ constant friction - were the load wrong, the valley would not be flat and the te
 independent of the physics: data and tuned model are the same FMU (a twin checks the pipeline and
 the identifiability of the parameters, not the model).
 
-Runtime (measured on the shared 2-core machine, load average about 4): about 100 s for the file.
+Runtime (measured on the shared 2-core machine with the other validation test files beside it, load
+average 7-12): 93 s for the file (data 15 s, trf 57 s, the valley and correlations 21 s).
 """
 
 from __future__ import annotations
