@@ -43,7 +43,7 @@ from .validation.preprocess import PreprocessSettings, preprocess
 from .validation.sensitivity import sensitivity_at
 from .validation.simulate import Evaluator, SimSetup, build_setup, compare
 from .validation.synthetic import TRUE_FRICTION, make_pvplus_test, scaled_profile
-from .validation.tuning import ParamSpec, Pool, run_gradient
+from .validation.tuning import GASettings, ParamSpec, Pool, run_ga, run_gradient
 
 # ----------------------------------------------------------- known values
 # Operating-point friction of the twin (provenance: assumed - chosen so that, with the FMU's
@@ -241,9 +241,10 @@ def rms_deg(setup: SimSetup, params: dict[str, float]) -> float:
 
 
 # ------------------------------------------------------------------ runs
-def run_operating(fmu: Path, out: Path, workers: int = 2) -> dict:
+def run_operating(fmu: Path, out: Path, workers: int = 2, ga: GASettings | None = None) -> dict:
     """The operating-point twin: tune on both pressure levels, the valley and the correlations at one
-    and at two levels. Returns the numbers of the report."""
+    and at two levels; with ``ga`` also the GA from random individuals, then trf from its result.
+    Returns the numbers of the report."""
     t0 = time.time()
     setups = operating_setups(fmu, out)
     names = [s.name for s in OPERATING_SPECS]
@@ -254,6 +255,20 @@ def run_operating(fmu: Path, out: Path, workers: int = 2) -> dict:
         rep["tuned"] = res.as_dict()
         rep["errors_percent"] = dict(zip(names, map(float, 100 * (res.x - true) / true)))
         rep["objective"], rep["evaluations"] = res.objective, res.evaluations
+        if ga is not None:
+            g = run_ga(pool, ga)
+            polish = run_gradient(pool, g.x, "trf")
+            rep["ga"] = {
+                "settings": ga.__dict__,
+                "tuned": g.as_dict(),
+                "errors_percent": dict(zip(names, map(float, 100 * (g.x - true) / true))),
+                "objective": g.objective,
+                "evaluations": g.evaluations,
+                "polished": polish.as_dict(),
+                "polished_errors_percent": dict(zip(names, map(float, 100 * (polish.x - true) / true))),
+                "polished_objective": polish.objective,
+                "polish_evaluations": polish.evaluations,
+            }
         sens2 = sensitivity_at(pool, true)
         one = Pool(setups[:1], OPERATING_SPECS, client=pool.client)
         sens1 = sensitivity_at(one, true)
@@ -482,15 +497,32 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--fmu", type=Path, default=None, help="PVplus_360.fmu (default: FMU_DIR/PVplus_360.fmu)")
     ap.add_argument("--out", type=Path, default=BUILD_DIR / "friction_twins", help="output folder")
     ap.add_argument("--workers", type=int, default=2, help="dask worker processes (default 2)")
+    ap.add_argument(
+        "--ga",
+        action="store_true",
+        help="operating twin: also the GA (population --pop, --generations, one seed, amplitude falling to "
+        "0.05 x 0.3) and a trf polish from its result",
+    )
+    ap.add_argument("--pop", type=int, default=30, help="GA population with --ga (default 30)")
+    ap.add_argument("--generations", type=int, default=20, help="GA generations with --ga (default 20)")
     a = ap.parse_args(argv)
     fmu = a.fmu or fmu_dir() / "PVplus_360.fmu"
     a.out.mkdir(parents=True, exist_ok=True)
     if a.which in ("operating", "all"):
-        rep = run_operating(fmu, a.out, a.workers)
+        ga = GASettings(pop_size=a.pop, generations=a.generations, seeds=(1,), amplitude_final=0.05) if a.ga else None
+        rep = run_operating(fmu, a.out, a.workers, ga)
         (a.out / "operating.json").write_text(json.dumps(rep, indent=1))
         md = _table_operating(rep)
         (a.out / "operating.md").write_text(md + "\n")
         print(md)
+        if "ga" in rep:
+            g = rep["ga"]
+            for lab, e, j, k in (
+                ("GA", g["errors_percent"], g["objective"], g["evaluations"]),
+                ("trf from the GA", g["polished_errors_percent"], g["polished_objective"], g["polish_evaluations"]),
+            ):
+                errs = ", ".join(f"{n.split('.')[-1]} {v:+.2f}" for n, v in e.items())
+                print(f"{lab} ({k} evaluations, J {j:.4g} rad^2 s): errors % {errs}")
         print(
             f"correlation T_c0 / mu_c: one level {rep['corr_one']['coulomb_mu']:+.3f}, "
             f"two levels {rep['corr_two']['coulomb_mu']:+.3f}"
