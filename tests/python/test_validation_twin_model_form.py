@@ -22,7 +22,7 @@ noise floor from a separate run of the fast model at its own data. Not independe
 physics (the same FMU in both roles).
 
 Runtime (measured on the shared 2-core machine with the other validation test files beside it, load
-average 7-12): 75 s for the file (data 41 s, most of it the pistons run; trf 25 s and under 9 s).
+average 4-12): 75-93 s for the file (data 41-49 s, most of it the pistons run; trf 25-32 s and 9-11 s).
 """
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ independent of the physics: data and tuned model are the same FMU (a twin checks
 the identifiability of the parameters, not the model).
 
 Runtime (measured on the shared 2-core machine with the other validation test files beside it, load
-average 7-12): 93 s for the file (data 15 s, trf 57 s, the valley and correlations 21 s).
+average 4-12): 87-93 s for the file (data 15-19 s, trf 53-57 s, the valley and correlations 15-21 s).
 """
 
 from __future__ import annotations
